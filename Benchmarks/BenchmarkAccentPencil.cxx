@@ -1,0 +1,160 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// accentpencil-benchmark: per-stage times and throughput, printed as a table.
+//
+//   build/bin/accentpencil-benchmark [--repeat N] [--quick]
+//
+// Every figure is the median of N runs (default 5) of the VTK filter as a user runs
+// it (array conversion, noise, LIC, output array), on a vortex field.
+#include "vtkLineIntegralConvolution.h"
+
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace
+{
+
+vtkSmartPointer<vtkImageData> MakeVortex(int width, int height)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(width, height, 1);
+  vtkNew<vtkFloatArray> v;
+  v->SetName("Velocity");
+  v->SetNumberOfComponents(3);
+  v->SetNumberOfTuples(static_cast<vtkIdType>(width) * height);
+  const double cx = 0.5 * width, cy = 0.5 * height;
+  for (int j = 0; j < height; ++j)
+  {
+    for (int i = 0; i < width; ++i)
+    {
+      // A vortex with a sink: spirals, so streamlines are curved everywhere.
+      const double x = i - cx, y = j - cy;
+      v->SetTuple3(static_cast<vtkIdType>(j) * width + i, -y - 0.2 * x, x - 0.2 * y, 0.0);
+    }
+  }
+  image->GetPointData()->SetVectors(v);
+  return image;
+}
+
+template <typename F>
+double MedianMilliseconds(int repeat, const F& run)
+{
+  std::vector<double> times;
+  for (int r = 0; r < repeat; ++r)
+  {
+    const auto t0 = std::chrono::steady_clock::now();
+    run();
+    const auto t1 = std::chrono::steady_clock::now();
+    times.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+  }
+  std::sort(times.begin(), times.end());
+  return times[times.size() / 2];
+}
+
+void Row(const char* stage, int w, int h, const std::string& setting, int threads, double ms)
+{
+  std::printf("%-34s %5dx%-5d %-34s %2d  %9.1f ms  %8.2f Mpixel/s\n", stage, w, h,
+    setting.c_str(), threads, ms, w * static_cast<double>(h) / (ms * 1e3));
+}
+
+double TimeLIC(vtkImageData* image, int threads, int halfLength, int algorithm, int repeat)
+{
+  vtkNew<vtkLineIntegralConvolution> lic;
+  lic->SetInputData(image);
+  lic->SetKernelHalfLength(halfLength);
+  lic->SetAlgorithm(algorithm);
+  lic->SetNumberOfThreads(threads);
+  lic->Update(); // warm-up (allocations, thread pool)
+  return MedianMilliseconds(repeat,
+    [&]
+    {
+      lic->Modified();
+      lic->Update();
+    });
+}
+
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  int repeat = 5;
+  bool quick = false;
+  for (int a = 1; a < argc; ++a)
+  {
+    if (!std::strcmp(argv[a], "--repeat") && a + 1 < argc)
+    {
+      repeat = std::max(1, std::atoi(argv[++a]));
+    }
+    else if (!std::strcmp(argv[a], "--quick"))
+    {
+      quick = true;
+      repeat = 1;
+    }
+    else
+    {
+      std::fprintf(stderr, "usage: %s [--repeat N] [--quick]\n", argv[0]);
+      return 2;
+    }
+  }
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  std::printf("accentpencil-benchmark: median of %d run(s), %d core(s)\n\n", repeat, cores);
+  std::printf("%-34s %-11s %-34s %2s  %12s  %17s\n", "stage", "size", "setting", "th", "time",
+    "throughput");
+
+  struct Size
+  {
+    int W, H;
+  };
+  const std::vector<Size> sizes =
+    quick ? std::vector<Size>{ { 962, 642 } } : std::vector<Size>{ { 962, 642 }, { 1024, 1024 } };
+  const char* algorithmName[2] = { "per-pixel", "streamline-reuse" };
+  for (const Size& s : sizes)
+  {
+    auto image = MakeVortex(s.W, s.H);
+    for (int algorithm : { 0, 1 })
+    {
+      for (int threads : { 1, cores })
+      {
+        const double ms = TimeLIC(image, threads, 10, algorithm, repeat);
+        Row("LIC (vtkLineIntegralConvolution)", s.W, s.H,
+          std::string("box 21, RK2 bilinear, ") + algorithmName[algorithm], threads, ms);
+      }
+    }
+  }
+  // Cost against kernel length (full 21..161-sample kernels).
+  auto image = MakeVortex(962, 642);
+  for (int algorithm : { 0, 1 })
+  {
+    for (int length : { 11, 21, 41, 81 })
+    {
+      if (quick && length > 21)
+      {
+        continue;
+      }
+      const int half = (length - 1) / 2;
+      const double ms = TimeLIC(image, cores, half, algorithm, repeat);
+      Row("LIC kernel length", 962, 642,
+        "box " + std::to_string(length) + ", " + algorithmName[algorithm], cores, ms);
+    }
+  }
+  if (!quick)
+  {
+    auto large = MakeVortex(4096, 4096);
+    for (int algorithm : { 0, 1 })
+    {
+      const double ms = TimeLIC(large, cores, 10, algorithm, std::min(repeat, 3));
+      Row("LIC large", 4096, 4096, std::string("box 21, ") + algorithmName[algorithm], cores, ms);
+    }
+  }
+  return 0;
+}

@@ -1,0 +1,4 @@
+# accentpencil-benchmark: per-stage times and throughput (see README, "Speed").
+add_executable(accentpencil-benchmark BenchmarkAccentPencil.cxx)
+target_link_libraries(accentpencil-benchmark PRIVATE
+  AccentPencil::Filters VTK::CommonCore VTK::CommonDataModel)

@@ -1,0 +1,77 @@
+cmake_minimum_required(VERSION 3.16)
+project(AccentPencil VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif ()
+
+# ParaView's VTK and Python modules live with Debian's /usr/bin/python3; a python3
+# found first on PATH (pyenv, conda) would not see them.
+if (NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python interpreter")
+endif ()
+
+find_package(ParaView 5.11 REQUIRED)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc)
+find_package(Python3 3.8 REQUIRED COMPONENTS Interpreter)
+
+# One shared module library serves C++, Python, pvpython and the ParaView GUI.
+option(BUILD_SHARED_LIBS "Build shared libraries" ON)
+include(GNUInstallDirs)
+include(CTest)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+# Installed binaries find the module library wherever the prefix is.
+set(CMAKE_INSTALL_RPATH "${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
+
+# Debian's python3 reads /usr/local/lib/python3.X/dist-packages (not site-packages).
+set(ACCENTPENCIL_PYTHON_DESTINATION
+  "${CMAKE_INSTALL_LIBDIR}/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages"
+  CACHE STRING "Where the accentpencil Python package goes, relative to the prefix")
+
+add_subdirectory(Filters/Core)
+
+vtk_module_scan(
+  MODULE_FILES     "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module"
+  REQUEST_MODULES  AccentPencil::Filters
+  PROVIDES_MODULES accentpencil_modules
+  ENABLE_TESTS     OFF)
+vtk_module_build(
+  MODULES             ${accentpencil_modules}
+  INSTALL_EXPORT      AccentPencil
+  HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/accentpencil"
+  CMAKE_DESTINATION   "${CMAKE_INSTALL_LIBDIR}/cmake/accentpencil")
+install(TARGETS AccentPencilCore EXPORT AccentPencil
+  ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}")
+
+# Python: the package `accentpencil` (import it in /usr/bin/python3, pvpython, pvbatch).
+vtk_module_wrap_python(
+  MODULES             ${accentpencil_modules}
+  PYTHON_PACKAGE      "accentpencil"
+  MODULE_DESTINATION  "${ACCENTPENCIL_PYTHON_DESTINATION}"
+  LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+  INSTALL_HEADERS     OFF
+  BUILD_STATIC        OFF
+  TARGET              AccentPencil::Python)
+add_subdirectory(Wrapping/Python)
+
+# ParaView: the plugin AccentPencil.
+paraview_plugin_scan(
+  PLUGIN_FILES      "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/paraview.plugin"
+  ENABLE_BY_DEFAULT ON
+  PROVIDES_PLUGINS  accentpencil_plugins)
+paraview_plugin_build(
+  PLUGINS              ${accentpencil_plugins}
+  RUNTIME_DESTINATION  "${CMAKE_INSTALL_BINDIR}"
+  LIBRARY_DESTINATION  "${CMAKE_INSTALL_LIBDIR}"
+  LIBRARY_SUBDIRECTORY "${PARAVIEW_PLUGIN_SUBDIR}"
+  PLUGINS_FILE_NAME    "accentpencil.plugins.xml")
+
+add_subdirectory(Benchmarks)
+if (BUILD_TESTING)
+  add_subdirectory(Testing)
+endif ()

@@ -1,0 +1,8 @@
+set(classes
+  vtkLineIntegralConvolution)
+
+vtk_module_add_module(AccentPencil::Filters
+  CLASSES ${classes}
+  SOURCES AccentPencilImagePlumbing.cxx
+  PRIVATE_HEADERS AccentPencilImagePlumbing.h)
+vtk_module_link(AccentPencil::Filters PRIVATE AccentPencil::Core ${OpenCV_LIBS})

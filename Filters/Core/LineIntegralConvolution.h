@@ -1,0 +1,156 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file LineIntegralConvolution.h
+ * @brief CPU line integral convolution (LIC) of a 2D texture along a 2D vector field.
+ *
+ * The one LIC kernel of AccentPencil: vtkLineIntegralConvolution, the pencil edge
+ * enhancement and the pencil stroke pyramid all call ComputeLineIntegralConvolution.
+ * Nothing here knows VTK; buffers are plain row-major float arrays.
+ *
+ * Conventions
+ * - A window is a W x H block of a larger (global) image; pixel (i, j) of the window is
+ *   global pixel (OriginX + i, OriginY + j). Positions are in window index units, pixel
+ *   centres at integer coordinates.
+ * - Vectors are interleaved (vx, vy) in index units (already divided by the spacing).
+ *   Non-finite vectors are treated as zero; a zero vector stops a streamline.
+ * - Texture samples that are not finite are skipped (carry no weight); a pixel whose
+ *   samples are all skipped gets 0. No NaN ever reaches the output.
+ * - A streamline stops at the window edge (Boundary::Stop) or wraps around it
+ *   (Boundary::Periodic, where the window must be the whole domain).
+ * - The convolution is normalised by the weights of the samples actually taken, so a
+ *   streamline that stops early is not darkened.
+ */
+#ifndef accentpencil_core_LineIntegralConvolution_h
+#define accentpencil_core_LineIntegralConvolution_h
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+namespace accentpencil
+{
+namespace core
+{
+
+enum class LICKernelShape
+{
+  Box = 0,      ///< all samples weigh the same (the classic LIC; FastLIC applies)
+  Triangle = 1, ///< weight falls linearly to zero past the last sample
+  Hann = 2,     ///< raised cosine
+  Gaussian = 3  ///< sigma = half length / 2.5
+};
+
+enum class LICIntegrator
+{
+  Euler = 0,       ///< one vector lookup per step
+  RungeKutta2 = 1, ///< midpoint rule, two bilinear vector lookups per step
+  RungeKutta4 = 2  ///< classic RK4, four lookups per step
+};
+
+enum class LICVectorMode
+{
+  Velocity = 0,   ///< the vector's sign matters: forward along v, backward along -v
+  Orientation = 1 ///< sign-free line field: each lookup is flipped to agree with the last step
+};
+
+enum class LICBoundary
+{
+  Stop = 0,    ///< streamlines end at the edge of the domain
+  Periodic = 1 ///< streamlines wrap around; the window must be the whole domain
+};
+
+enum class LICAlgorithm
+{
+  /// Every pixel integrates its own streamline through its centre: exact, and
+  /// any piece of an image equals the same region of the whole, bit for bit.
+  PerPixel = 0,
+  /// FastLIC (Stalling & Hege 1995): long streamlines are traced once and a running
+  /// sum of the box kernel is handed to every pixel they cross. Cost nearly
+  /// independent of the kernel length; box kernel only (other shapes fall back to
+  /// PerPixel). Work is split in tiles aligned to the global pixel grid, so the result
+  /// does not depend on thread count or piece split either, but differs from PerPixel
+  /// by the streamline-reuse approximation (tested bound: see the tests).
+  StreamlineReuse = 1
+};
+
+struct LICParameters
+{
+  int KernelHalfLength = 10;       ///< samples taken each way from the centre (>= 0)
+  double StepSize = 1.0;           ///< step between samples, in pixels (> 0)
+  LICKernelShape KernelShape = LICKernelShape::Box;
+  LICIntegrator Integrator = LICIntegrator::RungeKutta2;
+  LICVectorMode VectorMode = LICVectorMode::Velocity;
+  LICBoundary Boundary = LICBoundary::Stop;
+  LICAlgorithm Algorithm = LICAlgorithm::PerPixel;
+  /// On: every step has length StepSize (streamline arc length). Off: a step is
+  /// StepSize * v, with |v| in pixels per unit capped at 1, so slow flow gives short
+  /// streaks while the reach of the kernel (and the padding for streaming) stays bounded.
+  bool NormalizeVectors = true;
+  int Iterations = 1; ///< LIC applied again to its own result (>= 1)
+  /// StreamlineReuse only: extra samples traced past the kernel at each end, i.e. how
+  /// many neighbouring pixels one streamline can serve.
+  int StreamlineExtension = 48;
+};
+
+/// Side length, in pixels, of the global tiles StreamlineReuse works in.
+constexpr int LICReuseTileSize = 64;
+
+/**
+ * How far (in pixels, along each axis) the output of one pixel can depend on input
+ * data: the padding a caller must add to a requested region so that the region is
+ * computed exactly as in the whole image. For StreamlineReuse the region must also be
+ * rounded out to the tile grid first (see LICAlignRegionToTiles).
+ */
+int LICInputReach(const LICParameters& parameters);
+
+/// Round [x0, x1) x [y0, y1) (global indices) out to the StreamlineReuse tile grid.
+void LICAlignRegionToTiles(int& x0, int& x1, int& y0, int& y1);
+
+/// The kernel weights w[0..L] (w[0] for the centre, symmetric), unnormalised.
+std::vector<float> LICKernelWeights(LICKernelShape shape, int halfLength);
+
+struct LICWindow
+{
+  int Width = 0;
+  int Height = 0;
+  int OriginX = 0; ///< global index of window pixel (0, 0)
+  int OriginY = 0;
+};
+
+/// A rectangle [X0, X1) x [Y0, Y1) in window coordinates.
+struct LICRegion
+{
+  int X0 = 0, X1 = 0, Y0 = 0, Y1 = 0;
+};
+
+/// Called with the fraction done (0..1) from the calling thread between blocks of
+/// rows; returning false aborts (the output is then incomplete).
+using LICProgress = std::function<bool(double)>;
+
+/**
+ * Line integral convolution of `texture` along `vectors` over `region` of `window`.
+ *
+ * @param vectors 2 * W * H floats (vx, vy interleaved), index units.
+ * @param texture W * H floats.
+ * @param output  W * H floats; only the pixels inside `region` are written.
+ * @return false if aborted or the arguments are invalid.
+ *
+ * With Iterations > 1 the intermediate passes cover the whole window; only the
+ * last one is restricted to `region`. Runs in parallel with cv::parallel_for_; the
+ * result does not depend on the number of threads.
+ */
+bool ComputeLineIntegralConvolution(const LICWindow& window, const float* vectors,
+  const float* texture, const LICParameters& parameters, const LICRegion& region,
+  float* output, const LICProgress& progress = LICProgress());
+
+/**
+ * Prepare a vector field for ComputeLineIntegralConvolution in place: non-finite
+ * vectors become zero, and with `normalize` every non-zero vector becomes a unit
+ * vector (so bilinear interpolation weighs directions, not magnitudes).
+ */
+void PrepareLICVectors(float* vectors, std::int64_t count, bool normalize);
+
+} // namespace core
+} // namespace accentpencil
+
+#endif

@@ -1,0 +1,301 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkLineIntegralConvolution.h"
+
+#include "AccentPencilImagePlumbing.h"
+#include "Core/ContrastEnhancement.h"
+#include "Core/LineIntegralConvolution.h"
+#include "Core/Noise.h"
+
+#include "vtkDataArray.h"
+#include "vtkDataSetAttributes.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+
+#include <algorithm>
+#include <vector>
+
+namespace core = accentpencil::core;
+namespace plumbing = accentpencil::plumbing;
+
+vtkStandardNewMacro(vtkLineIntegralConvolution);
+
+namespace
+{
+core::LICParameters MakeParameters(vtkLineIntegralConvolution* self)
+{
+  core::LICParameters p;
+  p.KernelHalfLength = self->GetKernelHalfLength();
+  p.StepSize = self->GetStepSize();
+  p.KernelShape = static_cast<core::LICKernelShape>(self->GetKernelShape());
+  p.Integrator = static_cast<core::LICIntegrator>(self->GetIntegrator());
+  p.VectorMode = static_cast<core::LICVectorMode>(self->GetVectorMode());
+  p.Boundary = static_cast<core::LICBoundary>(self->GetBoundary());
+  p.Algorithm = static_cast<core::LICAlgorithm>(self->GetAlgorithm());
+  p.NormalizeVectors = self->GetNormalizeVectors() != 0;
+  p.Iterations = self->GetNumberOfIterations();
+  p.StreamlineExtension = self->GetStreamlineExtension();
+  return p;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+vtkLineIntegralConvolution::vtkLineIntegralConvolution()
+{
+  this->SetNumberOfInputPorts(2);
+  this->SetOutputArrayName("LIC");
+  this->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::VECTORS);
+  this->SetInputArrayToProcess(
+    1, 1, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
+}
+
+//------------------------------------------------------------------------------
+vtkLineIntegralConvolution::~vtkLineIntegralConvolution()
+{
+  this->SetOutputArrayName(nullptr);
+}
+
+//------------------------------------------------------------------------------
+int vtkLineIntegralConvolution::FillInputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkLineIntegralConvolution::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkDataObject::SetPointDataActiveScalarInfo(outputVector->GetInformationObject(0), VTK_FLOAT, 1);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkLineIntegralConvolution::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  int whole[6], ext[6];
+  inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+  outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), ext);
+
+  plumbing::ImagePlane plane;
+  std::string error;
+  if (plumbing::FindImagePlane(whole, plane, error) && ext[0] <= ext[1] && ext[2] <= ext[3] &&
+    ext[4] <= ext[5])
+  {
+    const core::LICParameters p = MakeParameters(this);
+    if (p.Boundary == core::LICBoundary::Periodic ||
+      this->ContrastEnhancement != NO_ENHANCEMENT)
+    {
+      std::copy(whole, whole + 6, ext);
+    }
+    else
+    {
+      if (p.Algorithm == core::LICAlgorithm::StreamlineReuse)
+      {
+        // Reuse works on whole tiles of the global grid: round out before padding.
+        int a0 = ext[2 * plane.Axes[0]], a1 = ext[2 * plane.Axes[0] + 1] + 1;
+        int b0 = ext[2 * plane.Axes[1]], b1 = ext[2 * plane.Axes[1] + 1] + 1;
+        core::LICAlignRegionToTiles(a0, a1, b0, b1);
+        ext[2 * plane.Axes[0]] = a0;
+        ext[2 * plane.Axes[0] + 1] = a1 - 1;
+        ext[2 * plane.Axes[1]] = b0;
+        ext[2 * plane.Axes[1] + 1] = b1 - 1;
+      }
+      plumbing::PadExtent(ext, plane, core::LICInputReach(p), whole);
+    }
+  }
+  // Otherwise (a 3D volume, an empty request) pass the request on; RequestData reports.
+  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), ext, 6);
+  if (vtkInformation* texInfo = inputVector[1]->GetInformationObject(0))
+  {
+    texInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), ext, 6);
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkLineIntegralConvolution::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkImageData* input = vtkImageData::GetData(inputVector[0]);
+  vtkImageData* output = vtkImageData::GetData(outputVector);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  if (!input || !output)
+  {
+    vtkErrorMacro("Input and output must be vtkImageData.");
+    return 0;
+  }
+  int outExt[6], inExt[6], whole[6];
+  outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), outExt);
+  input->GetExtent(inExt);
+  inputVector[0]->GetInformationObject(0)->Get(
+    vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+  output->SetExtent(outExt);
+  if (input->GetNumberOfPoints() == 0 || output->GetNumberOfPoints() == 0)
+  {
+    // An empty piece (e.g. a rank with no data): an empty output, not an error.
+    output->SetExtent(0, -1, 0, -1, 0, -1);
+    return 1;
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    if (outExt[2 * a] < inExt[2 * a] || outExt[2 * a + 1] > inExt[2 * a + 1])
+    {
+      vtkErrorMacro("The input does not cover the requested extent.");
+      return 0;
+    }
+  }
+  plumbing::PassImageData(input, output);
+
+  plumbing::ImagePlane plane;
+  std::string error;
+  if (!plumbing::FindImagePlane(whole, plane, error))
+  {
+    vtkErrorMacro("Cannot compute a LIC: " << error << ".");
+    return 0;
+  }
+  int association = -1;
+  vtkDataArray* vectors = this->GetInputArrayToProcess(0, inputVector, association);
+  if (!vectors)
+  {
+    vtkErrorMacro("No vector array to convolve along: select a point-data array with 2 or 3 "
+                  "components with SetInputArrayToProcess(0, ...) (the input has no active "
+                  "vectors).");
+    return 0;
+  }
+  if (association != vtkDataObject::FIELD_ASSOCIATION_POINTS)
+  {
+    vtkErrorMacro("The vector array '" << (vectors->GetName() ? vectors->GetName() : "")
+                                       << "' is not point data; convert it first (Cell Data to "
+                                          "Point Data).");
+    return 0;
+  }
+  const int nc = vectors->GetNumberOfComponents();
+  if (nc != 2 && nc != 3)
+  {
+    vtkErrorMacro("The vector array '" << (vectors->GetName() ? vectors->GetName() : "")
+                                       << "' has " << nc
+                                       << " component(s); a LIC needs 2 or 3.");
+    return 0;
+  }
+
+  const core::LICParameters p = MakeParameters(this);
+  plumbing::ScopedThreadCount threads(this->NumberOfThreads);
+  core::LICWindow window;
+  plumbing::PlaneSize(inExt, plane, window.Width, window.Height);
+  window.OriginX = inExt[2 * plane.Axes[0]];
+  window.OriginY = inExt[2 * plane.Axes[1]];
+
+  std::vector<float> field;
+  plumbing::ExtractPlaneVectors(vectors, plane, input->GetSpacing(), field);
+  core::PrepareLICVectors(field.data(), window.Width * static_cast<std::int64_t>(window.Height),
+    p.NormalizeVectors);
+
+  std::vector<float> texture;
+  if (this->GetNumberOfInputConnections(1) > 0)
+  {
+    vtkImageData* texImage = vtkImageData::GetData(inputVector[1]);
+    // Look the array up on the texture itself: ParaView's array property may not
+    // carry port 1 in its (idx, port, connection, association, name) tuple.
+    int texAssociation = -1;
+    vtkDataArray* tex =
+      texImage ? this->GetInputArrayToProcess(1, texImage, texAssociation) : nullptr;
+    int texExt[6] = { 0, -1, 0, -1, 0, -1 };
+    if (texImage)
+    {
+      texImage->GetExtent(texExt);
+    }
+    if (!tex || texAssociation != vtkDataObject::FIELD_ASSOCIATION_POINTS)
+    {
+      vtkErrorMacro("The texture input (port 1) has no point-data array to convolve: select "
+                    "one with SetInputArrayToProcess(1, ...).");
+      return 0;
+    }
+    if (!std::equal(texExt, texExt + 6, inExt))
+    {
+      vtkErrorMacro("The texture input (port 1) must have the same extent as the vector "
+                    "field.");
+      return 0;
+    }
+    if (tex->GetNumberOfComponents() != 1)
+    {
+      vtkErrorMacro("The texture array '" << (tex->GetName() ? tex->GetName() : "") << "' has "
+                                          << tex->GetNumberOfComponents()
+                                          << " components; it must be a scalar.");
+      return 0;
+    }
+    plumbing::ExtractComponent(tex, 0, texture);
+  }
+  else
+  {
+    texture.resize(field.size() / 2);
+    core::FillWhiteNoise(texture.data(), window.Width, window.Height, window.OriginX,
+      window.OriginY, inExt[2 * plane.Normal], static_cast<std::uint64_t>(this->Seed));
+  }
+
+  core::LICRegion region;
+  region.X0 = outExt[2 * plane.Axes[0]] - window.OriginX;
+  region.X1 = outExt[2 * plane.Axes[0] + 1] - window.OriginX + 1;
+  region.Y0 = outExt[2 * plane.Axes[1]] - window.OriginY;
+  region.Y1 = outExt[2 * plane.Axes[1] + 1] - window.OriginY + 1;
+  std::vector<float> lic(texture.size(), 0.f);
+  this->UpdateProgress(0.0);
+  const bool done = core::ComputeLineIntegralConvolution(window, field.data(), texture.data(), p,
+    region, lic.data(),
+    [this](double f)
+    {
+      this->UpdateProgress(f);
+      return !this->GetAbortExecute();
+    });
+  if (!done)
+  {
+    if (!this->GetAbortExecute())
+    {
+      vtkErrorMacro("The LIC kernel rejected its arguments.");
+    }
+    return 0;
+  }
+
+  vtkSmartPointer<vtkFloatArray> result =
+    plumbing::CropToFloatArray(this->OutputArrayName ? this->OutputArrayName : "LIC", lic.data(),
+      inExt, outExt);
+  core::EnhanceContrast(result->GetPointer(0), result->GetNumberOfTuples(),
+    static_cast<core::ContrastEnhancement>(this->ContrastEnhancement));
+  output->GetPointData()->AddArray(result);
+  output->GetPointData()->SetActiveScalars(result->GetName());
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkLineIntegralConvolution::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "KernelHalfLength: " << this->KernelHalfLength << "\n";
+  os << indent << "StepSize: " << this->StepSize << "\n";
+  os << indent << "KernelShape: " << this->KernelShape << "\n";
+  os << indent << "Integrator: " << this->Integrator << "\n";
+  os << indent << "VectorMode: " << this->VectorMode << "\n";
+  os << indent << "NormalizeVectors: " << this->NormalizeVectors << "\n";
+  os << indent << "NumberOfIterations: " << this->NumberOfIterations << "\n";
+  os << indent << "Boundary: " << this->Boundary << "\n";
+  os << indent << "ContrastEnhancement: " << this->ContrastEnhancement << "\n";
+  os << indent << "Algorithm: " << this->Algorithm << "\n";
+  os << indent << "StreamlineExtension: " << this->StreamlineExtension << "\n";
+  os << indent << "Seed: " << this->Seed << "\n";
+  os << indent << "OutputArrayName: " << (this->OutputArrayName ? this->OutputArrayName : "(none)")
+     << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
+}

@@ -1,0 +1,248 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkLineIntegralConvolution
+ * @brief   CPU line integral convolution of a 2D image along a vector field.
+ *
+ * vtkLineIntegralConvolution convolves a texture along the streamlines of a vector
+ * field defined on a 2D vtkImageData (in the XY, XZ or YZ plane) and adds the result
+ * as a float point-data array (default name "LIC") to a copy of the input's arrays.
+ * It needs no OpenGL context (unlike vtkImageDataLIC2D) and runs on all cores.
+ *
+ * Inputs:
+ * - port 0: the image with the vector array, chosen with SetInputArrayToProcess(0, ...)
+ *   (point data, 2 or 3 components; for 3 the two in-plane ones are used; the image
+ *   spacing is respected, the direction matrix is ignored). Default: the active vectors.
+ * - port 1 (optional): the texture to convolve, a 1-component point array on the same
+ *   whole extent, chosen with SetInputArrayToProcess(1, ...) (default: active scalars).
+ *   Without it, seeded white noise in [0, 1) is made inside: the noise of a pixel is a
+ *   function of its global index and Seed, so any piece gets the noise of the whole.
+ *
+ * Each pixel's value is the kernel-weighted mean of the texture sampled (bilinearly)
+ * along the streamline through it, KernelHalfLength steps of StepSize pixels each way,
+ * normalised by the weights of the samples actually taken: a streamline that stops at
+ * the domain edge or at a zero/NaN vector is not darkened. No NaN reaches the output.
+ *
+ * Streaming: RequestUpdateExtent pads the requested extent by the kernel's reach
+ * (clamped to the whole extent), so the LIC of any piece equals the same region of the
+ * whole-image LIC, bit for bit. Two settings need the whole image instead, and then
+ * request the whole extent: Boundary = Periodic (streamlines wrap around) and any
+ * ContrastEnhancement (it uses global statistics). The StreamlineReuse algorithm
+ * works in tiles aligned to the global pixel grid and also gives piece- and
+ * thread-independent results; it approximates PerPixel (see Algorithm).
+ *
+ * @sa vtkImageDataLIC2D
+ */
+#ifndef vtkLineIntegralConvolution_h
+#define vtkLineIntegralConvolution_h
+
+#include "AccentPencilFiltersModule.h" // for export macro
+#include "vtkImageAlgorithm.h"
+
+class ACCENTPENCILFILTERS_EXPORT vtkLineIntegralConvolution : public vtkImageAlgorithm
+{
+public:
+  static vtkLineIntegralConvolution* New();
+  vtkTypeMacro(vtkLineIntegralConvolution, vtkImageAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum KernelShapes
+  {
+    BOX = 0,
+    TRIANGLE = 1,
+    HANN = 2,
+    GAUSSIAN = 3
+  };
+  enum Integrators
+  {
+    EULER = 0,
+    RUNGE_KUTTA_2 = 1,
+    RUNGE_KUTTA_4 = 2
+  };
+  enum VectorModes
+  {
+    VELOCITY = 0,
+    ORIENTATION = 1
+  };
+  enum Boundaries
+  {
+    STOP = 0,
+    PERIODIC = 1
+  };
+  enum ContrastEnhancements
+  {
+    NO_ENHANCEMENT = 0,
+    MIN_MAX_STRETCH = 1,
+    HISTOGRAM_EQUALIZATION = 2
+  };
+  enum Algorithms
+  {
+    PER_PIXEL = 0,
+    STREAMLINE_REUSE = 1
+  };
+
+  /**
+   * Connect the optional texture (port 1). Without it, internal white noise is used.
+   */
+  void SetTextureConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
+
+  ///@{
+  /**
+   * Number of samples taken each way from the centre: the kernel has
+   * 2 * KernelHalfLength + 1 samples and covers 2 * KernelHalfLength * StepSize pixels
+   * of arc length. Default 10 (a 21-sample kernel).
+   */
+  vtkSetClampMacro(KernelHalfLength, int, 0, 10000);
+  vtkGetMacro(KernelHalfLength, int);
+  ///@}
+
+  ///@{
+  /**
+   * Distance between samples along a streamline, in pixels. Default 1.
+   */
+  vtkSetClampMacro(StepSize, double, 0.01, 100.0);
+  vtkGetMacro(StepSize, double);
+  ///@}
+
+  ///@{
+  /**
+   * Weighting of the samples along the streamline: BOX (default), TRIANGLE, HANN or
+   * GAUSSIAN (sigma = KernelHalfLength / 2.5).
+   */
+  vtkSetClampMacro(KernelShape, int, BOX, GAUSSIAN);
+  vtkGetMacro(KernelShape, int);
+  ///@}
+
+  ///@{
+  /**
+   * Streamline integrator, each with bilinear interpolation of vectors and texture:
+   * EULER, RUNGE_KUTTA_2 (midpoint, default) or RUNGE_KUTTA_4.
+   */
+  vtkSetClampMacro(Integrator, int, EULER, RUNGE_KUTTA_4);
+  vtkGetMacro(Integrator, int);
+  ///@}
+
+  ///@{
+  /**
+   * VELOCITY (default): a signed field. ORIENTATION: a sign-free line field (e.g. a
+   * Gabor or structure-tensor orientation, or a polarization field): every vector
+   * lookup is flipped to agree with the previous step, so fields whose sign jumps from
+   * pixel to pixel still give smooth streamlines.
+   */
+  vtkSetClampMacro(VectorMode, int, VELOCITY, ORIENTATION);
+  vtkGetMacro(VectorMode, int);
+  ///@}
+
+  ///@{
+  /**
+   * On (default): steps of StepSize pixels whatever the vector's magnitude. Off: a step
+   * is StepSize * |v| (v in pixels per unit, capped at 1), so slow flow gives short
+   * streaks.
+   */
+  vtkSetMacro(NormalizeVectors, vtkTypeBool);
+  vtkGetMacro(NormalizeVectors, vtkTypeBool);
+  vtkBooleanMacro(NormalizeVectors, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
+   * How many times the LIC is applied (each pass convolves the previous result),
+   * which lengthens and smooths the streaks. Default 1.
+   */
+  vtkSetClampMacro(NumberOfIterations, int, 1, 16);
+  vtkGetMacro(NumberOfIterations, int);
+  ///@}
+
+  ///@{
+  /**
+   * STOP (default): streamlines end at the domain edge. PERIODIC: they wrap around
+   * (for periodic simulations); the whole extent is then requested.
+   */
+  vtkSetClampMacro(Boundary, int, STOP, PERIODIC);
+  vtkGetMacro(Boundary, int);
+  ///@}
+
+  ///@{
+  /**
+   * Contrast enhancement applied after the LIC: NO_ENHANCEMENT (default),
+   * MIN_MAX_STRETCH or HISTOGRAM_EQUALIZATION, both to [0, 1]. Either needs global
+   * statistics, so the whole extent is then requested.
+   */
+  vtkSetClampMacro(ContrastEnhancement, int, NO_ENHANCEMENT, HISTOGRAM_EQUALIZATION);
+  vtkGetMacro(ContrastEnhancement, int);
+  ///@}
+
+  ///@{
+  /**
+   * PER_PIXEL (default): every pixel integrates its own streamline (exact).
+   * STREAMLINE_REUSE: FastLIC (Stalling & Hege 1995); long streamlines are traced once
+   * and a running box sum serves every pixel they cross, so the cost hardly grows with
+   * KernelHalfLength. Box kernel only; other shapes use PER_PIXEL.
+   */
+  vtkSetClampMacro(Algorithm, int, PER_PIXEL, STREAMLINE_REUSE);
+  vtkGetMacro(Algorithm, int);
+  ///@}
+
+  ///@{
+  /**
+   * STREAMLINE_REUSE only: samples traced past the kernel at each end of a streamline,
+   * i.e. how many pixels along it one streamline serves. Default 48.
+   */
+  vtkSetClampMacro(StreamlineExtension, int, 0, 10000);
+  vtkGetMacro(StreamlineExtension, int);
+  ///@}
+
+  ///@{
+  /**
+   * Seed of the internal white noise (used when no texture is connected). Default 1.
+   */
+  vtkSetMacro(Seed, int);
+  vtkGetMacro(Seed, int);
+  ///@}
+
+  ///@{
+  /**
+   * Name of the output array. Default "LIC".
+   */
+  vtkSetStringMacro(OutputArrayName);
+  vtkGetStringMacro(OutputArrayName);
+  ///@}
+
+  ///@{
+  /**
+   * Threads to use (OpenCV's parallel_for_); 0 (default) uses all cores. The result
+   * does not depend on it.
+   */
+  vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
+protected:
+  vtkLineIntegralConvolution();
+  ~vtkLineIntegralConvolution() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int KernelHalfLength = 10;
+  double StepSize = 1.0;
+  int KernelShape = BOX;
+  int Integrator = RUNGE_KUTTA_2;
+  int VectorMode = VELOCITY;
+  vtkTypeBool NormalizeVectors = 1;
+  int NumberOfIterations = 1;
+  int Boundary = STOP;
+  int ContrastEnhancement = NO_ENHANCEMENT;
+  int Algorithm = PER_PIXEL;
+  int StreamlineExtension = 48;
+  int Seed = 1;
+  char* OutputArrayName = nullptr;
+  int NumberOfThreads = 0;
+
+private:
+  vtkLineIntegralConvolution(const vtkLineIntegralConvolution&) = delete;
+  void operator=(const vtkLineIntegralConvolution&) = delete;
+};
+
+#endif
