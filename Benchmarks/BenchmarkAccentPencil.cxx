@@ -63,8 +63,14 @@ double MedianMilliseconds(int repeat, const F& run)
 
 void Row(const char* stage, int w, int h, const std::string& setting, int threads, double ms)
 {
-  std::printf("%-34s %5dx%-5d %-34s %2d  %9.1f ms  %8.2f Mpixel/s\n", stage, w, h,
-    setting.c_str(), threads, ms, w * static_cast<double>(h) / (ms * 1e3));
+  std::printf("%-34s %5dx%-5d %-34s %2d  %9.1f ms  %8.2f Mpixel/s\n",
+    stage,
+    w,
+    h,
+    setting.c_str(),
+    threads,
+    ms,
+    w * static_cast<double>(h) / (ms * 1e3));
 }
 
 double TimeLIC(vtkImageData* image, int threads, int halfLength, int algorithm, int repeat)
@@ -108,8 +114,8 @@ int main(int argc, char* argv[])
   }
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   std::printf("accentpencil-benchmark: median of %d run(s), %d core(s)\n\n", repeat, cores);
-  std::printf("%-34s %-11s %-34s %2s  %12s  %17s\n", "stage", "size", "setting", "th", "time",
-    "throughput");
+  std::printf(
+    "%-34s %-11s %-34s %2s  %12s  %17s\n", "stage", "size", "setting", "th", "time", "throughput");
 
   struct Size
   {
@@ -126,8 +132,12 @@ int main(int argc, char* argv[])
       for (int threads : { 1, cores })
       {
         const double ms = TimeLIC(image, threads, 10, algorithm, repeat);
-        Row("LIC (vtkLineIntegralConvolution)", s.W, s.H,
-          std::string("box 21, RK2 bilinear, ") + algorithmName[algorithm], threads, ms);
+        Row("LIC (vtkLineIntegralConvolution)",
+          s.W,
+          s.H,
+          std::string("box 21, RK2 bilinear, ") + algorithmName[algorithm],
+          threads,
+          ms);
       }
     }
   }
@@ -143,8 +153,12 @@ int main(int argc, char* argv[])
       }
       const int half = (length - 1) / 2;
       const double ms = TimeLIC(image, cores, half, algorithm, repeat);
-      Row("LIC kernel length", 962, 642,
-        "box " + std::to_string(length) + ", " + algorithmName[algorithm], cores, ms);
+      Row("LIC kernel length",
+        962,
+        642,
+        "box " + std::to_string(length) + ", " + algorithmName[algorithm],
+        cores,
+        ms);
     }
   }
   if (!quick)

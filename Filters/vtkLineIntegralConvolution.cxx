@@ -72,16 +72,18 @@ int vtkLineIntegralConvolution::FillInputPortInformation(int port, vtkInformatio
 }
 
 //------------------------------------------------------------------------------
-int vtkLineIntegralConvolution::RequestInformation(
-  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+int vtkLineIntegralConvolution::RequestInformation(vtkInformation*,
+  vtkInformationVector**,
+  vtkInformationVector* outputVector)
 {
   vtkDataObject::SetPointDataActiveScalarInfo(outputVector->GetInformationObject(0), VTK_FLOAT, 1);
   return 1;
 }
 
 //------------------------------------------------------------------------------
-int vtkLineIntegralConvolution::RequestUpdateExtent(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkLineIntegralConvolution::RequestUpdateExtent(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
 {
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
@@ -95,8 +97,7 @@ int vtkLineIntegralConvolution::RequestUpdateExtent(
     ext[4] <= ext[5])
   {
     const core::LICParameters p = MakeParameters(this);
-    if (p.Boundary == core::LICBoundary::Periodic ||
-      this->ContrastEnhancement != NO_ENHANCEMENT)
+    if (p.Boundary == core::LICBoundary::Periodic || this->ContrastEnhancement != NO_ENHANCEMENT)
     {
       std::copy(whole, whole + 6, ext);
     }
@@ -126,8 +127,9 @@ int vtkLineIntegralConvolution::RequestUpdateExtent(
 }
 
 //------------------------------------------------------------------------------
-int vtkLineIntegralConvolution::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkLineIntegralConvolution::RequestData(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
 {
   vtkImageData* input = vtkImageData::GetData(inputVector[0]);
   vtkImageData* output = vtkImageData::GetData(outputVector);
@@ -185,9 +187,8 @@ int vtkLineIntegralConvolution::RequestData(
   const int nc = vectors->GetNumberOfComponents();
   if (nc != 2 && nc != 3)
   {
-    vtkErrorMacro("The vector array '" << (vectors->GetName() ? vectors->GetName() : "")
-                                       << "' has " << nc
-                                       << " component(s); a LIC needs 2 or 3.");
+    vtkErrorMacro("The vector array '" << (vectors->GetName() ? vectors->GetName() : "") << "' has "
+                                       << nc << " component(s); a LIC needs 2 or 3.");
     return 0;
   }
 
@@ -200,8 +201,8 @@ int vtkLineIntegralConvolution::RequestData(
 
   std::vector<float> field;
   plumbing::ExtractPlaneVectors(vectors, plane, input->GetSpacing(), field);
-  core::PrepareLICVectors(field.data(), window.Width * static_cast<std::int64_t>(window.Height),
-    p.NormalizeVectors);
+  core::PrepareLICVectors(
+    field.data(), window.Width * static_cast<std::int64_t>(window.Height), p.NormalizeVectors);
 
   std::vector<float> texture;
   if (this->GetNumberOfInputConnections(1) > 0)
@@ -241,8 +242,13 @@ int vtkLineIntegralConvolution::RequestData(
   else
   {
     texture.resize(field.size() / 2);
-    core::FillWhiteNoise(texture.data(), window.Width, window.Height, window.OriginX,
-      window.OriginY, inExt[2 * plane.Normal], static_cast<std::uint64_t>(this->Seed));
+    core::FillWhiteNoise(texture.data(),
+      window.Width,
+      window.Height,
+      window.OriginX,
+      window.OriginY,
+      inExt[2 * plane.Normal],
+      static_cast<std::uint64_t>(this->Seed));
   }
 
   core::LICRegion region;
@@ -250,10 +256,18 @@ int vtkLineIntegralConvolution::RequestData(
   region.X1 = outExt[2 * plane.Axes[0] + 1] - window.OriginX + 1;
   region.Y0 = outExt[2 * plane.Axes[1]] - window.OriginY;
   region.Y1 = outExt[2 * plane.Axes[1] + 1] - window.OriginY + 1;
+  if (this->ContrastEnhancement != NO_ENHANCEMENT)
+  {
+    region = core::LICRegion{ 0, window.Width, 0, window.Height }; // for global statistics
+  }
   std::vector<float> lic(texture.size(), 0.f);
   this->UpdateProgress(0.0);
-  const bool done = core::ComputeLineIntegralConvolution(window, field.data(), texture.data(), p,
-    region, lic.data(),
+  const bool done = core::ComputeLineIntegralConvolution(window,
+    field.data(),
+    texture.data(),
+    p,
+    region,
+    lic.data(),
     [this](double f)
     {
       this->UpdateProgress(f);
@@ -268,11 +282,15 @@ int vtkLineIntegralConvolution::RequestData(
     return 0;
   }
 
-  vtkSmartPointer<vtkFloatArray> result =
-    plumbing::CropToFloatArray(this->OutputArrayName ? this->OutputArrayName : "LIC", lic.data(),
-      inExt, outExt);
-  core::EnhanceContrast(result->GetPointer(0), result->GetNumberOfTuples(),
-    static_cast<core::ContrastEnhancement>(this->ContrastEnhancement));
+  if (this->ContrastEnhancement != NO_ENHANCEMENT)
+  {
+    // Statistics of the whole image (RequestUpdateExtent asked for it), not the piece.
+    core::EnhanceContrast(lic.data(),
+      static_cast<std::int64_t>(lic.size()),
+      static_cast<core::ContrastEnhancement>(this->ContrastEnhancement));
+  }
+  vtkSmartPointer<vtkFloatArray> result = plumbing::CropToFloatArray(
+    this->OutputArrayName ? this->OutputArrayName : "LIC", lic.data(), inExt, outExt);
   output->GetPointData()->AddArray(result);
   output->GetPointData()->SetActiveScalars(result->GetName());
   this->UpdateProgress(1.0);

@@ -1,1 +1,45 @@
+find_package(GTest 1.10 REQUIRED)
+include(GoogleTest)
+file(MAKE_DIRECTORY "${CMAKE_BINARY_DIR}/Testing/Temporary")
 
+# The shared harness: baseline images and VTK error capture.
+add_library(AccentPencilTestHelpers STATIC Cxx/AccentPencilTestHelpers.cxx)
+target_link_libraries(AccentPencilTestHelpers PUBLIC
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOImage)
+target_compile_definitions(AccentPencilTestHelpers PUBLIC
+  "ACCENTPENCIL_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\""
+  "ACCENTPENCIL_BINARY_DIR=\"${PROJECT_BINARY_DIR}\"")
+target_include_directories(AccentPencilTestHelpers PUBLIC Cxx)
+
+# Core kernels alone (no VTK).
+add_executable(TestAccentPencilCore Cxx/TestLineIntegralConvolutionCore.cxx)
+target_link_libraries(TestAccentPencilCore PRIVATE AccentPencil::Core GTest::gtest_main)
+gtest_discover_tests(TestAccentPencilCore TEST_PREFIX "Core." DISCOVERY_TIMEOUT 60)
+
+# The VTK filters.
+add_executable(TestAccentPencilFilters Cxx/TestLineIntegralConvolution.cxx)
+target_link_libraries(TestAccentPencilFilters PRIVATE
+  AccentPencil::Filters AccentPencilTestHelpers VTK::IOXML GTest::gtest_main)
+gtest_discover_tests(TestAccentPencilFilters TEST_PREFIX "Filters." DISCOVERY_TIMEOUT 60)
+
+# Python: /usr/bin/python3 from the build tree, and ParaView's pvpython / pvbatch.
+set(_python_env
+  "PYTHONPATH=${CMAKE_BINARY_DIR}/${ACCENTPENCIL_PYTHON_DESTINATION}"
+  "ACCENTPENCIL_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+  "ACCENTPENCIL_PLUGIN=$<TARGET_FILE:AccentPencil>")
+add_test(NAME Python.LineIntegralConvolution
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_lic_python.py")
+add_test(NAME Python.FlowExample
+  COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Examples/Python/flow_lic.py"
+          -o "${CMAKE_BINARY_DIR}/Testing/Temporary/flow_lic.png")
+find_program(PVPYTHON_EXECUTABLE pvpython REQUIRED)
+find_program(PVBATCH_EXECUTABLE pvbatch REQUIRED)
+add_test(NAME ParaView.PluginInPvpython
+  COMMAND "${PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
+          "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_plugin_paraview.py")
+add_test(NAME ParaView.PluginInPvbatch
+  COMMAND "${PVBATCH_EXECUTABLE}" --force-offscreen-rendering
+          "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_plugin_paraview.py")
+set_tests_properties(Python.LineIntegralConvolution Python.FlowExample
+  ParaView.PluginInPvpython ParaView.PluginInPvbatch
+  PROPERTIES ENVIRONMENT "${_python_env}" TIMEOUT 300)

@@ -40,8 +40,7 @@ void EnhanceContrast(float* values, std::int64_t count, ContrastEnhancement mode
   {
     for (std::int64_t i = 0; i < count; ++i)
     {
-      values[i] =
-        std::isfinite(values[i]) ? static_cast<float>((values[i] - lo) * scale) : 0.f;
+      values[i] = std::isfinite(values[i]) ? static_cast<float>((values[i] - lo) * scale) : 0.f;
     }
     return;
   }
@@ -71,9 +70,8 @@ void EnhanceContrast(float* values, std::int64_t count, ContrastEnhancement mode
   const double span = last > first ? last - first : 1.0;
   for (std::int64_t i = 0; i < count; ++i)
   {
-    values[i] = std::isfinite(values[i])
-      ? static_cast<float>((cdf[binOf(values[i])] - first) / span)
-      : 0.f;
+    values[i] =
+      std::isfinite(values[i]) ? static_cast<float>((cdf[binOf(values[i])] - first) / span) : 0.f;
   }
 }
 

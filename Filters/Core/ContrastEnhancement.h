@@ -25,8 +25,7 @@ enum class ContrastEnhancement
  * and become 0. A constant image becomes 0.5 (there is no contrast to stretch).
  * HistogramEqualization uses `bins` bins between the minimum and the maximum.
  */
-void EnhanceContrast(float* values, std::int64_t count, ContrastEnhancement mode,
-  int bins = 4096);
+void EnhanceContrast(float* values, std::int64_t count, ContrastEnhancement mode, int bins = 4096);
 
 } // namespace core
 } // namespace accentpencil

@@ -44,8 +44,8 @@ struct FieldStepper
   bool Normalize;
 
   /// Corner indices and weights of a bilinear lookup; false if outside (Stop).
-  inline bool Corners(float& x, float& y, int& i0, int& i1, int& j0, int& j1, float& fx,
-    float& fy) const
+  inline bool Corners(float& x, float& y, int& i0, int& i1, int& j0, int& j1, float& fx, float& fy)
+    const
   {
     if (Bound == LICBoundary::Periodic)
     {
@@ -87,8 +87,8 @@ struct FieldStepper
 
   /// The step vector at (x, y): `sign` orients a velocity field (+1 forward, -1
   /// backward); an orientation field is flipped to agree with (rx, ry) instead.
-  inline bool Direction(float x, float y, float sign, float rx, float ry, float& dx,
-    float& dy) const
+  inline bool Direction(float x, float y, float sign, float rx, float ry, float& dx, float& dy)
+    const
   {
     int i0, i1, j0, j1;
     float fx, fy;
@@ -108,8 +108,7 @@ struct FieldStepper
       // A line field has no sign: align every corner with the reference direction
       // before interpolating, or opposite corners would cancel.
       auto s = [rx, ry](const float* c) { return c[0] * rx + c[1] * ry < 0.f ? -1.f : 1.f; };
-      const float s00 = w00 * s(c00), s10 = w10 * s(c10), s01 = w01 * s(c01),
-                  s11 = w11 * s(c11);
+      const float s00 = w00 * s(c00), s10 = w10 * s(c10), s01 = w01 * s(c01), s11 = w11 * s(c11);
       vx = s00 * c00[0] + s10 * c10[0] + s01 * c01[0] + s11 * c11[0];
       vy = s00 * c00[1] + s10 * c10[1] + s01 * c01[1] + s11 * c11[1];
     }
@@ -197,7 +196,10 @@ struct FieldStepper
 
 /// Runs body(begin, end) over [0, count) in blocks, calling progress in between.
 template <typename Body>
-bool ForBlocks(int count, double doneBefore, double share, const LICProgress& progress,
+bool ForBlocks(int count,
+  double doneBefore,
+  double share,
+  const LICProgress& progress,
   const Body& body)
 {
   if (count <= 0)
@@ -228,11 +230,19 @@ struct LICPass
   static constexpr int Lanes = 8;
 
   /// PerPixel: every pixel of `region` integrates its own streamline.
-  static bool PerPixel(const Stepper& f, const std::vector<float>& w, const LICRegion& region,
-    float* out, double doneBefore, double share, const LICProgress& progress)
+  static bool PerPixel(const Stepper& f,
+    const std::vector<float>& w,
+    const LICRegion& region,
+    float* out,
+    double doneBefore,
+    double share,
+    const LICProgress& progress)
   {
     const int L = static_cast<int>(w.size()) - 1;
-    return ForBlocks(region.Y1 - region.Y0, doneBefore, share, progress,
+    return ForBlocks(region.Y1 - region.Y0,
+      doneBefore,
+      share,
+      progress,
       [&](int begin, int end)
       {
         for (int j = region.Y0 + begin; j < region.Y0 + end; ++j)
@@ -299,8 +309,15 @@ struct LICPass
   }
 
   /// StreamlineReuse (FastLIC) over the global tiles that meet `region`.
-  static bool Reuse(const Stepper& f, const LICWindow& win, int L, int M, const LICRegion& region,
-    float* out, double doneBefore, double share, const LICProgress& progress)
+  static bool Reuse(const Stepper& f,
+    const LICWindow& win,
+    int L,
+    int M,
+    const LICRegion& region,
+    float* out,
+    double doneBefore,
+    double share,
+    const LICProgress& progress)
   {
     const int T = LICReuseTileSize;
     const int tx0 = FloorDiv(win.OriginX + region.X0, T);
@@ -311,7 +328,10 @@ struct LICPass
     const int ntiles = ntx * (ty1 - ty0);
     const int maxSamples = L + M;
     const float margin = static_cast<float>(L * f.Step + 1.0);
-    return ForBlocks(ntiles, doneBefore, share, progress,
+    return ForBlocks(ntiles,
+      doneBefore,
+      share,
+      progress,
       [&](int begin, int end)
       {
         const int n = 2 * maxSamples + 1;
@@ -336,8 +356,7 @@ struct LICPass
             continue;
           }
           best.assign(static_cast<size_t>(tw) * th, 0.f);
-          bestDistance.assign(
-            static_cast<size_t>(tw) * th, std::numeric_limits<float>::infinity());
+          bestDistance.assign(static_cast<size_t>(tw) * th, std::numeric_limits<float>::infinity());
           for (int j = y0; j < y1; ++j)
           {
             for (int i = x0; i < x1; ++i)
@@ -441,22 +460,41 @@ struct LICPass
 };
 
 template <LICVectorMode Mode, LICBoundary Bound, LICIntegrator Integrator>
-bool RunPass(const LICWindow& win, const float* vectors, const float* texture,
-  const LICParameters& p, const std::vector<float>& w, bool reuse, const LICRegion& region,
-  float* out, double doneBefore, double share, const LICProgress& progress)
+bool RunPass(const LICWindow& win,
+  const float* vectors,
+  const float* texture,
+  const LICParameters& p,
+  const std::vector<float>& w,
+  bool reuse,
+  const LICRegion& region,
+  float* out,
+  double doneBefore,
+  double share,
+  const LICProgress& progress)
 {
-  FieldStepper<Mode, Bound> f{ win.Width, win.Height, vectors, texture,
-    static_cast<float>(p.StepSize), p.NormalizeVectors };
+  FieldStepper<Mode, Bound> f{
+    win.Width, win.Height, vectors, texture, static_cast<float>(p.StepSize), p.NormalizeVectors
+  };
   using Pass = LICPass<Mode, Bound, Integrator>;
-  return reuse ? Pass::Reuse(f, win, p.KernelHalfLength, p.StreamlineExtension, region, out,
-                   doneBefore, share, progress)
-               : Pass::PerPixel(f, w, region, out, doneBefore, share, progress);
+  return reuse
+    ? Pass::Reuse(
+        f, win, p.KernelHalfLength, p.StreamlineExtension, region, out, doneBefore, share, progress)
+    : Pass::PerPixel(f, w, region, out, doneBefore, share, progress);
 }
 
 template <LICVectorMode Mode, LICBoundary Bound>
-bool DispatchIntegrator(LICIntegrator integrator, const LICWindow& win, const float* vectors,
-  const float* texture, const LICParameters& p, const std::vector<float>& w, bool reuse,
-  const LICRegion& region, float* out, double done, double share, const LICProgress& progress)
+bool DispatchIntegrator(LICIntegrator integrator,
+  const LICWindow& win,
+  const float* vectors,
+  const float* texture,
+  const LICParameters& p,
+  const std::vector<float>& w,
+  bool reuse,
+  const LICRegion& region,
+  float* out,
+  double done,
+  double share,
+  const LICProgress& progress)
 {
   switch (integrator)
   {
@@ -472,9 +510,17 @@ bool DispatchIntegrator(LICIntegrator integrator, const LICWindow& win, const fl
   }
 }
 
-bool Dispatch(const LICWindow& win, const float* vectors, const float* texture,
-  const LICParameters& p, const std::vector<float>& w, bool reuse, const LICRegion& region,
-  float* out, double done, double share, const LICProgress& progress)
+bool Dispatch(const LICWindow& win,
+  const float* vectors,
+  const float* texture,
+  const LICParameters& p,
+  const std::vector<float>& w,
+  bool reuse,
+  const LICRegion& region,
+  float* out,
+  double done,
+  double share,
+  const LICProgress& progress)
 {
   const bool orientation = p.VectorMode == LICVectorMode::Orientation;
   const bool periodic = p.Boundary == LICBoundary::Periodic;
@@ -577,13 +623,17 @@ void PrepareLICVectors(float* vectors, std::int64_t count, bool normalize)
     });
 }
 
-bool ComputeLineIntegralConvolution(const LICWindow& win, const float* vectors,
-  const float* texture, const LICParameters& p, const LICRegion& region, float* output,
+bool ComputeLineIntegralConvolution(const LICWindow& win,
+  const float* vectors,
+  const float* texture,
+  const LICParameters& p,
+  const LICRegion& region,
+  float* output,
   const LICProgress& progress)
 {
-  if (win.Width <= 0 || win.Height <= 0 || !vectors || !texture || !output ||
-    region.X0 < 0 || region.Y0 < 0 || region.X1 > win.Width || region.Y1 > win.Height ||
-    !(p.StepSize > 0.0) || p.KernelHalfLength < 0 || p.StreamlineExtension < 0)
+  if (win.Width <= 0 || win.Height <= 0 || !vectors || !texture || !output || region.X0 < 0 ||
+    region.Y0 < 0 || region.X1 > win.Width || region.Y1 > win.Height || !(p.StepSize > 0.0) ||
+    p.KernelHalfLength < 0 || p.StreamlineExtension < 0)
   {
     return false;
   }
@@ -606,8 +656,17 @@ bool ComputeLineIntegralConvolution(const LICWindow& win, const float* vectors,
       next.resize(static_cast<size_t>(win.Width) * win.Height);
       dst = next.data();
     }
-    if (!Dispatch(win, vectors, src, p, w, reuse, lastPass ? region : all, dst,
-          static_cast<double>(it) / iterations, 1.0 / iterations, progress))
+    if (!Dispatch(win,
+          vectors,
+          src,
+          p,
+          w,
+          reuse,
+          lastPass ? region : all,
+          dst,
+          static_cast<double>(it) / iterations,
+          1.0 / iterations,
+          progress))
     {
       return false;
     }

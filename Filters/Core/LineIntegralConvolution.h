@@ -75,8 +75,8 @@ enum class LICAlgorithm
 
 struct LICParameters
 {
-  int KernelHalfLength = 10;       ///< samples taken each way from the centre (>= 0)
-  double StepSize = 1.0;           ///< step between samples, in pixels (> 0)
+  int KernelHalfLength = 10; ///< samples taken each way from the centre (>= 0)
+  double StepSize = 1.0;     ///< step between samples, in pixels (> 0)
   LICKernelShape KernelShape = LICKernelShape::Box;
   LICIntegrator Integrator = LICIntegrator::RungeKutta2;
   LICVectorMode VectorMode = LICVectorMode::Velocity;
@@ -139,9 +139,13 @@ using LICProgress = std::function<bool(double)>;
  * last one is restricted to `region`. Runs in parallel with cv::parallel_for_; the
  * result does not depend on the number of threads.
  */
-bool ComputeLineIntegralConvolution(const LICWindow& window, const float* vectors,
-  const float* texture, const LICParameters& parameters, const LICRegion& region,
-  float* output, const LICProgress& progress = LICProgress());
+bool ComputeLineIntegralConvolution(const LICWindow& window,
+  const float* vectors,
+  const float* texture,
+  const LICParameters& parameters,
+  const LICRegion& region,
+  float* output,
+  const LICProgress& progress = LICProgress());
 
 /**
  * Prepare a vector field for ComputeLineIntegralConvolution in place: non-finite

@@ -1,0 +1,179 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "AccentPencilTestHelpers.h"
+
+#include "vtkAlgorithm.h"
+#include "vtkDataArray.h"
+#include "vtkExecutive.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPNGReader.h"
+#include "vtkPNGWriter.h"
+#include "vtkPointData.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+
+namespace accentpencil
+{
+namespace testing
+{
+namespace
+{
+
+vtkSmartPointer<vtkImageData> ToGrey8(vtkImageData* image, const char* arrayName)
+{
+  vtkDataArray* values = image->GetPointData()->GetArray(arrayName);
+  if (!values)
+  {
+    return nullptr;
+  }
+  auto grey = vtkSmartPointer<vtkImageData>::New();
+  int dims[3];
+  image->GetDimensions(dims);
+  // PNG is 2D: lay the image's plane out as width x height whatever its axis.
+  int w = dims[0], h = dims[1];
+  if (dims[2] > 1)
+  {
+    w = dims[0] > 1 ? dims[0] : dims[1];
+    h = dims[2];
+  }
+  grey->SetDimensions(w, h, 1);
+  vtkNew<vtkUnsignedCharArray> bytes;
+  bytes->SetNumberOfTuples(values->GetNumberOfTuples());
+  for (vtkIdType i = 0; i < values->GetNumberOfTuples(); ++i)
+  {
+    const double v = values->GetComponent(i, 0);
+    bytes->SetValue(i,
+      static_cast<unsigned char>(
+        std::lround(255.0 * std::min(1.0, std::max(0.0, std::isfinite(v) ? v : 0.0)))));
+  }
+  grey->GetPointData()->SetScalars(bytes);
+  return grey;
+}
+
+void WritePNG(vtkImageData* image, const std::string& path)
+{
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetInputData(image);
+  writer->SetFileName(path.c_str());
+  writer->Write();
+}
+
+} // namespace
+
+std::string SourceDirectory()
+{
+  return ACCENTPENCIL_SOURCE_DIR;
+}
+
+std::string TemporaryDirectory()
+{
+  return ACCENTPENCIL_BINARY_DIR "/Testing/Temporary";
+}
+
+bool CompareWithBaseline(const std::string& name,
+  vtkImageData* image,
+  const char* arrayName,
+  int pixelTolerance,
+  double maxBadFraction)
+{
+  auto actual = ToGrey8(image, arrayName);
+  if (!actual)
+  {
+    std::cerr << "baseline " << name << ": the image has no array '" << arrayName << "'\n";
+    return false;
+  }
+  const std::string baselinePath = SourceDirectory() + "/Testing/Data/Baseline/" + name + ".png";
+  const char* update = std::getenv("ACCENTPENCIL_UPDATE_BASELINES");
+  if (update && std::string(update) == "1")
+  {
+    WritePNG(actual, baselinePath);
+    std::cerr << "baseline " << name << ": UPDATED " << baselinePath
+              << " (ACCENTPENCIL_UPDATE_BASELINES=1); review and commit it, then run "
+                 "again without the switch.\n";
+    return false;
+  }
+  const std::string actualPath = TemporaryDirectory() + "/" + name + ".actual.png";
+  const std::string diffPath = TemporaryDirectory() + "/" + name + ".diff.png";
+  if (!std::ifstream(baselinePath).good())
+  {
+    WritePNG(actual, actualPath);
+    std::cerr << "baseline " << name << ": missing " << baselinePath << "; actual image at "
+              << actualPath << "\n";
+    return false;
+  }
+  vtkNew<vtkPNGReader> reader;
+  reader->SetFileName(baselinePath.c_str());
+  reader->Update();
+  vtkImageData* expected = reader->GetOutput();
+  int ad[3], ed[3];
+  actual->GetDimensions(ad);
+  expected->GetDimensions(ed);
+  if (ad[0] != ed[0] || ad[1] != ed[1])
+  {
+    WritePNG(actual, actualPath);
+    std::cerr << "baseline " << name << ": size " << ad[0] << "x" << ad[1] << " differs from "
+              << ed[0] << "x" << ed[1] << "; actual image at " << actualPath << "\n";
+    return false;
+  }
+  vtkDataArray* a = actual->GetPointData()->GetScalars();
+  vtkDataArray* e = expected->GetPointData()->GetScalars();
+  const vtkIdType n = a->GetNumberOfTuples();
+  vtkNew<vtkUnsignedCharArray> diff;
+  diff->SetNumberOfTuples(n);
+  vtkIdType bad = 0;
+  int maxDiff = 0;
+  double sumDiff = 0.0;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const int d =
+      std::abs(static_cast<int>(a->GetComponent(i, 0)) - static_cast<int>(e->GetComponent(i, 0)));
+    bad += d > pixelTolerance ? 1 : 0;
+    maxDiff = std::max(maxDiff, d);
+    sumDiff += d;
+    diff->SetValue(i, static_cast<unsigned char>(std::min(255, 8 * d)));
+  }
+  const double badFraction = static_cast<double>(bad) / std::max<vtkIdType>(1, n);
+  const bool pass = badFraction <= maxBadFraction;
+  std::cout << "baseline " << name << ": " << bad << " of " << n << " pixels ("
+            << 100.0 * badFraction << "%) differ by more than " << pixelTolerance
+            << "/255 (allowed " << 100.0 * maxBadFraction << "%); max " << maxDiff << ", mean "
+            << sumDiff / std::max<vtkIdType>(1, n) << " -> " << (pass ? "pass" : "FAIL") << "\n";
+  if (!pass)
+  {
+    WritePNG(actual, actualPath);
+    vtkNew<vtkImageData> diffImage;
+    diffImage->SetDimensions(ad[0], ad[1], 1);
+    diffImage->GetPointData()->SetScalars(diff);
+    WritePNG(diffImage, diffPath);
+    std::cerr << "baseline " << name << ": actual " << actualPath << ", difference " << diffPath
+              << "\n";
+  }
+  return pass;
+}
+
+void ErrorRecorder::Execute(vtkObject*, unsigned long event, void* data)
+{
+  const char* text = static_cast<const char*>(data);
+  (event == vtkCommand::ErrorEvent ? this->Errors : this->Warnings) += text ? text : "";
+}
+
+vtkSmartPointer<ErrorRecorder> RecordErrors(vtkObject* object)
+{
+  auto recorder = vtkSmartPointer<ErrorRecorder>::New();
+  object->AddObserver(vtkCommand::ErrorEvent, recorder);
+  object->AddObserver(vtkCommand::WarningEvent, recorder);
+  if (auto* algorithm = vtkAlgorithm::SafeDownCast(object))
+  {
+    algorithm->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, recorder);
+  }
+  return recorder;
+}
+
+} // namespace testing
+} // namespace accentpencil

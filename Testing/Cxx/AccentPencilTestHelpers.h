@@ -1,0 +1,57 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file AccentPencilTestHelpers.h
+ * @brief Shared test harness: baseline-image comparison and VTK error capture.
+ *
+ * Baselines live in Testing/Data/Baseline/<name>.png (8-bit grey, value * 255).
+ * CompareWithBaseline passes when at most `maxBadFraction` of the pixels differ from
+ * the baseline by more than `pixelTolerance` grey levels (out of 255); the metric and
+ * its figures are printed. On failure it writes <name>.actual.png and <name>.diff.png
+ * (|difference| x 8) under build/Testing/Temporary/ and prints their paths.
+ *
+ * Updating a baseline is deliberate: run the test with ACCENTPENCIL_UPDATE_BASELINES=1
+ * (see README, "Baselines"); the test then writes the baseline into the source tree,
+ * says so, and fails so the change cannot pass unnoticed in CI.
+ */
+#ifndef AccentPencilTestHelpers_h
+#define AccentPencilTestHelpers_h
+
+#include "vtkCommand.h"
+#include "vtkSmartPointer.h"
+
+#include <string>
+
+class vtkImageData;
+
+namespace accentpencil
+{
+namespace testing
+{
+
+std::string SourceDirectory();
+std::string TemporaryDirectory();
+
+/// Compare array `arrayName` of `image` (values in [0, 1]) with baseline `name`.
+bool CompareWithBaseline(const std::string& name,
+  vtkImageData* image,
+  const char* arrayName,
+  int pixelTolerance = 2,
+  double maxBadFraction = 0.001);
+
+/// Records vtkCommand::ErrorEvent / WarningEvent messages instead of printing them.
+class ErrorRecorder : public vtkCommand
+{
+public:
+  static ErrorRecorder* New() { return new ErrorRecorder; }
+  void Execute(vtkObject*, unsigned long event, void* data) override;
+  std::string Errors;
+  std::string Warnings;
+};
+
+/// Attach a new recorder to `object`'s (and its executive's) error and warning events.
+vtkSmartPointer<ErrorRecorder> RecordErrors(vtkObject* object);
+
+} // namespace testing
+} // namespace accentpencil
+
+#endif

@@ -1,0 +1,440 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkLineIntegralConvolution as a VTK filter: pieces, threads, planes, types, bad input,
+// and the baseline regression on the bundled flow example.
+#include "AccentPencilTestHelpers.h"
+#include "vtkLineIntegralConvolution.h"
+
+#include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkShortArray.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkTrivialProducer.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkXMLImageDataReader.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+namespace t = accentpencil::testing;
+
+namespace
+{
+
+/// A 2D image of n0 x n1 points in the plane with normal `normal`, vectors from f.
+template <typename ArrayT = vtkFloatArray, typename F>
+vtkSmartPointer<vtkImageData> MakeField(int n0, int n1, int normal, F f, int components = 3)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  int dims[3] = { n0, n1, 1 };
+  if (normal == 1)
+  {
+    dims[1] = 1, dims[2] = n1;
+  }
+  else if (normal == 0)
+  {
+    dims[0] = 1, dims[1] = n0, dims[2] = n1;
+  }
+  image->SetDimensions(dims);
+  vtkNew<ArrayT> v;
+  v->SetName("Velocity");
+  v->SetNumberOfComponents(components);
+  v->SetNumberOfTuples(static_cast<vtkIdType>(n0) * n1);
+  const int a0 = normal == 0 ? 1 : 0, a1 = normal == 2 ? 1 : 2;
+  for (int j = 0; j < n1; ++j)
+  {
+    for (int i = 0; i < n0; ++i)
+    {
+      double u, w;
+      f(i, j, u, w);
+      double t[3] = { 0, 0, 0 };
+      if (components == 2)
+      {
+        t[0] = u, t[1] = w;
+      }
+      else
+      {
+        t[a0] = u, t[a1] = w;
+      }
+      v->SetTuple(static_cast<vtkIdType>(j) * n0 + i, t);
+    }
+  }
+  image->GetPointData()->AddArray(v);
+  image->GetPointData()->SetActiveVectors("Velocity");
+  return image;
+}
+
+void Swirl(int i, int j, double& u, double& w)
+{
+  const double x = i - 60.3, y = j - 41.7;
+  u = -y + 0.3 * std::sin(0.1 * i);
+  w = x;
+}
+
+vtkSmartPointer<vtkFloatArray> RunLIC(vtkImageData* image, vtkLineIntegralConvolution* lic)
+{
+  lic->SetInputData(image);
+  lic->Update();
+  return vtkFloatArray::SafeDownCast(lic->GetOutput()->GetPointData()->GetArray("LIC"));
+}
+
+/// LIC of `piece` (an extent request) through the pipeline.
+vtkSmartPointer<vtkImageData> RunPiece(vtkImageData* image,
+  vtkLineIntegralConvolution* lic,
+  const int extent[6])
+{
+  vtkNew<vtkTrivialProducer> producer;
+  producer->SetOutput(image);
+  lic->SetInputConnection(producer->GetOutputPort());
+  lic->UpdateExtent(extent);
+  auto out = vtkSmartPointer<vtkImageData>::New();
+  out->DeepCopy(lic->GetOutput());
+  return out;
+}
+
+void ExpectPiecesEqualWhole(vtkImageData* image, vtkLineIntegralConvolution* lic)
+{
+  vtkNew<vtkTrivialProducer> producer;
+  producer->SetOutput(image);
+  lic->SetInputConnection(producer->GetOutputPort());
+  lic->UpdateWholeExtent();
+  vtkNew<vtkImageData> whole;
+  whole->DeepCopy(lic->GetOutput());
+  int ext[6];
+  whole->GetExtent(ext);
+  // 4 pieces: split the two in-plane axes in two, unevenly.
+  int axes[2], na = 0;
+  for (int a = 0; a < 3 && na < 2; ++a)
+  {
+    if (ext[2 * a + 1] > ext[2 * a])
+    {
+      axes[na++] = a;
+    }
+  }
+  ASSERT_EQ(na, 2);
+  const int m0 = (ext[2 * axes[0]] + ext[2 * axes[0] + 1]) / 3;
+  const int m1 = (ext[2 * axes[1]] + ext[2 * axes[1] + 1]) * 3 / 5;
+  SCOPED_TRACE(std::string("algorithm ") + std::to_string(lic->GetAlgorithm()) + ", iterations " +
+    std::to_string(lic->GetNumberOfIterations()) + ", contrast " +
+    std::to_string(lic->GetContrastEnhancement()));
+  for (int q = 0; q < 4; ++q)
+  {
+    int piece[6];
+    std::copy(ext, ext + 6, piece);
+    if (q % 2)
+      piece[2 * axes[0]] = m0 + 1;
+    else
+      piece[2 * axes[0] + 1] = m0;
+    if (q / 2)
+      piece[2 * axes[1]] = m1 + 1;
+    else
+      piece[2 * axes[1] + 1] = m1;
+    auto part = RunPiece(image, lic, piece);
+    int got[6];
+    part->GetExtent(got);
+    ASSERT_TRUE(std::equal(got, got + 6, piece));
+    vtkDataArray* a = part->GetPointData()->GetArray("LIC");
+    vtkDataArray* v = part->GetPointData()->GetArray("Velocity");
+    ASSERT_NE(a, nullptr);
+    ASSERT_NE(v, nullptr) << "the input's arrays are passed on, cropped";
+    ASSERT_EQ(a->GetNumberOfTuples(), part->GetNumberOfPoints());
+    for (int k = piece[4]; k <= piece[5]; ++k)
+      for (int j = piece[2]; j <= piece[3]; ++j)
+        for (int i = piece[0]; i <= piece[1]; ++i)
+        {
+          int ijk[3] = { i, j, k };
+          const vtkIdType pid = part->ComputePointId(ijk);
+          const vtkIdType wid = whole->ComputePointId(ijk);
+          ASSERT_EQ(
+            a->GetComponent(pid, 0), whole->GetPointData()->GetArray("LIC")->GetComponent(wid, 0))
+            << "piece " << q << " at " << i << "," << j << "," << k;
+          ASSERT_EQ(v->GetComponent(pid, 0),
+            whole->GetPointData()->GetArray("Velocity")->GetComponent(wid, 0));
+        }
+  }
+}
+
+} // namespace
+
+TEST(LineIntegralConvolution, AddsTheLICArrayAndKeepsTheInputArrays)
+{
+  auto image = MakeField(120, 84, 2, Swirl);
+  vtkNew<vtkLineIntegralConvolution> lic;
+  auto out = RunLIC(image, lic);
+  ASSERT_NE(out, nullptr);
+  EXPECT_EQ(out->GetNumberOfTuples(), 120 * 84);
+  EXPECT_NE(lic->GetOutput()->GetPointData()->GetArray("Velocity"), nullptr);
+  EXPECT_STREQ(lic->GetOutput()->GetPointData()->GetScalars()->GetName(), "LIC");
+  double range[2];
+  out->GetRange(range);
+  EXPECT_GE(range[0], 0.0);
+  EXPECT_LE(range[1], 1.0);
+  lic->SetOutputArrayName("Streaks");
+  lic->Update();
+  EXPECT_NE(lic->GetOutput()->GetPointData()->GetArray("Streaks"), nullptr);
+}
+
+TEST(LineIntegralConvolution, PiecesEqualTheWhole)
+{
+  auto image = MakeField(120, 84, 2, Swirl);
+  vtkNew<vtkLineIntegralConvolution> lic;
+  ExpectPiecesEqualWhole(image, lic);
+  lic->SetNumberOfIterations(2);
+  lic->SetKernelShape(vtkLineIntegralConvolution::HANN);
+  lic->SetVectorMode(vtkLineIntegralConvolution::ORIENTATION);
+  ExpectPiecesEqualWhole(image, lic);
+  vtkNew<vtkLineIntegralConvolution> fast;
+  fast->SetAlgorithm(vtkLineIntegralConvolution::STREAMLINE_REUSE);
+  ExpectPiecesEqualWhole(image, fast);
+  fast->SetNumberOfIterations(2);
+  ExpectPiecesEqualWhole(image, fast);
+  // Global settings ask for the whole extent and still hand out the right piece.
+  vtkNew<vtkLineIntegralConvolution> global;
+  global->SetContrastEnhancement(vtkLineIntegralConvolution::HISTOGRAM_EQUALIZATION);
+  global->SetBoundary(vtkLineIntegralConvolution::PERIODIC);
+  ExpectPiecesEqualWhole(image, global);
+}
+
+TEST(LineIntegralConvolution, WorksInTheXZAndYZPlanes)
+{
+  auto xy = MakeField(90, 70, 2, Swirl);
+  vtkNew<vtkLineIntegralConvolution> lic;
+  vtkNew<vtkFloatArray> reference;
+  reference->DeepCopy(RunLIC(xy, lic));
+  for (int normal : { 1, 0 })
+  {
+    auto image = MakeField(90, 70, normal, Swirl);
+    vtkNew<vtkLineIntegralConvolution> other;
+    auto out = RunLIC(image, other);
+    ASSERT_NE(out, nullptr) << "normal " << normal;
+    for (vtkIdType i = 0; i < out->GetNumberOfTuples(); ++i)
+    {
+      ASSERT_EQ(out->GetValue(i), reference->GetValue(i)) << "normal " << normal;
+    }
+    ExpectPiecesEqualWhole(image, other);
+  }
+}
+
+TEST(LineIntegralConvolution, ThreadCountDoesNotChangeThePicture)
+{
+  auto image = MakeField(150, 110, 2, Swirl);
+  for (int algorithm : { 0, 1 })
+  {
+    vtkNew<vtkLineIntegralConvolution> one, two;
+    one->SetAlgorithm(algorithm);
+    two->SetAlgorithm(algorithm);
+    one->SetNumberOfThreads(1);
+    two->SetNumberOfThreads(2);
+    auto a = RunLIC(image, one);
+    auto b = RunLIC(image, two);
+    for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
+    {
+      ASSERT_EQ(a->GetValue(i), b->GetValue(i));
+    }
+  }
+}
+
+TEST(LineIntegralConvolution, SameSeedSamePictureOtherSeedOther)
+{
+  auto image = MakeField(64, 64, 2, Swirl);
+  vtkNew<vtkLineIntegralConvolution> a, b;
+  vtkNew<vtkFloatArray> first;
+  first->DeepCopy(RunLIC(image, a));
+  auto again = RunLIC(image, b);
+  b->SetSeed(2);
+  b->Update();
+  auto other = vtkFloatArray::SafeDownCast(b->GetOutput()->GetPointData()->GetArray("LIC"));
+  double same = 0, diff = 0;
+  for (vtkIdType i = 0; i < first->GetNumberOfTuples(); ++i)
+  {
+    same += std::abs(first->GetValue(i) - again->GetValue(i));
+  }
+  for (vtkIdType i = 0; i < first->GetNumberOfTuples(); ++i)
+  {
+    diff += std::abs(first->GetValue(i) - other->GetValue(i));
+  }
+  EXPECT_EQ(same, 0.0);
+  EXPECT_GT(diff, 0.01 * first->GetNumberOfTuples());
+}
+
+TEST(LineIntegralConvolution, ScalarTypesAndTwoComponentArraysGiveTheSamePicture)
+{
+  auto f = [](int i, int j, double& u, double& w)
+  {
+    u = (i % 7) - 3;
+    w = (j % 5) - 2 + 1;
+  };
+  vtkNew<vtkLineIntegralConvolution> lic;
+  vtkNew<vtkFloatArray> reference;
+  reference->DeepCopy(RunLIC(MakeField<vtkFloatArray>(50, 40, 2, f), lic));
+  std::vector<vtkSmartPointer<vtkImageData>> variants = { MakeField<vtkDoubleArray>(50, 40, 2, f),
+    MakeField<vtkShortArray>(50, 40, 2, f),
+    MakeField<vtkFloatArray>(50, 40, 2, f, 2) };
+  for (auto& image : variants)
+  {
+    vtkNew<vtkLineIntegralConvolution> other;
+    // By name: a 2-component array cannot be the active vectors.
+    other->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Velocity");
+    auto out = RunLIC(image, other);
+    ASSERT_NE(out, nullptr);
+    for (vtkIdType i = 0; i < out->GetNumberOfTuples(); ++i)
+    {
+      ASSERT_EQ(out->GetValue(i), reference->GetValue(i));
+    }
+  }
+}
+
+TEST(LineIntegralConvolution, SpacingIsRespected)
+{
+  // World vectors (1, 2) on spacing (1, 2) are the index vectors (1, 1).
+  auto world = MakeField(60, 60, 2, [](int, int, double& u, double& w) { u = 1, w = 2; });
+  world->SetSpacing(1, 2, 1);
+  auto index = MakeField(60, 60, 2, [](int, int, double& u, double& w) { u = 1, w = 1; });
+  vtkNew<vtkLineIntegralConvolution> a, b;
+  auto out = RunLIC(world, a);
+  auto ref = RunLIC(index, b);
+  for (vtkIdType i = 0; i < out->GetNumberOfTuples(); ++i)
+  {
+    ASSERT_EQ(out->GetValue(i), ref->GetValue(i));
+  }
+}
+
+TEST(LineIntegralConvolution, TextureInputIsConvolved)
+{
+  auto image = MakeField(40, 30, 2, Swirl);
+  vtkNew<vtkImageData> texture;
+  texture->SetDimensions(40, 30, 1);
+  vtkNew<vtkFloatArray> constant;
+  constant->SetName("Paper");
+  constant->SetNumberOfTuples(40 * 30);
+  constant->Fill(0.25f);
+  texture->GetPointData()->SetScalars(constant);
+  vtkNew<vtkLineIntegralConvolution> lic;
+  lic->SetInputData(image);
+  lic->SetInputData(1, texture);
+  lic->Update();
+  vtkDataArray* out = lic->GetOutput()->GetPointData()->GetArray("LIC");
+  double range[2];
+  out->GetRange(range);
+  EXPECT_NEAR(range[0], 0.25, 1e-6);
+  EXPECT_NEAR(range[1], 0.25, 1e-6);
+
+  // A texture on another extent is refused with a clear error.
+  vtkNew<vtkImageData> small;
+  small->SetDimensions(20, 30, 1);
+  vtkNew<vtkFloatArray> s;
+  s->SetNumberOfTuples(20 * 30);
+  s->Fill(0.f);
+  small->GetPointData()->SetScalars(s);
+  vtkNew<vtkLineIntegralConvolution> bad;
+  auto errors = t::RecordErrors(bad);
+  bad->SetInputData(image);
+  bad->SetInputData(1, small);
+  bad->Update();
+  EXPECT_NE(errors->Errors.find("same extent"), std::string::npos) << errors->Errors;
+}
+
+TEST(LineIntegralConvolution, BadInputGivesAClearErrorNotACrash)
+{
+  struct Case
+  {
+    const char* what;
+    vtkSmartPointer<vtkImageData> image;
+    const char* expected; // in the error text; nullptr: no error, a defined output
+  };
+  std::vector<Case> cases;
+  {
+    auto noVectors = vtkSmartPointer<vtkImageData>::New();
+    noVectors->SetDimensions(10, 10, 1);
+    cases.push_back({ "no vector array", noVectors, "No vector array" });
+  }
+  {
+    auto scalar = vtkSmartPointer<vtkImageData>::New();
+    scalar->SetDimensions(10, 10, 1);
+    vtkNew<vtkFloatArray> a;
+    a->SetName("Velocity");
+    a->SetNumberOfTuples(100);
+    a->Fill(1);
+    scalar->GetPointData()->AddArray(a);
+    cases.push_back({ "1-component array", scalar, "1 component" });
+  }
+  {
+    auto volume = vtkSmartPointer<vtkImageData>::New();
+    volume->SetDimensions(8, 8, 8);
+    vtkNew<vtkFloatArray> a;
+    a->SetNumberOfComponents(3);
+    a->SetNumberOfTuples(512);
+    a->Fill(1);
+    a->SetName("Velocity");
+    volume->GetPointData()->AddArray(a);
+    cases.push_back({ "3D volume", volume, "3D volume" });
+  }
+  cases.push_back({ "empty image", vtkSmartPointer<vtkImageData>::New(), nullptr });
+  cases.push_back({ "1x1 image",
+    MakeField(1, 1, 2, [](int, int, double& u, double& w) { u = 1, w = 0; }),
+    nullptr });
+  cases.push_back({ "1xN image",
+    MakeField(1, 9, 2, [](int, int, double& u, double& w) { u = 0, w = 1; }),
+    nullptr });
+  cases.push_back({ "NaN and infinite vectors",
+    MakeField(30,
+      30,
+      2,
+      [](int i, int j, double& u, double& w)
+      {
+        u = (i + j) % 3 ? std::numeric_limits<double>::quiet_NaN() : 1.0;
+        w = (i * j) % 4 ? std::numeric_limits<double>::infinity() : 0.0;
+      }),
+    nullptr });
+  cases.push_back({ "zero vectors",
+    MakeField(30, 30, 2, [](int, int, double& u, double& w) { u = w = 0; }),
+    nullptr });
+  for (const Case& c : cases)
+  {
+    vtkNew<vtkLineIntegralConvolution> lic;
+    auto errors = t::RecordErrors(lic);
+    lic->SetInputData(c.image);
+    lic->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Velocity");
+    lic->Update();
+    if (c.expected)
+    {
+      EXPECT_NE(errors->Errors.find(c.expected), std::string::npos)
+        << c.what << ": " << errors->Errors;
+      continue;
+    }
+    EXPECT_EQ(errors->Errors, "") << c.what;
+    vtkImageData* out = lic->GetOutput();
+    EXPECT_EQ(out->GetNumberOfPoints(), c.image->GetNumberOfPoints()) << c.what;
+    if (out->GetNumberOfPoints() > 0)
+    {
+      vtkDataArray* a = out->GetPointData()->GetArray("LIC");
+      ASSERT_NE(a, nullptr) << c.what;
+      for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
+      {
+        ASSERT_TRUE(std::isfinite(a->GetComponent(i, 0))) << c.what;
+      }
+    }
+  }
+}
+
+TEST(LineIntegralConvolution, FlowExampleMatchesItsBaseline)
+{
+  vtkNew<vtkXMLImageDataReader> reader;
+  const std::string path = t::SourceDirectory() + "/Data/Flow/vortex_street.vti";
+  reader->SetFileName(path.c_str());
+  vtkNew<vtkLineIntegralConvolution> lic;
+  lic->SetInputConnection(reader->GetOutputPort());
+  lic->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Velocity");
+  lic->SetKernelHalfLength(20);
+  lic->SetContrastEnhancement(vtkLineIntegralConvolution::HISTOGRAM_EQUALIZATION);
+  lic->Update();
+  ASSERT_EQ(lic->GetOutput()->GetNumberOfPoints(), 384 * 192);
+  EXPECT_TRUE(t::CompareWithBaseline("LIC_vortex_street", lic->GetOutput(), "LIC"));
+  lic->SetAlgorithm(vtkLineIntegralConvolution::STREAMLINE_REUSE);
+  lic->Update();
+  EXPECT_TRUE(t::CompareWithBaseline("LIC_vortex_street_reuse", lic->GetOutput(), "LIC"));
+}

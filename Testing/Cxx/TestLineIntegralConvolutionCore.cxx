@@ -1,0 +1,394 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Properties of the VTK-free LIC kernel (Filters/Core/LineIntegralConvolution).
+#include "ContrastEnhancement.h"
+#include "LineIntegralConvolution.h"
+#include "Noise.h"
+
+#include <gtest/gtest.h>
+#include <opencv2/core.hpp>
+
+#include <cmath>
+#include <functional>
+#include <vector>
+
+using namespace accentpencil::core;
+
+namespace
+{
+
+struct Field
+{
+  int W, H;
+  std::vector<float> V, T;
+  Field(int w, int h, const std::function<void(float, float, float&, float&)>& f)
+    : W(w)
+    , H(h)
+    , V(2 * w * h)
+    , T(w * h)
+  {
+    for (int j = 0; j < h; ++j)
+    {
+      for (int i = 0; i < w; ++i)
+      {
+        f(static_cast<float>(i), static_cast<float>(j), V[2 * (j * w + i)], V[2 * (j * w + i) + 1]);
+      }
+    }
+    FillWhiteNoise(T.data(), w, h, 0, 0, 0, 7);
+  }
+  std::vector<float> LIC(const LICParameters& p, bool prepare = true) const
+  {
+    std::vector<float> v = V, out(W * H, -1.f);
+    if (prepare)
+    {
+      PrepareLICVectors(v.data(), W * H, p.NormalizeVectors);
+    }
+    EXPECT_TRUE(ComputeLineIntegralConvolution(
+      LICWindow{ W, H, 0, 0 }, v.data(), T.data(), p, LICRegion{ 0, W, 0, H }, out.data()));
+    return out;
+  }
+};
+
+Field Circular(int n)
+{
+  return Field(n,
+    n,
+    [n](float x, float y, float& vx, float& vy)
+    {
+      vx = -(y - 0.5f * n);
+      vy = x - 0.5f * n;
+    });
+}
+
+double MeanSquaredStep(const std::vector<float>& img, int n, bool tangent)
+{
+  // Differences two pixels apart, along the circle (tangent) or across it (radius).
+  double sum = 0.0;
+  int count = 0;
+  for (int j = 8; j < n - 8; ++j)
+  {
+    for (int i = 8; i < n - 8; ++i)
+    {
+      const double x = i - 0.5 * n, y = j - 0.5 * n, r = std::hypot(x, y);
+      if (r < 20 || r > 0.45 * n)
+      {
+        continue;
+      }
+      const double ux = tangent ? -y / r : x / r, uy = tangent ? x / r : y / r;
+      const int i2 = static_cast<int>(std::lround(i + 2 * ux));
+      const int j2 = static_cast<int>(std::lround(j + 2 * uy));
+      const double d = img[j * n + i] - img[j2 * n + i2];
+      sum += d * d;
+      ++count;
+    }
+  }
+  return sum / count;
+}
+
+} // namespace
+
+TEST(LICCore, UniformFieldIsTheKernelWeightedAverageAlongTheField)
+{
+  Field f(64, 32, [](float, float, float& vx, float& vy) { vx = 3.f, vy = 0.f; });
+  for (LICKernelShape shape : { LICKernelShape::Box,
+         LICKernelShape::Triangle,
+         LICKernelShape::Hann,
+         LICKernelShape::Gaussian })
+  {
+    for (LICIntegrator integrator :
+      { LICIntegrator::Euler, LICIntegrator::RungeKutta2, LICIntegrator::RungeKutta4 })
+    {
+      LICParameters p;
+      p.KernelHalfLength = 7;
+      p.KernelShape = shape;
+      p.Integrator = integrator;
+      const std::vector<float> out = f.LIC(p);
+      const std::vector<float> w = LICKernelWeights(shape, 7);
+      for (int j : { 3, 16, 28 })
+      {
+        for (int i = 7; i < 64 - 7; ++i)
+        {
+          double sum = w[0] * f.T[j * 64 + i], wsum = w[0];
+          for (int k = 1; k <= 7; ++k)
+          {
+            sum += w[k] * (f.T[j * 64 + i + k] + f.T[j * 64 + i - k]);
+            wsum += 2 * w[k];
+          }
+          ASSERT_NEAR(out[j * 64 + i], sum / wsum, 1e-5)
+            << "shape " << int(shape) << " integrator " << int(integrator) << " at " << i;
+        }
+      }
+    }
+  }
+}
+
+TEST(LICCore, StreamlineStoppedByTheEdgeIsNotDarkened)
+{
+  // At the left edge only the forward half is traced: the mean of the samples taken.
+  Field f(32, 4, [](float, float, float& vx, float& vy) { vx = 1.f, vy = 0.f; });
+  LICParameters p;
+  p.KernelHalfLength = 5;
+  const std::vector<float> out = f.LIC(p);
+  double sum = 0;
+  for (int k = 0; k <= 5; ++k)
+  {
+    sum += f.T[64 + k];
+  }
+  EXPECT_NEAR(out[64], sum / 6, 1e-5);
+}
+
+TEST(LICCore, CircularFieldGivesStreaksAlongCircles)
+{
+  const int n = 160;
+  Field f = Circular(n);
+  LICParameters p;
+  p.KernelHalfLength = 10;
+  const std::vector<float> out = f.LIC(p);
+  const double along = MeanSquaredStep(out, n, true), across = MeanSquaredStep(out, n, false);
+  std::cout << "mean squared difference 2 px along circles " << along << ", across " << across
+            << "\n";
+  EXPECT_LT(along, 0.2 * across);
+  // The texture itself has no such structure.
+  EXPECT_GT(MeanSquaredStep(f.T, n, true), 0.8 * MeanSquaredStep(f.T, n, false));
+}
+
+TEST(LICCore, OrientationModeIgnoresTheSignOfTheField)
+{
+  const int n = 96;
+  Field consistent(n,
+    n,
+    [](float x, float y, float& vx, float& vy)
+    {
+      // No critical point: near one a direction field legitimately differs.
+      vx = std::cos(0.03f * y) + 1.5f;
+      vy = std::sin(0.05f * x);
+    });
+  Field flipped = consistent;
+  for (int id = 0; id < n * n; ++id)
+  {
+    if ((id * 7919) % 3 == 0 || (id % n + id / n) % 2)
+    {
+      flipped.V[2 * id] = -flipped.V[2 * id];
+      flipped.V[2 * id + 1] = -flipped.V[2 * id + 1];
+    }
+  }
+  for (LICAlgorithm algorithm : { LICAlgorithm::PerPixel, LICAlgorithm::StreamlineReuse })
+  {
+    LICParameters velocity;
+    velocity.Algorithm = algorithm;
+    LICParameters orientation = velocity;
+    orientation.VectorMode = LICVectorMode::Orientation;
+    const std::vector<float> a = consistent.LIC(velocity), b = flipped.LIC(orientation);
+    double maxDiff = 0;
+    for (int id = 0; id < n * n; ++id)
+    {
+      maxDiff = std::max(maxDiff, static_cast<double>(std::abs(a[id] - b[id])));
+    }
+    EXPECT_LT(maxDiff, 1e-4) << "algorithm " << int(algorithm);
+    // Velocity mode on the flipped field is a different (broken) picture.
+    const std::vector<float> c = flipped.LIC(velocity);
+    double diff = 0;
+    for (int id = 0; id < n * n; ++id)
+    {
+      diff += std::abs(a[id] - c[id]);
+    }
+    EXPECT_GT(diff / (n * n), 0.01);
+  }
+}
+
+TEST(LICCore, ThreadCountDoesNotChangeTheResult)
+{
+  Field f = Circular(200);
+  for (LICAlgorithm algorithm : { LICAlgorithm::PerPixel, LICAlgorithm::StreamlineReuse })
+  {
+    LICParameters p;
+    p.Algorithm = algorithm;
+    p.Iterations = 2;
+    const int previous = cv::getNumThreads();
+    cv::setNumThreads(1);
+    const std::vector<float> one = f.LIC(p);
+    cv::setNumThreads(2);
+    const std::vector<float> two = f.LIC(p);
+    cv::setNumThreads(previous);
+    EXPECT_EQ(one, two) << "algorithm " << int(algorithm);
+  }
+}
+
+TEST(LICCore, StreamlineReuseApproximatesPerPixel)
+{
+  Field f = Circular(256);
+  LICParameters exact;
+  exact.KernelHalfLength = 15;
+  LICParameters fast = exact;
+  fast.Algorithm = LICAlgorithm::StreamlineReuse;
+  const std::vector<float> a = f.LIC(exact), b = f.LIC(fast);
+  double sa = 0, sb = 0, saa = 0, sbb = 0, sab = 0, mad = 0;
+  const int n = 256 * 256;
+  for (int i = 0; i < n; ++i)
+  {
+    sa += a[i], sb += b[i], saa += a[i] * a[i], sbb += b[i] * b[i], sab += a[i] * b[i];
+    mad += std::abs(a[i] - b[i]);
+  }
+  const double corr = (sab - sa * sb / n) / std::sqrt((saa - sa * sa / n) * (sbb - sb * sb / n));
+  std::cout << "streamline reuse vs per pixel: correlation " << corr << ", mean |diff| " << mad / n
+            << "\n";
+  // The stated bound (README): correlation > 0.9, mean absolute difference < 0.02.
+  EXPECT_GT(corr, 0.9);
+  EXPECT_LT(mad / n, 0.02);
+  // And the streaks still run along the circles (per pixel: below 0.2, see above).
+  const double along = MeanSquaredStep(b, 256, true), across = MeanSquaredStep(b, 256, false);
+  std::cout << "streamline reuse: along / across " << along / across << "\n";
+  EXPECT_LT(along, 0.3 * across);
+}
+
+TEST(LICCore, StreamlineReuseRegionEqualsTheWhole)
+{
+  // Tiles aligned to the global grid: a region computed alone equals the same
+  // region of the whole image, bit for bit.
+  Field f = Circular(192);
+  LICParameters p;
+  p.Algorithm = LICAlgorithm::StreamlineReuse;
+  const std::vector<float> whole = f.LIC(p);
+  std::vector<float> v = f.V, part(192 * 192, -1.f);
+  PrepareLICVectors(v.data(), 192 * 192, true);
+  ASSERT_TRUE(ComputeLineIntegralConvolution(LICWindow{ 192, 192, 0, 0 },
+    v.data(),
+    f.T.data(),
+    p,
+    LICRegion{ 64, 128, 64, 128 },
+    part.data()));
+  for (int j = 64; j < 128; ++j)
+  {
+    for (int i = 64; i < 128; ++i)
+    {
+      ASSERT_EQ(part[j * 192 + i], whole[j * 192 + i]);
+    }
+  }
+  EXPECT_EQ(part[0], -1.f) << "pixels outside the region must not be written";
+}
+
+TEST(LICCore, NaNAndZeroVectorsNeverGiveNaN)
+{
+  Field f = Circular(64);
+  for (int id = 0; id < 64 * 64; id += 5)
+  {
+    f.V[2 * id] = id % 2 ? NAN : 0.f;
+    f.V[2 * id + 1] = id % 3 ? INFINITY : 0.f;
+  }
+  f.T[100] = NAN;
+  for (LICAlgorithm algorithm : { LICAlgorithm::PerPixel, LICAlgorithm::StreamlineReuse })
+  {
+    LICParameters p;
+    p.Algorithm = algorithm;
+    const std::vector<float> out = f.LIC(p);
+    for (float v : out)
+    {
+      ASSERT_TRUE(std::isfinite(v));
+      ASSERT_GE(v, 0.f);
+      ASSERT_LE(v, 1.f);
+    }
+    // A zero vector stops the streamline at once: the pixel keeps its texture value.
+    EXPECT_FLOAT_EQ(out[0], f.T[0]);
+  }
+}
+
+TEST(LICCore, PeriodicBoundaryWrapsStreamlines)
+{
+  Field f(40, 8, [](float, float, float& vx, float& vy) { vx = 1.f, vy = 0.f; });
+  LICParameters p;
+  p.KernelHalfLength = 4;
+  p.Boundary = LICBoundary::Periodic;
+  const std::vector<float> out = f.LIC(p);
+  double sum = 0;
+  for (int k = -4; k <= 4; ++k)
+  {
+    sum += f.T[2 * 40 + (k + 40) % 40];
+  }
+  EXPECT_NEAR(out[2 * 40 + 0], sum / 9, 1e-5);
+}
+
+TEST(LICCore, UnnormalizedVectorsGiveShorterStreaksInSlowFlow)
+{
+  Field f(64, 16, [](float, float, float& vx, float& vy) { vx = 0.25f, vy = 0.f; });
+  LICParameters p;
+  p.KernelHalfLength = 4;
+  p.NormalizeVectors = false;
+  const std::vector<float> out = f.LIC(p);
+  // Steps of 0.25 px: samples at i +- 0.25 k, bilinear in the texture.
+  const int j = 8, i = 30;
+  double sum = 0;
+  for (int k = -4; k <= 4; ++k)
+  {
+    const double x = i + 0.25 * k;
+    const int x0 = static_cast<int>(std::floor(x));
+    const double fx = x - x0;
+    sum += (1 - fx) * f.T[j * 64 + x0] + fx * f.T[j * 64 + x0 + 1];
+  }
+  EXPECT_NEAR(out[j * 64 + i], sum / 9, 1e-5);
+}
+
+TEST(LICCore, InputReachCoversTheKernel)
+{
+  LICParameters p;
+  p.KernelHalfLength = 10;
+  p.StepSize = 1.5;
+  EXPECT_GE(LICInputReach(p), 16);
+  p.Iterations = 3;
+  EXPECT_GE(LICInputReach(p), 3 * 16);
+  p.Algorithm = LICAlgorithm::StreamlineReuse;
+  EXPECT_GE(LICInputReach(p), 3 * (static_cast<int>((10 + 48) * 1.5) + LICReuseTileSize));
+}
+
+TEST(LICCore, ContrastEnhancementSpansTheUnitInterval)
+{
+  std::vector<float> v(1000);
+  for (int i = 0; i < 1000; ++i)
+  {
+    v[i] = 0.4f + 0.1f * std::sin(0.1f * i) * std::sin(0.1f * i);
+  }
+  std::vector<float> m = v, h = v;
+  EnhanceContrast(m.data(), 1000, ContrastEnhancement::MinMaxStretch);
+  EnhanceContrast(h.data(), 1000, ContrastEnhancement::HistogramEqualization);
+  EXPECT_FLOAT_EQ(*std::min_element(m.begin(), m.end()), 0.f);
+  EXPECT_FLOAT_EQ(*std::max_element(m.begin(), m.end()), 1.f);
+  EXPECT_FLOAT_EQ(*std::min_element(h.begin(), h.end()), 0.f);
+  EXPECT_FLOAT_EQ(*std::max_element(h.begin(), h.end()), 1.f);
+  // Equalized: the median lands near 0.5 and order is kept.
+  std::vector<float> sorted = h;
+  std::nth_element(sorted.begin(), sorted.begin() + 500, sorted.end());
+  EXPECT_NEAR(sorted[500], 0.5, 0.02);
+  for (int i = 1; i < 1000; ++i)
+  {
+    if (v[i] < v[i - 1])
+    {
+      ASSERT_LE(h[i], h[i - 1]) << i;
+    }
+    else if (v[i] > v[i - 1])
+    {
+      ASSERT_GE(h[i], h[i - 1]) << i;
+    }
+  }
+  std::vector<float> flat(10, 0.3f);
+  EnhanceContrast(flat.data(), 10, ContrastEnhancement::HistogramEqualization);
+  EXPECT_FLOAT_EQ(flat[3], 0.5f);
+}
+
+TEST(LICCore, NoiseIsAFunctionOfGlobalIndexAndSeed)
+{
+  std::vector<float> whole(32 * 32), part(8 * 8);
+  FillWhiteNoise(whole.data(), 32, 32, 0, 0, 0, 3);
+  FillWhiteNoise(part.data(), 8, 8, 10, 20, 0, 3);
+  for (int j = 0; j < 8; ++j)
+  {
+    for (int i = 0; i < 8; ++i)
+    {
+      ASSERT_EQ(part[j * 8 + i], whole[(20 + j) * 32 + 10 + i]);
+    }
+  }
+  EXPECT_NE(WhiteNoise(3, 1, 2), WhiteNoise(4, 1, 2));
+  double mean = 0;
+  for (float v : whole)
+  {
+    mean += v;
+  }
+  EXPECT_NEAR(mean / whole.size(), 0.5, 0.03);
+}
