@@ -63,14 +63,8 @@ double MedianMilliseconds(int repeat, const F& run)
 
 void Row(const char* stage, int w, int h, const std::string& setting, int threads, double ms)
 {
-  std::printf("%-34s %5dx%-5d %-34s %2d  %9.1f ms  %8.2f Mpixel/s\n",
-    stage,
-    w,
-    h,
-    setting.c_str(),
-    threads,
-    ms,
-    w * static_cast<double>(h) / (ms * 1e3));
+  std::printf("%-34s %5dx%-5d %-34s %2d  %9.1f ms  %8.2f Mpixel/s\n", stage, w, h, setting.c_str(),
+    threads, ms, w * static_cast<double>(h) / (ms * 1e3));
 }
 
 double TimeLIC(vtkImageData* image, int threads, int halfLength, int algorithm, int repeat)
@@ -132,12 +126,8 @@ int main(int argc, char* argv[])
       for (int threads : { 1, cores })
       {
         const double ms = TimeLIC(image, threads, 10, algorithm, repeat);
-        Row("LIC (vtkLineIntegralConvolution)",
-          s.W,
-          s.H,
-          std::string("box 21, RK2 bilinear, ") + algorithmName[algorithm],
-          threads,
-          ms);
+        Row("LIC (vtkLineIntegralConvolution)", s.W, s.H,
+          std::string("box 21, RK2 bilinear, ") + algorithmName[algorithm], threads, ms);
       }
     }
   }
@@ -153,12 +143,8 @@ int main(int argc, char* argv[])
       }
       const int half = (length - 1) / 2;
       const double ms = TimeLIC(image, cores, half, algorithm, repeat);
-      Row("LIC kernel length",
-        962,
-        642,
-        "box " + std::to_string(length) + ", " + algorithmName[algorithm],
-        cores,
-        ms);
+      Row("LIC kernel length", 962, 642,
+        "box " + std::to_string(length) + ", " + algorithmName[algorithm], cores, ms);
     }
   }
   if (!quick)

@@ -58,9 +58,8 @@ struct ComponentWorker
 
 bool FindImagePlane(const int extent[6], ImagePlane& plane, std::string& error)
 {
-  const int n[3] = {
-    extent[1] - extent[0] + 1, extent[3] - extent[2] + 1, extent[5] - extent[4] + 1
-  };
+  const int n[3] = { extent[1] - extent[0] + 1, extent[3] - extent[2] + 1,
+    extent[5] - extent[4] + 1 };
   for (int normal : { 2, 1, 0 })
   {
     if (n[normal] == 1)
@@ -93,9 +92,7 @@ void PadExtent(int extent[6], const ImagePlane& plane, int pad, const int whole[
   }
 }
 
-void ExtractPlaneVectors(vtkDataArray* array,
-  const ImagePlane& plane,
-  const double spacing[3],
+void ExtractPlaneVectors(vtkDataArray* array, const ImagePlane& plane, const double spacing[3],
   std::vector<float>& vectors)
 {
   vectors.resize(2 * static_cast<size_t>(array->GetNumberOfTuples()));
@@ -147,10 +144,8 @@ void PassImageData(vtkImageData* input, vtkImageData* output)
   }
 }
 
-vtkSmartPointer<vtkFloatArray> CropToFloatArray(const char* name,
-  const float* window,
-  const int windowExtent[6],
-  const int outputExtent[6])
+vtkSmartPointer<vtkFloatArray> CropToFloatArray(
+  const char* name, const float* window, const int windowExtent[6], const int outputExtent[6])
 {
   auto array = vtkSmartPointer<vtkFloatArray>::New();
   array->SetName(name);

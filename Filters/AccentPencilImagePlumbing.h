@@ -49,9 +49,7 @@ void PadExtent(int extent[6], const ImagePlane& plane, int pad, const int whole[
  * floats in index units (each component divided by the spacing along its axis).
  * 2-component arrays are taken as (in-plane axis 0, in-plane axis 1).
  */
-void ExtractPlaneVectors(vtkDataArray* array,
-  const ImagePlane& plane,
-  const double spacing[3],
+void ExtractPlaneVectors(vtkDataArray* array, const ImagePlane& plane, const double spacing[3],
   std::vector<float>& vectors);
 
 /// Copy component `component` of any array into floats (scalar type converted).
@@ -67,10 +65,8 @@ void PassImageData(vtkImageData* input, vtkImageData* output);
  * A float array named `name` holding the part of a window buffer (laid out on
  * `windowExtent`) that lies in `outputExtent`.
  */
-vtkSmartPointer<vtkFloatArray> CropToFloatArray(const char* name,
-  const float* window,
-  const int windowExtent[6],
-  const int outputExtent[6]);
+vtkSmartPointer<vtkFloatArray> CropToFloatArray(
+  const char* name, const float* window, const int windowExtent[6], const int outputExtent[6]);
 
 /// Sets OpenCV's thread count for a scope (n <= 0 leaves it alone).
 class ScopedThreadCount

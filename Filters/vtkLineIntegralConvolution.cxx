@@ -72,18 +72,16 @@ int vtkLineIntegralConvolution::FillInputPortInformation(int port, vtkInformatio
 }
 
 //------------------------------------------------------------------------------
-int vtkLineIntegralConvolution::RequestInformation(vtkInformation*,
-  vtkInformationVector**,
-  vtkInformationVector* outputVector)
+int vtkLineIntegralConvolution::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
   vtkDataObject::SetPointDataActiveScalarInfo(outputVector->GetInformationObject(0), VTK_FLOAT, 1);
   return 1;
 }
 
 //------------------------------------------------------------------------------
-int vtkLineIntegralConvolution::RequestUpdateExtent(vtkInformation*,
-  vtkInformationVector** inputVector,
-  vtkInformationVector* outputVector)
+int vtkLineIntegralConvolution::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
@@ -127,9 +125,8 @@ int vtkLineIntegralConvolution::RequestUpdateExtent(vtkInformation*,
 }
 
 //------------------------------------------------------------------------------
-int vtkLineIntegralConvolution::RequestData(vtkInformation*,
-  vtkInformationVector** inputVector,
-  vtkInformationVector* outputVector)
+int vtkLineIntegralConvolution::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkImageData* input = vtkImageData::GetData(inputVector[0]);
   vtkImageData* output = vtkImageData::GetData(outputVector);
@@ -242,13 +239,8 @@ int vtkLineIntegralConvolution::RequestData(vtkInformation*,
   else
   {
     texture.resize(field.size() / 2);
-    core::FillWhiteNoise(texture.data(),
-      window.Width,
-      window.Height,
-      window.OriginX,
-      window.OriginY,
-      inExt[2 * plane.Normal],
-      static_cast<std::uint64_t>(this->Seed));
+    core::FillWhiteNoise(texture.data(), window.Width, window.Height, window.OriginX,
+      window.OriginY, inExt[2 * plane.Normal], static_cast<std::uint64_t>(this->Seed));
   }
 
   core::LICRegion region;
@@ -262,12 +254,8 @@ int vtkLineIntegralConvolution::RequestData(vtkInformation*,
   }
   std::vector<float> lic(texture.size(), 0.f);
   this->UpdateProgress(0.0);
-  const bool done = core::ComputeLineIntegralConvolution(window,
-    field.data(),
-    texture.data(),
-    p,
-    region,
-    lic.data(),
+  const bool done = core::ComputeLineIntegralConvolution(window, field.data(), texture.data(), p,
+    region, lic.data(),
     [this](double f)
     {
       this->UpdateProgress(f);
@@ -285,8 +273,7 @@ int vtkLineIntegralConvolution::RequestData(vtkInformation*,
   if (this->ContrastEnhancement != NO_ENHANCEMENT)
   {
     // Statistics of the whole image (RequestUpdateExtent asked for it), not the piece.
-    core::EnhanceContrast(lic.data(),
-      static_cast<std::int64_t>(lic.size()),
+    core::EnhanceContrast(lic.data(), static_cast<std::int64_t>(lic.size()),
       static_cast<core::ContrastEnhancement>(this->ContrastEnhancement));
   }
   vtkSmartPointer<vtkFloatArray> result = plumbing::CropToFloatArray(

@@ -19,7 +19,7 @@ gtest_discover_tests(TestAccentPencilCore TEST_PREFIX "Core." DISCOVERY_TIMEOUT 
 # The VTK filters.
 add_executable(TestAccentPencilFilters Cxx/TestLineIntegralConvolution.cxx)
 target_link_libraries(TestAccentPencilFilters PRIVATE
-  AccentPencil::Filters AccentPencilTestHelpers VTK::IOXML GTest::gtest_main)
+  AccentPencil::Filters AccentPencilTestHelpers VTK::IOXML VTK::ImagingCore GTest::gtest_main)
 gtest_discover_tests(TestAccentPencilFilters TEST_PREFIX "Filters." DISCOVERY_TIMEOUT 60)
 
 # Python: /usr/bin/python3 from the build tree, and ParaView's pvpython / pvbatch.
@@ -43,3 +43,14 @@ add_test(NAME ParaView.PluginInPvbatch
 set_tests_properties(Python.LineIntegralConvolution Python.FlowExample
   ParaView.PluginInPvpython ParaView.PluginInPvbatch
   PROPERTIES ENVIRONMENT "${_python_env}" TIMEOUT 300)
+
+# The GUI itself, under Xvfb: the plugin auto-loads from PV_PLUGIN_PATH and renders.
+find_program(PARAVIEW_EXECUTABLE paraview)
+find_program(XVFB_RUN_EXECUTABLE xvfb-run)
+if (PARAVIEW_EXECUTABLE AND XVFB_RUN_EXECUTABLE)
+  set(_gui_marker "${CMAKE_BINARY_DIR}/Testing/Temporary/paraview_gui.ok")
+  add_test(NAME ParaView.PluginInGUI
+    COMMAND sh -c "rm -f '${_gui_marker}' && '${XVFB_RUN_EXECUTABLE}' -a -s '-screen 0 1280x1024x24' '${PARAVIEW_EXECUTABLE}' --script='${CMAKE_CURRENT_SOURCE_DIR}/Python/test_plugin_gui.py' --exit && cat '${_gui_marker}'")
+  set_tests_properties(ParaView.PluginInGUI PROPERTIES TIMEOUT 300 ENVIRONMENT
+    "ACCENTPENCIL_SOURCE_DIR=${PROJECT_SOURCE_DIR};ACCENTPENCIL_GUI_MARKER=${_gui_marker};PV_PLUGIN_PATH=$<TARGET_FILE_DIR:AccentPencil>")
+endif ()

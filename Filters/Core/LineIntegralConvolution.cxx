@@ -42,15 +42,18 @@ struct FieldStepper
   const float* T;
   float Step;
   bool Normalize;
+  /// Global index of window pixel (0, 0). Positions are kept in global coordinates so
+  /// that every piece of an image does exactly the same float arithmetic as the whole.
+  int OX, OY;
 
   /// Corner indices and weights of a bilinear lookup; false if outside (Stop).
-  inline bool Corners(float& x, float& y, int& i0, int& i1, int& j0, int& j1, float& fx, float& fy)
-    const
+  inline bool Corners(
+    float& x, float& y, int& i0, int& i1, int& j0, int& j1, float& fx, float& fy) const
   {
     if (Bound == LICBoundary::Periodic)
     {
-      x = WrapCoordinate(x, W);
-      y = WrapCoordinate(y, H);
+      x = WrapCoordinate(x - OX, W); // the window is the whole domain here
+      y = WrapCoordinate(y - OY, H);
       i0 = std::min(static_cast<int>(x), W - 1);
       j0 = std::min(static_cast<int>(y), H - 1);
       fx = x - i0;
@@ -60,14 +63,14 @@ struct FieldStepper
       return true;
     }
     // The negated comparisons also reject NaN positions.
-    if (!(x >= 0.f && y >= 0.f && x <= W - 1 && y <= H - 1))
+    if (!(x >= OX && y >= OY && x <= OX + W - 1 && y <= OY + H - 1))
     {
       return false;
     }
-    i0 = std::min(static_cast<int>(x), std::max(W - 2, 0));
-    j0 = std::min(static_cast<int>(y), std::max(H - 2, 0));
-    fx = x - i0;
-    fy = y - j0;
+    i0 = std::min(static_cast<int>(std::floor(x)) - OX, std::max(W - 2, 0));
+    j0 = std::min(static_cast<int>(std::floor(y)) - OY, std::max(H - 2, 0));
+    fx = x - static_cast<float>(i0 + OX);
+    fy = y - static_cast<float>(j0 + OY);
     i1 = std::min(i0 + 1, W - 1);
     j1 = std::min(j0 + 1, H - 1);
     return true;
@@ -87,8 +90,8 @@ struct FieldStepper
 
   /// The step vector at (x, y): `sign` orients a velocity field (+1 forward, -1
   /// backward); an orientation field is flipped to agree with (rx, ry) instead.
-  inline bool Direction(float x, float y, float sign, float rx, float ry, float& dx, float& dy)
-    const
+  inline bool Direction(
+    float x, float y, float sign, float rx, float ry, float& dx, float& dy) const
   {
     int i0, i1, j0, j1;
     float fx, fy;
@@ -162,7 +165,8 @@ struct FieldStepper
       dy = (k1y + 2.f * (k2y + k3y) + k4y) / 6.f;
     }
     const float nx = x + dx, ny = y + dy;
-    if (Bound == LICBoundary::Stop && !(nx >= 0.f && ny >= 0.f && nx <= W - 1 && ny <= H - 1))
+    if (Bound == LICBoundary::Stop &&
+      !(nx >= OX && ny >= OY && nx <= OX + W - 1 && ny <= OY + H - 1))
     {
       return false;
     }
@@ -196,11 +200,8 @@ struct FieldStepper
 
 /// Runs body(begin, end) over [0, count) in blocks, calling progress in between.
 template <typename Body>
-bool ForBlocks(int count,
-  double doneBefore,
-  double share,
-  const LICProgress& progress,
-  const Body& body)
+bool ForBlocks(
+  int count, double doneBefore, double share, const LICProgress& progress, const Body& body)
 {
   if (count <= 0)
   {
@@ -230,19 +231,11 @@ struct LICPass
   static constexpr int Lanes = 8;
 
   /// PerPixel: every pixel of `region` integrates its own streamline.
-  static bool PerPixel(const Stepper& f,
-    const std::vector<float>& w,
-    const LICRegion& region,
-    float* out,
-    double doneBefore,
-    double share,
-    const LICProgress& progress)
+  static bool PerPixel(const Stepper& f, const std::vector<float>& w, const LICRegion& region,
+    float* out, double doneBefore, double share, const LICProgress& progress)
   {
     const int L = static_cast<int>(w.size()) - 1;
-    return ForBlocks(region.Y1 - region.Y0,
-      doneBefore,
-      share,
-      progress,
+    return ForBlocks(region.Y1 - region.Y0, doneBefore, share, progress,
       [&](int begin, int end)
       {
         for (int j = region.Y0 + begin; j < region.Y0 + end; ++j)
@@ -267,8 +260,8 @@ struct LICPass
               int live = 0;
               for (int l = 0; l < n; ++l)
               {
-                x[l] = static_cast<float>(i0 + l);
-                y[l] = static_cast<float>(j);
+                x[l] = static_cast<float>(f.OX + i0 + l);
+                y[l] = static_cast<float>(f.OY + j);
                 rx[l] = sign * sx[l];
                 ry[l] = sign * sy[l];
                 alive[l] = seeded[l];
@@ -309,15 +302,8 @@ struct LICPass
   }
 
   /// StreamlineReuse (FastLIC) over the global tiles that meet `region`.
-  static bool Reuse(const Stepper& f,
-    const LICWindow& win,
-    int L,
-    int M,
-    const LICRegion& region,
-    float* out,
-    double doneBefore,
-    double share,
-    const LICProgress& progress)
+  static bool Reuse(const Stepper& f, const LICWindow& win, int L, int M, const LICRegion& region,
+    float* out, double doneBefore, double share, const LICProgress& progress)
   {
     const int T = LICReuseTileSize;
     const int tx0 = FloorDiv(win.OriginX + region.X0, T);
@@ -328,10 +314,7 @@ struct LICPass
     const int ntiles = ntx * (ty1 - ty0);
     const int maxSamples = L + M;
     const float margin = static_cast<float>(L * f.Step + 1.0);
-    return ForBlocks(ntiles,
-      doneBefore,
-      share,
-      progress,
+    return ForBlocks(ntiles, doneBefore, share, progress,
       [&](int begin, int end)
       {
         const int n = 2 * maxSamples + 1;
@@ -351,6 +334,10 @@ struct LICPass
           const int x0 = std::max(gx, 0), x1 = std::min(gx + T, win.Width);
           const int y0 = std::max(gy, 0), y1 = std::min(gy + T, win.Height);
           const int tw = x1 - x0, th = y1 - y0;
+          const float gx0 = static_cast<float>(x0 + win.OriginX),
+                      gx1 = static_cast<float>(x1 + win.OriginX);
+          const float gy0 = static_cast<float>(y0 + win.OriginY),
+                      gy1 = static_cast<float>(y1 + win.OriginY);
           if (tw <= 0 || th <= 0)
           {
             continue;
@@ -367,8 +354,8 @@ struct LICPass
               }
               // Trace the long streamline; sample 0 is the seed, at index maxSamples.
               const int c = maxSamples;
-              px[c] = static_cast<float>(i);
-              py[c] = static_cast<float>(j);
+              px[c] = static_cast<float>(f.OX + i);
+              py[c] = static_cast<float>(f.OY + j);
               tex[c] = f.T[static_cast<std::int64_t>(j) * f.W + i];
               int reach[2] = { 0, 0 };
               bool stopped[2] = { true, true };
@@ -388,7 +375,8 @@ struct LICPass
                       physical = true;
                       break;
                     }
-                    if (x < x0 - margin || x > x1 + margin || y < y0 - margin || y > y1 + margin)
+                    if (x < gx0 - margin || x > gx1 + margin || y < gy0 - margin ||
+                      y > gy1 + margin)
                     {
                       // Samples this far out can no longer serve a pixel of the tile, and
                       // those in the tile are at least L steps back: end the trace as if
@@ -419,8 +407,8 @@ struct LICPass
               const int hi = stopped[0] ? last : last - L;
               for (int s = lo; s <= hi; ++s)
               {
-                int qi = static_cast<int>(std::lround(px[s]));
-                int qj = static_cast<int>(std::lround(py[s]));
+                int qi = static_cast<int>(std::lround(px[s])) - f.OX;
+                int qj = static_cast<int>(std::lround(py[s])) - f.OY;
                 if (Bound == LICBoundary::Periodic)
                 {
                   qi = Wrap(qi, f.W);
@@ -431,7 +419,8 @@ struct LICPass
                   continue;
                 }
                 const int q = (qj - y0) * tw + (qi - x0);
-                const float ex = px[s] - std::round(px[s]), ey = py[s] - std::round(py[s]);
+                const float ex = px[s] - std::round(px[s]);
+                const float ey = py[s] - std::round(py[s]);
                 const float d = ex * ex + ey * ey;
                 if (d >= bestDistance[q])
                 {
@@ -460,41 +449,22 @@ struct LICPass
 };
 
 template <LICVectorMode Mode, LICBoundary Bound, LICIntegrator Integrator>
-bool RunPass(const LICWindow& win,
-  const float* vectors,
-  const float* texture,
-  const LICParameters& p,
-  const std::vector<float>& w,
-  bool reuse,
-  const LICRegion& region,
-  float* out,
-  double doneBefore,
-  double share,
-  const LICProgress& progress)
+bool RunPass(const LICWindow& win, const float* vectors, const float* texture,
+  const LICParameters& p, const std::vector<float>& w, bool reuse, const LICRegion& region,
+  float* out, double doneBefore, double share, const LICProgress& progress)
 {
-  FieldStepper<Mode, Bound> f{
-    win.Width, win.Height, vectors, texture, static_cast<float>(p.StepSize), p.NormalizeVectors
-  };
+  FieldStepper<Mode, Bound> f{ win.Width, win.Height, vectors, texture,
+    static_cast<float>(p.StepSize), p.NormalizeVectors, win.OriginX, win.OriginY };
   using Pass = LICPass<Mode, Bound, Integrator>;
-  return reuse
-    ? Pass::Reuse(
-        f, win, p.KernelHalfLength, p.StreamlineExtension, region, out, doneBefore, share, progress)
-    : Pass::PerPixel(f, w, region, out, doneBefore, share, progress);
+  return reuse ? Pass::Reuse(f, win, p.KernelHalfLength, p.StreamlineExtension, region, out,
+                   doneBefore, share, progress)
+               : Pass::PerPixel(f, w, region, out, doneBefore, share, progress);
 }
 
 template <LICVectorMode Mode, LICBoundary Bound>
-bool DispatchIntegrator(LICIntegrator integrator,
-  const LICWindow& win,
-  const float* vectors,
-  const float* texture,
-  const LICParameters& p,
-  const std::vector<float>& w,
-  bool reuse,
-  const LICRegion& region,
-  float* out,
-  double done,
-  double share,
-  const LICProgress& progress)
+bool DispatchIntegrator(LICIntegrator integrator, const LICWindow& win, const float* vectors,
+  const float* texture, const LICParameters& p, const std::vector<float>& w, bool reuse,
+  const LICRegion& region, float* out, double done, double share, const LICProgress& progress)
 {
   switch (integrator)
   {
@@ -510,17 +480,9 @@ bool DispatchIntegrator(LICIntegrator integrator,
   }
 }
 
-bool Dispatch(const LICWindow& win,
-  const float* vectors,
-  const float* texture,
-  const LICParameters& p,
-  const std::vector<float>& w,
-  bool reuse,
-  const LICRegion& region,
-  float* out,
-  double done,
-  double share,
-  const LICProgress& progress)
+bool Dispatch(const LICWindow& win, const float* vectors, const float* texture,
+  const LICParameters& p, const std::vector<float>& w, bool reuse, const LICRegion& region,
+  float* out, double done, double share, const LICProgress& progress)
 {
   const bool orientation = p.VectorMode == LICVectorMode::Orientation;
   const bool periodic = p.Boundary == LICBoundary::Periodic;
@@ -532,11 +494,10 @@ bool Dispatch(const LICWindow& win,
       : DispatchIntegrator<LICVectorMode::Orientation, LICBoundary::Stop>(
           p.Integrator, win, vectors, texture, p, w, reuse, region, out, done, share, progress);
   }
-  return periodic
-    ? DispatchIntegrator<LICVectorMode::Velocity, LICBoundary::Periodic>(
-        p.Integrator, win, vectors, texture, p, w, reuse, region, out, done, share, progress)
-    : DispatchIntegrator<LICVectorMode::Velocity, LICBoundary::Stop>(
-        p.Integrator, win, vectors, texture, p, w, reuse, region, out, done, share, progress);
+  return periodic ? DispatchIntegrator<LICVectorMode::Velocity, LICBoundary::Periodic>(p.Integrator,
+                      win, vectors, texture, p, w, reuse, region, out, done, share, progress)
+                  : DispatchIntegrator<LICVectorMode::Velocity, LICBoundary::Stop>(p.Integrator,
+                      win, vectors, texture, p, w, reuse, region, out, done, share, progress);
 }
 
 bool UsesReuse(const LICParameters& p)
@@ -623,12 +584,8 @@ void PrepareLICVectors(float* vectors, std::int64_t count, bool normalize)
     });
 }
 
-bool ComputeLineIntegralConvolution(const LICWindow& win,
-  const float* vectors,
-  const float* texture,
-  const LICParameters& p,
-  const LICRegion& region,
-  float* output,
+bool ComputeLineIntegralConvolution(const LICWindow& win, const float* vectors,
+  const float* texture, const LICParameters& p, const LICRegion& region, float* output,
   const LICProgress& progress)
 {
   if (win.Width <= 0 || win.Height <= 0 || !vectors || !texture || !output || region.X0 < 0 ||
@@ -656,17 +613,8 @@ bool ComputeLineIntegralConvolution(const LICWindow& win,
       next.resize(static_cast<size_t>(win.Width) * win.Height);
       dst = next.data();
     }
-    if (!Dispatch(win,
-          vectors,
-          src,
-          p,
-          w,
-          reuse,
-          lastPass ? region : all,
-          dst,
-          static_cast<double>(it) / iterations,
-          1.0 / iterations,
-          progress))
+    if (!Dispatch(win, vectors, src, p, w, reuse, lastPass ? region : all, dst,
+          static_cast<double>(it) / iterations, 1.0 / iterations, progress))
     {
       return false;
     }

@@ -139,12 +139,8 @@ using LICProgress = std::function<bool(double)>;
  * last one is restricted to `region`. Runs in parallel with cv::parallel_for_; the
  * result does not depend on the number of threads.
  */
-bool ComputeLineIntegralConvolution(const LICWindow& window,
-  const float* vectors,
-  const float* texture,
-  const LICParameters& parameters,
-  const LICRegion& region,
-  float* output,
+bool ComputeLineIntegralConvolution(const LICWindow& window, const float* vectors,
+  const float* texture, const LICParameters& parameters, const LICRegion& region, float* output,
   const LICProgress& progress = LICProgress());
 
 /**

@@ -8,13 +8,8 @@ namespace accentpencil
 namespace core
 {
 
-void FillWhiteNoise(float* out,
-  int width,
-  int height,
-  std::int64_t originX,
-  std::int64_t originY,
-  std::int64_t k,
-  std::uint64_t seed)
+void FillWhiteNoise(float* out, int width, int height, std::int64_t originX, std::int64_t originY,
+  std::int64_t k, std::uint64_t seed)
 {
   cv::parallel_for_(cv::Range(0, height),
     [&](const cv::Range& rows)

@@ -41,13 +41,8 @@ inline float WhiteNoise(std::uint64_t seed, std::int64_t i, std::int64_t j, std:
  * Fill a W x H window whose pixel (0, 0) is global pixel (originX, originY) with
  * white noise; `k` is the global index along the collapsed third axis.
  */
-void FillWhiteNoise(float* out,
-  int width,
-  int height,
-  std::int64_t originX,
-  std::int64_t originY,
-  std::int64_t k,
-  std::uint64_t seed);
+void FillWhiteNoise(float* out, int width, int height, std::int64_t originX, std::int64_t originY,
+  std::int64_t k, std::uint64_t seed);
 
 } // namespace core
 } // namespace accentpencil

@@ -76,11 +76,8 @@ std::string TemporaryDirectory()
   return ACCENTPENCIL_BINARY_DIR "/Testing/Temporary";
 }
 
-bool CompareWithBaseline(const std::string& name,
-  vtkImageData* image,
-  const char* arrayName,
-  int pixelTolerance,
-  double maxBadFraction)
+bool CompareWithBaseline(const std::string& name, vtkImageData* image, const char* arrayName,
+  int pixelTolerance, double maxBadFraction)
 {
   auto actual = ToGrey8(image, arrayName);
   if (!actual)

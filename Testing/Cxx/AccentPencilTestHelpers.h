@@ -32,11 +32,8 @@ std::string SourceDirectory();
 std::string TemporaryDirectory();
 
 /// Compare array `arrayName` of `image` (values in [0, 1]) with baseline `name`.
-bool CompareWithBaseline(const std::string& name,
-  vtkImageData* image,
-  const char* arrayName,
-  int pixelTolerance = 2,
-  double maxBadFraction = 0.001);
+bool CompareWithBaseline(const std::string& name, vtkImageData* image, const char* arrayName,
+  int pixelTolerance = 2, double maxBadFraction = 0.001);
 
 /// Records vtkCommand::ErrorEvent / WarningEvent messages instead of printing them.
 class ErrorRecorder : public vtkCommand

@@ -6,6 +6,7 @@
 
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
+#include "vtkImageClip.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
@@ -83,13 +84,17 @@ vtkSmartPointer<vtkFloatArray> RunLIC(vtkImageData* image, vtkLineIntegralConvol
 }
 
 /// LIC of `piece` (an extent request) through the pipeline.
-vtkSmartPointer<vtkImageData> RunPiece(vtkImageData* image,
-  vtkLineIntegralConvolution* lic,
-  const int extent[6])
+vtkSmartPointer<vtkImageData> RunPiece(
+  vtkImageData* image, vtkLineIntegralConvolution* lic, const int extent[6])
 {
+  // The clip hands the filter exactly the extent it asks for (as a streaming reader or
+  // an MPI rank would), so a filter that pads too little gets too little data.
   vtkNew<vtkTrivialProducer> producer;
   producer->SetOutput(image);
-  lic->SetInputConnection(producer->GetOutputPort());
+  vtkNew<vtkImageClip> clip;
+  clip->SetInputConnection(producer->GetOutputPort());
+  clip->ClipDataOn();
+  lic->SetInputConnection(clip->GetOutputPort());
   lic->UpdateExtent(extent);
   auto out = vtkSmartPointer<vtkImageData>::New();
   out->DeepCopy(lic->GetOutput());
@@ -272,8 +277,7 @@ TEST(LineIntegralConvolution, ScalarTypesAndTwoComponentArraysGiveTheSamePicture
   vtkNew<vtkFloatArray> reference;
   reference->DeepCopy(RunLIC(MakeField<vtkFloatArray>(50, 40, 2, f), lic));
   std::vector<vtkSmartPointer<vtkImageData>> variants = { MakeField<vtkDoubleArray>(50, 40, 2, f),
-    MakeField<vtkShortArray>(50, 40, 2, f),
-    MakeField<vtkFloatArray>(50, 40, 2, f, 2) };
+    MakeField<vtkShortArray>(50, 40, 2, f), MakeField<vtkFloatArray>(50, 40, 2, f, 2) };
   for (auto& image : variants)
   {
     vtkNew<vtkLineIntegralConvolution> other;
@@ -375,15 +379,11 @@ TEST(LineIntegralConvolution, BadInputGivesAClearErrorNotACrash)
   }
   cases.push_back({ "empty image", vtkSmartPointer<vtkImageData>::New(), nullptr });
   cases.push_back({ "1x1 image",
-    MakeField(1, 1, 2, [](int, int, double& u, double& w) { u = 1, w = 0; }),
-    nullptr });
+    MakeField(1, 1, 2, [](int, int, double& u, double& w) { u = 1, w = 0; }), nullptr });
   cases.push_back({ "1xN image",
-    MakeField(1, 9, 2, [](int, int, double& u, double& w) { u = 0, w = 1; }),
-    nullptr });
+    MakeField(1, 9, 2, [](int, int, double& u, double& w) { u = 0, w = 1; }), nullptr });
   cases.push_back({ "NaN and infinite vectors",
-    MakeField(30,
-      30,
-      2,
+    MakeField(30, 30, 2,
       [](int i, int j, double& u, double& w)
       {
         u = (i + j) % 3 ? std::numeric_limits<double>::quiet_NaN() : 1.0;
@@ -391,8 +391,7 @@ TEST(LineIntegralConvolution, BadInputGivesAClearErrorNotACrash)
       }),
     nullptr });
   cases.push_back({ "zero vectors",
-    MakeField(30, 30, 2, [](int, int, double& u, double& w) { u = w = 0; }),
-    nullptr });
+    MakeField(30, 30, 2, [](int, int, double& u, double& w) { u = w = 0; }), nullptr });
   for (const Case& c : cases)
   {
     vtkNew<vtkLineIntegralConvolution> lic;

@@ -50,8 +50,7 @@ struct Field
 
 Field Circular(int n)
 {
-  return Field(n,
-    n,
+  return Field(n, n,
     [n](float x, float y, float& vx, float& vy)
     {
       vx = -(y - 0.5f * n);
@@ -89,9 +88,7 @@ double MeanSquaredStep(const std::vector<float>& img, int n, bool tangent)
 TEST(LICCore, UniformFieldIsTheKernelWeightedAverageAlongTheField)
 {
   Field f(64, 32, [](float, float, float& vx, float& vy) { vx = 3.f, vy = 0.f; });
-  for (LICKernelShape shape : { LICKernelShape::Box,
-         LICKernelShape::Triangle,
-         LICKernelShape::Hann,
+  for (LICKernelShape shape : { LICKernelShape::Box, LICKernelShape::Triangle, LICKernelShape::Hann,
          LICKernelShape::Gaussian })
   {
     for (LICIntegrator integrator :
@@ -154,8 +151,7 @@ TEST(LICCore, CircularFieldGivesStreaksAlongCircles)
 TEST(LICCore, OrientationModeIgnoresTheSignOfTheField)
 {
   const int n = 96;
-  Field consistent(n,
-    n,
+  Field consistent(n, n,
     [](float x, float y, float& vx, float& vy)
     {
       // No critical point: near one a direction field legitimately differs.
@@ -250,12 +246,8 @@ TEST(LICCore, StreamlineReuseRegionEqualsTheWhole)
   const std::vector<float> whole = f.LIC(p);
   std::vector<float> v = f.V, part(192 * 192, -1.f);
   PrepareLICVectors(v.data(), 192 * 192, true);
-  ASSERT_TRUE(ComputeLineIntegralConvolution(LICWindow{ 192, 192, 0, 0 },
-    v.data(),
-    f.T.data(),
-    p,
-    LICRegion{ 64, 128, 64, 128 },
-    part.data()));
+  ASSERT_TRUE(ComputeLineIntegralConvolution(LICWindow{ 192, 192, 0, 0 }, v.data(), f.T.data(), p,
+    LICRegion{ 64, 128, 64, 128 }, part.data()));
   for (int j = 64; j < 128; ++j)
   {
     for (int i = 64; i < 128; ++i)
