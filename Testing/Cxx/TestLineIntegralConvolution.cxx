@@ -83,6 +83,17 @@ vtkSmartPointer<vtkFloatArray> RunLIC(vtkImageData* image, vtkLineIntegralConvol
   return vtkFloatArray::SafeDownCast(lic->GetOutput()->GetPointData()->GetArray("LIC"));
 }
 
+/// Every value of `actual` equals the same value of `expected`, bit for bit.
+void ExpectSameValues(vtkFloatArray* actual, vtkFloatArray* expected, const std::string& what = "")
+{
+  ASSERT_NE(actual, nullptr) << what;
+  ASSERT_EQ(actual->GetNumberOfTuples(), expected->GetNumberOfTuples()) << what;
+  for (vtkIdType i = 0; i < actual->GetNumberOfTuples(); ++i)
+  {
+    ASSERT_EQ(actual->GetValue(i), expected->GetValue(i)) << what << " at " << i;
+  }
+}
+
 /// LIC of `piece` (an extent request) through the pipeline.
 vtkSmartPointer<vtkImageData> RunPiece(
   vtkImageData* image, vtkLineIntegralConvolution* lic, const int extent[6])
@@ -214,12 +225,7 @@ TEST(LineIntegralConvolution, WorksInTheXZAndYZPlanes)
   {
     auto image = MakeField(90, 70, normal, Swirl);
     vtkNew<vtkLineIntegralConvolution> other;
-    auto out = RunLIC(image, other);
-    ASSERT_NE(out, nullptr) << "normal " << normal;
-    for (vtkIdType i = 0; i < out->GetNumberOfTuples(); ++i)
-    {
-      ASSERT_EQ(out->GetValue(i), reference->GetValue(i)) << "normal " << normal;
-    }
+    ExpectSameValues(RunLIC(image, other), reference, "normal " + std::to_string(normal));
     ExpectPiecesEqualWhole(image, other);
   }
 }
@@ -234,12 +240,7 @@ TEST(LineIntegralConvolution, ThreadCountDoesNotChangeThePicture)
     two->SetAlgorithm(algorithm);
     one->SetNumberOfThreads(1);
     two->SetNumberOfThreads(2);
-    auto a = RunLIC(image, one);
-    auto b = RunLIC(image, two);
-    for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
-    {
-      ASSERT_EQ(a->GetValue(i), b->GetValue(i));
-    }
+    ExpectSameValues(RunLIC(image, one), RunLIC(image, two), "1 vs 2 threads");
   }
 }
 
@@ -283,12 +284,8 @@ TEST(LineIntegralConvolution, ScalarTypesAndTwoComponentArraysGiveTheSamePicture
     vtkNew<vtkLineIntegralConvolution> other;
     // By name: a 2-component array cannot be the active vectors.
     other->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Velocity");
-    auto out = RunLIC(image, other);
-    ASSERT_NE(out, nullptr);
-    for (vtkIdType i = 0; i < out->GetNumberOfTuples(); ++i)
-    {
-      ASSERT_EQ(out->GetValue(i), reference->GetValue(i));
-    }
+    ExpectSameValues(
+      RunLIC(image, other), reference, image->GetPointData()->GetArray(0)->GetClassName());
   }
 }
 
@@ -299,12 +296,7 @@ TEST(LineIntegralConvolution, SpacingIsRespected)
   world->SetSpacing(1, 2, 1);
   auto index = MakeField(60, 60, 2, [](int, int, double& u, double& w) { u = 1, w = 1; });
   vtkNew<vtkLineIntegralConvolution> a, b;
-  auto out = RunLIC(world, a);
-  auto ref = RunLIC(index, b);
-  for (vtkIdType i = 0; i < out->GetNumberOfTuples(); ++i)
-  {
-    ASSERT_EQ(out->GetValue(i), ref->GetValue(i));
-  }
+  ExpectSameValues(RunLIC(world, a), RunLIC(index, b), "spacing");
 }
 
 TEST(LineIntegralConvolution, TextureInputIsConvolved)
