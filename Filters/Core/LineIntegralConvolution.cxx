@@ -4,7 +4,6 @@
 #include <opencv2/core.hpp>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <limits>
 
