@@ -3,6 +3,10 @@
 
 #include <opencv2/core.hpp>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -31,93 +35,187 @@ inline float WrapCoordinate(float x, int n)
   return x < 0.f ? x + static_cast<float>(n) : x;
 }
 
+/// floor() for finite floats that fit an int. Without SSE4.1 std::floor is a long
+/// software sequence, and it sits in the innermost loop.
+inline int FastFloor(float x)
+{
+  const int i = static_cast<int>(x);
+  return x < static_cast<float>(i) ? i - 1 : i;
+}
+
+/// A bilinear lookup: the padded index of the lower-left corner and the fractions.
+struct Cell
+{
+  std::int64_t Id;
+  float Fx, Fy;
+};
+
+/**
+ * Copy a W x H window of `components`-vectors into a (W + 1) x (H + 1) buffer whose
+ * extra column and row repeat the last ones (Stop) or the first ones (Periodic), so
+ * that the four corners of every bilinear cell are at Id, Id + 1, Id + S, Id + S + 1
+ * (S = W + 1): no edge cases, and each row pair is one contiguous load.
+ */
+void PadWindow(
+  const float* src, int W, int H, int components, bool periodic, std::vector<float>& dst)
+{
+  const std::int64_t S = W + 1;
+  dst.resize(static_cast<size_t>(S) * (H + 1) * components);
+  cv::parallel_for_(cv::Range(0, H + 1),
+    [&](const cv::Range& rows)
+    {
+      for (int j = rows.start; j < rows.end; ++j)
+      {
+        const int sj = j < H ? j : (periodic ? 0 : H - 1);
+        const float* in = src + static_cast<std::int64_t>(sj) * W * components;
+        float* out = dst.data() + j * S * components;
+        std::copy(in, in + static_cast<std::int64_t>(W) * components, out);
+        const float* extra = in + (periodic ? 0 : static_cast<std::int64_t>(W - 1) * components);
+        std::copy(extra, extra + components, out + static_cast<std::int64_t>(W) * components);
+      }
+    });
+}
+
 /// Bilinear sampling of the window, and one integration step along the field.
 /// Templated on what changes the inner loop, so the hot path has no mode branches.
 template <LICVectorMode Mode, LICBoundary Bound>
 struct FieldStepper
 {
+  FieldStepper(
+    int w, int h, const float* v, const float* t, float step, bool normalize, int ox, int oy)
+    : W(w)
+    , H(h)
+    , S(w + 1)
+    , V(v)
+    , T(t)
+    , Step(step)
+    , Normalize(normalize)
+    , OX(ox)
+    , OY(oy)
+    , XMin(static_cast<float>(ox))
+    , YMin(static_cast<float>(oy))
+    , XMax(static_cast<float>(ox + w - 1))
+    , YMax(static_cast<float>(oy + h - 1))
+    , IMax(std::max(w - 2, 0))
+    , JMax(std::max(h - 2, 0))
+  {
+  }
+
   int W, H;
-  const float* V;
-  const float* T;
+  std::int64_t S; ///< row stride of the padded buffers (see PadWindow)
+  const float* V; ///< padded vectors, interleaved
+  const float* T; ///< padded texture
   float Step;
   bool Normalize;
   /// Global index of window pixel (0, 0). Positions are kept in global coordinates so
   /// that every piece of an image does exactly the same float arithmetic as the whole.
   int OX, OY;
+  float XMin, YMin, XMax, YMax; ///< the window in global coordinates
+  int IMax, JMax;               ///< the last lower-left corner of a bilinear cell
 
-  /// Corner indices and weights of a bilinear lookup; false if outside (Stop).
-  inline bool Corners(
-    float& x, float& y, int& i0, int& i1, int& j0, int& j1, float& fx, float& fy) const
+  /// True if (x, y) may be sampled: inside the window (Stop), always (Periodic).
+  /// Comparisons with NaN are false, so NaN positions are outside.
+  inline bool Inside(float x, float y) const
   {
+    return Bound == LICBoundary::Periodic || (x >= XMin && y >= YMin && x <= XMax && y <= YMax);
+  }
+
+  /// The bilinear cell of (x, y), which must be Inside.
+  inline Cell Locate(float x, float y) const
+  {
+    Cell c;
     if (Bound == LICBoundary::Periodic)
     {
       x = WrapCoordinate(x - OX, W); // the window is the whole domain here
       y = WrapCoordinate(y - OY, H);
-      i0 = std::min(static_cast<int>(x), W - 1);
-      j0 = std::min(static_cast<int>(y), H - 1);
-      fx = x - i0;
-      fy = y - j0;
-      i1 = i0 + 1 == W ? 0 : i0 + 1;
-      j1 = j0 + 1 == H ? 0 : j0 + 1;
-      return true;
+      const int i0 = std::min(static_cast<int>(x), W - 1);
+      const int j0 = std::min(static_cast<int>(y), H - 1);
+      c.Fx = x - i0;
+      c.Fy = y - j0;
+      c.Id = j0 * S + i0;
+      return c;
     }
-    // The negated comparisons also reject NaN positions.
-    if (!(x >= OX && y >= OY && x <= OX + W - 1 && y <= OY + H - 1))
-    {
-      return false;
-    }
-    i0 = std::min(static_cast<int>(std::floor(x)) - OX, std::max(W - 2, 0));
-    j0 = std::min(static_cast<int>(std::floor(y)) - OY, std::max(H - 2, 0));
-    fx = x - static_cast<float>(i0 + OX);
-    fy = y - static_cast<float>(j0 + OY);
-    i1 = std::min(i0 + 1, W - 1);
-    j1 = std::min(j0 + 1, H - 1);
-    return true;
+    const int i0 = std::min(FastFloor(x) - OX, IMax);
+    const int j0 = std::min(FastFloor(y) - OY, JMax);
+    c.Fx = x - static_cast<float>(i0 + OX);
+    c.Fy = y - static_cast<float>(j0 + OY);
+    c.Id = j0 * S + i0;
+    return c;
   }
 
-  inline float Texture(float x, float y) const
+  inline float Texture(const Cell& c) const
   {
-    int i0, i1, j0, j1;
-    float fx, fy;
-    Corners(x, y, i0, i1, j0, j1, fx, fy);
-    const float* r0 = T + static_cast<std::int64_t>(j0) * W;
-    const float* r1 = T + static_cast<std::int64_t>(j1) * W;
-    const float a = r0[i0] + fx * (r0[i1] - r0[i0]);
-    const float b = r1[i0] + fx * (r1[i1] - r1[i0]);
-    return a + fy * (b - a);
+    const float* r0 = T + c.Id;
+    const float* r1 = r0 + S;
+    const float a = r0[0] + c.Fx * (r0[1] - r0[0]);
+    const float b = r1[0] + c.Fx * (r1[1] - r1[0]);
+    return a + c.Fy * (b - a);
   }
 
-  /// The step vector at (x, y): `sign` orients a velocity field (+1 forward, -1
+  /// The texture at window pixel (i, j).
+  inline float TextureAt(int i, int j) const { return T[j * S + i]; }
+
+  /// The step vector in cell `c`: `sign` orients a velocity field (+1 forward, -1
   /// backward); an orientation field is flipped to agree with (rx, ry) instead.
-  inline bool Direction(
-    float x, float y, float sign, float rx, float ry, float& dx, float& dy) const
+  /// False at a zero vector.
+  inline bool Direction(const Cell& c, float sign, float rx, float ry, float& dx, float& dy) const
   {
-    int i0, i1, j0, j1;
-    float fx, fy;
-    if (!Corners(x, y, i0, i1, j0, j1, fx, fy))
-    {
-      return false;
-    }
-    const float* c00 = V + 2 * (static_cast<std::int64_t>(j0) * W + i0);
-    const float* c10 = V + 2 * (static_cast<std::int64_t>(j0) * W + i1);
-    const float* c01 = V + 2 * (static_cast<std::int64_t>(j1) * W + i0);
-    const float* c11 = V + 2 * (static_cast<std::int64_t>(j1) * W + i1);
-    const float w00 = (1.f - fx) * (1.f - fy), w10 = fx * (1.f - fy);
-    const float w01 = (1.f - fx) * fy, w11 = fx * fy;
+    // Rows of the cell: (x00 y00 x10 y10) and (x01 y01 x11 y11), interpolated
+    // vertically, then horizontally.
     float vx, vy;
+#if defined(__SSE2__)
+    __m128 lo = _mm_loadu_ps(V + 2 * c.Id);
+    __m128 hi = _mm_loadu_ps(V + 2 * (c.Id + S));
     if (Mode == LICVectorMode::Orientation)
     {
       // A line field has no sign: align every corner with the reference direction
       // before interpolating, or opposite corners would cancel.
-      auto s = [rx, ry](const float* c) { return c[0] * rx + c[1] * ry < 0.f ? -1.f : 1.f; };
-      const float s00 = w00 * s(c00), s10 = w10 * s(c10), s01 = w01 * s(c01), s11 = w11 * s(c11);
-      vx = s00 * c00[0] + s10 * c10[0] + s01 * c01[0] + s11 * c11[0];
-      vy = s00 * c00[1] + s10 * c10[1] + s01 * c01[1] + s11 * c11[1];
+      const __m128 r = _mm_setr_ps(rx, ry, rx, ry);
+      const __m128 signBit = _mm_set1_ps(-0.f);
+      auto align = [&](__m128 row)
+      {
+        const __m128 p = _mm_mul_ps(row, r);
+        const __m128 dot = _mm_add_ps(p, _mm_shuffle_ps(p, p, _MM_SHUFFLE(2, 3, 0, 1)));
+        return _mm_xor_ps(row, _mm_and_ps(_mm_cmplt_ps(dot, _mm_setzero_ps()), signBit));
+      };
+      lo = align(lo);
+      hi = align(hi);
     }
-    else
+    const __m128 col = _mm_add_ps(lo, _mm_mul_ps(_mm_set1_ps(c.Fy), _mm_sub_ps(hi, lo)));
+    const __m128 right = _mm_movehl_ps(col, col);
+    const __m128 v = _mm_add_ps(col, _mm_mul_ps(_mm_set1_ps(c.Fx), _mm_sub_ps(right, col)));
+    vx = _mm_cvtss_f32(v);
+    vy = _mm_cvtss_f32(_mm_shuffle_ps(v, v, _MM_SHUFFLE(1, 1, 1, 1)));
+#else
+    float lo[4], hi[4];
+    std::copy(V + 2 * c.Id, V + 2 * c.Id + 4, lo);
+    std::copy(V + 2 * (c.Id + S), V + 2 * (c.Id + S) + 4, hi);
+    if (Mode == LICVectorMode::Orientation)
     {
-      vx = sign * (w00 * c00[0] + w10 * c10[0] + w01 * c01[0] + w11 * c11[0]);
-      vy = sign * (w00 * c00[1] + w10 * c10[1] + w01 * c01[1] + w11 * c11[1]);
+      for (float* row : { lo, hi })
+      {
+        for (int k = 0; k < 4; k += 2)
+        {
+          if (row[k] * rx + row[k + 1] * ry < 0.f)
+          {
+            row[k] = -row[k];
+            row[k + 1] = -row[k + 1];
+          }
+        }
+      }
+    }
+    float col[4];
+    for (int k = 0; k < 4; ++k)
+    {
+      col[k] = lo[k] + c.Fy * (hi[k] - lo[k]);
+    }
+    vx = col[0] + c.Fx * (col[2] - col[0]);
+    vy = col[1] + c.Fx * (col[3] - col[1]);
+#endif
+    if (Mode == LICVectorMode::Velocity)
+    {
+      vx *= sign;
+      vy *= sign;
     }
     const float len2 = vx * vx + vy * vy;
     if (!(len2 > 1e-20f))
@@ -134,19 +232,28 @@ struct FieldStepper
     return true;
   }
 
-  /// Advance (x, y) by one step; (rx, ry) is the last step's direction.
+  /// The step vector at (x, y); false outside the domain or at a zero vector.
+  inline bool DirectionAt(
+    float x, float y, float sign, float rx, float ry, float& dx, float& dy) const
+  {
+    return Inside(x, y) && Direction(Locate(x, y), sign, rx, ry, dx, dy);
+  }
+
+  /// Advance (x, y), whose cell is `cell`, by one step; (rx, ry) is the last step's
+  /// direction. On success `cell` is the new position's, ready for its texture sample
+  /// and the next step, so each position is located once.
   template <LICIntegrator Integrator>
-  inline bool Advance(float& x, float& y, float sign, float& rx, float& ry) const
+  inline bool Advance(float& x, float& y, Cell& cell, float sign, float& rx, float& ry) const
   {
     float k1x, k1y;
-    if (!Direction(x, y, sign, rx, ry, k1x, k1y))
+    if (!Direction(cell, sign, rx, ry, k1x, k1y))
     {
       return false;
     }
     float dx = k1x, dy = k1y;
     if (Integrator == LICIntegrator::RungeKutta2)
     {
-      if (!Direction(x + 0.5f * k1x, y + 0.5f * k1y, sign, k1x, k1y, dx, dy))
+      if (!DirectionAt(x + 0.5f * k1x, y + 0.5f * k1y, sign, k1x, k1y, dx, dy))
       {
         return false;
       }
@@ -154,9 +261,9 @@ struct FieldStepper
     else if (Integrator == LICIntegrator::RungeKutta4)
     {
       float k2x, k2y, k3x, k3y, k4x, k4y;
-      if (!Direction(x + 0.5f * k1x, y + 0.5f * k1y, sign, k1x, k1y, k2x, k2y) ||
-        !Direction(x + 0.5f * k2x, y + 0.5f * k2y, sign, k2x, k2y, k3x, k3y) ||
-        !Direction(x + k3x, y + k3y, sign, k3x, k3y, k4x, k4y))
+      if (!DirectionAt(x + 0.5f * k1x, y + 0.5f * k1y, sign, k1x, k1y, k2x, k2y) ||
+        !DirectionAt(x + 0.5f * k2x, y + 0.5f * k2y, sign, k2x, k2y, k3x, k3y) ||
+        !DirectionAt(x + k3x, y + k3y, sign, k3x, k3y, k4x, k4y))
       {
         return false;
       }
@@ -164,8 +271,7 @@ struct FieldStepper
       dy = (k1y + 2.f * (k2y + k3y) + k4y) / 6.f;
     }
     const float nx = x + dx, ny = y + dy;
-    if (Bound == LICBoundary::Stop &&
-      !(nx >= OX && ny >= OY && nx <= OX + W - 1 && ny <= OY + H - 1))
+    if (!Inside(nx, ny))
     {
       return false;
     }
@@ -173,6 +279,7 @@ struct FieldStepper
     y = ny;
     rx = dx;
     ry = dy;
+    cell = Locate(nx, ny);
     return true;
   }
 
@@ -181,7 +288,7 @@ struct FieldStepper
   /// not depend on the sign stored at the seed.
   inline bool Seed(int i, int j, float& rx, float& ry) const
   {
-    const float* c = V + 2 * (static_cast<std::int64_t>(j) * W + i);
+    const float* c = V + 2 * (j * S + i);
     rx = c[0];
     ry = c[1];
     if (!(rx * rx + ry * ry > 1e-20f))
@@ -246,7 +353,7 @@ struct LICPass
             bool seeded[Lanes];
             for (int l = 0; l < n; ++l)
             {
-              const float tc = f.T[static_cast<std::int64_t>(j) * f.W + i0 + l];
+              const float tc = f.TextureAt(i0 + l, j);
               const bool ok = std::isfinite(tc);
               sum[l] = ok ? w[0] * tc : 0.f;
               wsum[l] = ok ? w[0] : 0.f;
@@ -255,12 +362,14 @@ struct LICPass
             for (int sign = 1; sign >= -1; sign -= 2)
             {
               float x[Lanes], y[Lanes], rx[Lanes], ry[Lanes];
+              Cell cell[Lanes];
               bool alive[Lanes];
               int live = 0;
               for (int l = 0; l < n; ++l)
               {
                 x[l] = static_cast<float>(f.OX + i0 + l);
                 y[l] = static_cast<float>(f.OY + j);
+                cell[l] = f.Locate(x[l], y[l]);
                 rx[l] = sign * sx[l];
                 ry[l] = sign * sy[l];
                 alive[l] = seeded[l];
@@ -275,13 +384,13 @@ struct LICPass
                     continue;
                   }
                   if (!f.template Advance<Integrator>(
-                        x[l], y[l], static_cast<float>(sign), rx[l], ry[l]))
+                        x[l], y[l], cell[l], static_cast<float>(sign), rx[l], ry[l]))
                   {
                     alive[l] = false;
                     --live;
                     continue;
                   }
-                  const float t = f.Texture(x[l], y[l]);
+                  const float t = f.Texture(cell[l]);
                   if (std::isfinite(t))
                   {
                     sum[l] += w[k] * t;
@@ -355,7 +464,7 @@ struct LICPass
               const int c = maxSamples;
               px[c] = static_cast<float>(f.OX + i);
               py[c] = static_cast<float>(f.OY + j);
-              tex[c] = f.T[static_cast<std::int64_t>(j) * f.W + i];
+              tex[c] = f.TextureAt(i, j);
               int reach[2] = { 0, 0 };
               bool stopped[2] = { true, true };
               float sx, sy;
@@ -365,11 +474,13 @@ struct LICPass
                 {
                   const int sign = side == 0 ? 1 : -1;
                   float x = px[c], y = py[c], rx = sign * sx, ry = sign * sy;
+                  Cell cell = f.Locate(x, y);
                   int traced = 0;
                   bool physical = false;
                   for (int k = 1; k <= maxSamples; ++k)
                   {
-                    if (!f.template Advance<Integrator>(x, y, static_cast<float>(sign), rx, ry))
+                    if (!f.template Advance<Integrator>(
+                          x, y, cell, static_cast<float>(sign), rx, ry))
                     {
                       physical = true;
                       break;
@@ -385,7 +496,7 @@ struct LICPass
                     const int s = c + sign * k;
                     px[s] = x;
                     py[s] = y;
-                    tex[s] = f.Texture(x, y);
+                    tex[s] = f.Texture(cell);
                     traced = k;
                   }
                   reach[side] = traced;
@@ -401,13 +512,20 @@ struct LICPass
                 prefix[s + 1] = prefix[s] + (ok ? tex[s] : 0.f);
                 count[s + 1] = count[s] + (ok ? 1 : 0);
               }
-              // Samples whose full kernel was traced (or cut by a real stop) serve.
-              const int lo = stopped[1] ? first : first + L;
-              const int hi = stopped[0] ? last : last - L;
-              for (int s = lo; s <= hi; ++s)
+              // Samples whose full kernel was traced (or cut by a real stop) serve the
+              // pixel they fall in; each pixel keeps the sample nearest its centre.
+              auto boxValue = [&](int s)
               {
-                int qi = static_cast<int>(std::lround(px[s])) - f.OX;
-                int qj = static_cast<int>(std::lround(py[s])) - f.OY;
+                const int a = std::max(first, s - L), b = std::min(last, s + L) + 1;
+                const int nv = count[b] - count[a];
+                return nv > 0 ? static_cast<float>((prefix[b] - prefix[a]) / nv) : 0.f;
+              };
+              auto serve = [&](int s)
+              {
+                const float x = px[s], y = py[s];
+                const int gi = FastFloor(x + 0.5f), gj = FastFloor(y + 0.5f);
+                int qi = gi - f.OX;
+                int qj = gj - f.OY;
                 if (Bound == LICBoundary::Periodic)
                 {
                   qi = Wrap(qi, f.W);
@@ -415,20 +533,22 @@ struct LICPass
                 }
                 if (qi < x0 || qi >= x1 || qj < y0 || qj >= y1)
                 {
-                  continue;
+                  return;
                 }
                 const int q = (qj - y0) * tw + (qi - x0);
-                const float ex = px[s] - std::round(px[s]);
-                const float ey = py[s] - std::round(py[s]);
+                const float ex = x - static_cast<float>(gi), ey = y - static_cast<float>(gj);
                 const float d = ex * ex + ey * ey;
-                if (d >= bestDistance[q])
+                if (d < bestDistance[q])
                 {
-                  continue;
+                  bestDistance[q] = d;
+                  best[q] = boxValue(s);
                 }
-                const int a = std::max(first, s - L), b = std::min(last, s + L) + 1;
-                const int nv = count[b] - count[a];
-                bestDistance[q] = d;
-                best[q] = nv > 0 ? static_cast<float>((prefix[b] - prefix[a]) / nv) : 0.f;
+              };
+              const int lo = stopped[1] ? first : first + L;
+              const int hi = stopped[0] ? last : last - L;
+              for (int s = lo; s <= hi; ++s)
+              {
+                serve(s);
               }
             }
           }
@@ -601,6 +721,9 @@ bool ComputeLineIntegralConvolution(const LICWindow& win, const float* vectors,
   const bool reuse = UsesReuse(p);
   const int iterations = std::max(1, p.Iterations);
   const LICRegion all{ 0, win.Width, 0, win.Height };
+  const bool periodic = p.Boundary == LICBoundary::Periodic;
+  std::vector<float> paddedVectors, paddedTexture;
+  PadWindow(vectors, win.Width, win.Height, 2, periodic, paddedVectors);
   std::vector<float> current, next;
   const float* src = texture;
   for (int it = 0; it < iterations; ++it)
@@ -612,8 +735,10 @@ bool ComputeLineIntegralConvolution(const LICWindow& win, const float* vectors,
       next.resize(static_cast<size_t>(win.Width) * win.Height);
       dst = next.data();
     }
-    if (!Dispatch(win, vectors, src, p, w, reuse, lastPass ? region : all, dst,
-          static_cast<double>(it) / iterations, 1.0 / iterations, progress))
+    PadWindow(src, win.Width, win.Height, 1, periodic, paddedTexture);
+    if (!Dispatch(win, paddedVectors.data(), paddedTexture.data(), p, w, reuse,
+          lastPass ? region : all, dst, static_cast<double>(it) / iterations, 1.0 / iterations,
+          progress))
     {
       return false;
     }
