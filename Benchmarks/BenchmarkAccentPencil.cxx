@@ -5,11 +5,15 @@
 //
 // Every figure is the median of N runs (default 5) of the VTK filter as a user runs
 // it (array conversion, noise, LIC, output array), on a vortex field.
+#include "vtkDrawMap.h"
 #include "vtkLineIntegralConvolution.h"
+#include "vtkSaliencyMap.h"
 
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
+#include "vtkImageResize.h"
 #include "vtkNew.h"
+#include "vtkPNGReader.h"
 #include "vtkPointData.h"
 
 #include <algorithm>
@@ -83,6 +87,47 @@ double TimeLIC(vtkImageData* image, int threads, int halfLength, int algorithm, 
     });
 }
 
+/// A bundled photograph resized to width x height (bicubic), as unsigned char RGB.
+vtkSmartPointer<vtkImageData> MakePhotograph(int width, int height)
+{
+  vtkNew<vtkPNGReader> reader;
+  reader->SetFileName(ACCENTPENCIL_SOURCE_DIR "/Data/Photographs/chelsea.png");
+  vtkNew<vtkImageResize> resize;
+  resize->SetInputConnection(reader->GetOutputPort());
+  resize->SetOutputDimensions(width, height, 1);
+  resize->Update();
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->DeepCopy(resize->GetOutput());
+  return image;
+}
+
+void BenchmarkSaliency(int width, int height, int repeat, int threads)
+{
+  auto photo = MakePhotograph(width, height);
+  vtkNew<vtkSaliencyMap> saliency;
+  saliency->SetInputData(photo);
+  saliency->Update();
+  const double ms = MedianMilliseconds(repeat,
+    [&]
+    {
+      saliency->Modified();
+      saliency->Update();
+    });
+  Row("Saliency (vtkSaliencyMap)", width, height, "Itti 1998, 42 feature maps", threads, ms);
+  vtkNew<vtkImageData> withSaliency;
+  withSaliency->ShallowCopy(saliency->GetOutput());
+  vtkNew<vtkDrawMap> drawMap;
+  drawMap->SetInputData(withSaliency);
+  drawMap->Update();
+  const double dm = MedianMilliseconds(repeat,
+    [&]
+    {
+      drawMap->Modified();
+      drawMap->Update();
+    });
+  Row("Draw Map (vtkDrawMap)", width, height, "sigma = 1/12 of the larger side", threads, dm);
+}
+
 } // namespace
 
 int main(int argc, char* argv[])
@@ -130,6 +175,11 @@ int main(int argc, char* argv[])
           std::string("box 21, RK2 bilinear, ") + algorithmName[algorithm], threads, ms);
       }
     }
+  }
+  BenchmarkSaliency(962, 642, repeat, cores);
+  if (!quick)
+  {
+    BenchmarkSaliency(4096, 4096, std::min(repeat, 3), cores);
   }
   // Cost against kernel length (full 21..161-sample kernels).
   auto image = MakeVortex(962, 642);

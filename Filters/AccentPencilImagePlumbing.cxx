@@ -6,11 +6,17 @@
 #include "vtkDataArrayRange.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
 #include "vtkPointData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <opencv2/core.hpp>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
+#include <type_traits>
 
 namespace accentpencil
 {
@@ -37,6 +43,33 @@ struct PlaneVectorsWorker
       out[2 * i + 1] = static_cast<float>(static_cast<double>(tuple[cb]) * sb);
       ++i;
     }
+  }
+};
+
+struct ImageWorker
+{
+  template <typename ArrayT>
+  void operator()(ArrayT* array, cv::Mat& out, vtkIdType& nonFinite)
+  {
+    using T = vtk::GetAPIType<ArrayT>;
+    const double scale =
+      std::is_integral<T>::value ? 1.0 / static_cast<double>(std::numeric_limits<T>::max()) : 1.0;
+    const int nc = array->GetNumberOfComponents();
+    const int channels = out.channels();
+    float* dst = out.ptr<float>();
+    vtkIdType i = 0, bad = 0;
+    for (const auto tuple : vtk::DataArrayTupleRange(array))
+    {
+      for (int c = 0; c < channels; ++c)
+      {
+        const double v = static_cast<double>(tuple[std::min(c, nc - 1)]) * scale;
+        const bool ok = std::isfinite(v);
+        bad += ok ? 0 : 1;
+        dst[i * channels + c] = ok ? static_cast<float>(v) : 0.f;
+      }
+      ++i;
+    }
+    nonFinite = bad;
   }
 };
 
@@ -111,6 +144,157 @@ void ExtractComponent(vtkDataArray* array, int component, std::vector<float>& va
   {
     worker(array, component, values.data());
   }
+}
+
+cv::Mat ArrayToImage(
+  vtkDataArray* array, int width, int height, vtkIdType& nonFinite, std::string& error)
+{
+  const int nc = array->GetNumberOfComponents();
+  if (nc < 1 || nc > 4)
+  {
+    error = "the array '" + std::string(array->GetName() ? array->GetName() : "") + "' has " +
+      std::to_string(nc) +
+      " components; an image has 1 (grey), 2 (grey, alpha), 3 (RGB) or 4 (RGBA)";
+    return cv::Mat();
+  }
+  if (array->GetNumberOfTuples() != static_cast<vtkIdType>(width) * height)
+  {
+    error = "the array does not cover the image";
+    return cv::Mat();
+  }
+  cv::Mat image(height, width, nc >= 3 ? CV_32FC3 : CV_32FC1);
+  ImageWorker worker;
+  if (!vtkArrayDispatch::Dispatch::Execute(array, worker, image, nonFinite))
+  {
+    worker(array, image, nonFinite);
+  }
+  return image;
+}
+
+cv::Mat ArrayToMap(vtkDataArray* array, int width, int height, int component)
+{
+  std::vector<float> values;
+  ExtractComponent(array, component, values);
+  cv::Mat map(height, width, CV_32F);
+  for (size_t i = 0; i < values.size() && i < map.total(); ++i)
+  {
+    map.ptr<float>()[i] = std::isfinite(values[i]) ? values[i] : 0.f;
+  }
+  return map;
+}
+
+void RequestWholeExtent(vtkInformationVector* portInputs)
+{
+  for (int c = 0; c < portInputs->GetNumberOfInformationObjects(); ++c)
+  {
+    vtkInformation* info = portInputs->GetInformationObject(c);
+    int whole[6];
+    info->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+    info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), whole, 6);
+  }
+}
+
+int BeginImageRequest(vtkInformationVector** inputVector, vtkInformationVector* outputVector,
+  ImageRequest& request, std::string& error)
+{
+  request.Input = vtkImageData::GetData(inputVector[0]);
+  request.Output = vtkImageData::GetData(outputVector);
+  if (!request.Input || !request.Output)
+  {
+    error = "input and output must be vtkImageData";
+    return -1;
+  }
+  outputVector->GetInformationObject(0)->Get(
+    vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), request.OutputExtent);
+  request.Input->GetExtent(request.InputExtent);
+  request.Output->SetExtent(request.OutputExtent);
+  if (request.Input->GetNumberOfPoints() == 0 || request.Output->GetNumberOfPoints() == 0)
+  {
+    request.Output->SetExtent(0, -1, 0, -1, 0, -1);
+    return 0;
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    if (request.OutputExtent[2 * a] < request.InputExtent[2 * a] ||
+      request.OutputExtent[2 * a + 1] > request.InputExtent[2 * a + 1])
+    {
+      error = "the input does not cover the requested extent";
+      return -1;
+    }
+  }
+  PassImageData(request.Input, request.Output);
+  int whole[6];
+  inputVector[0]->GetInformationObject(0)->Get(
+    vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+  if (!FindImagePlane(whole, request.Plane, error))
+  {
+    return -1;
+  }
+  PlaneSize(request.InputExtent, request.Plane, request.Width, request.Height);
+  return 1;
+}
+
+bool CheckInputArray(vtkDataArray* array, int association, const char* role,
+  std::initializer_list<int> components, std::string& error)
+{
+  if (!array)
+  {
+    error = std::string("No ") + role + " array: select a point-data array with " +
+      "SetInputArrayToProcess(0, ...) (or the Input Array property in ParaView)";
+    return false;
+  }
+  const std::string name = array->GetName() ? array->GetName() : "";
+  if (association != vtkDataObject::FIELD_ASSOCIATION_POINTS)
+  {
+    error = "the " + std::string(role) + " array '" + name +
+      "' is not point data; convert it first (Cell Data to Point Data)";
+    return false;
+  }
+  const int nc = array->GetNumberOfComponents();
+  if (components.size() > 0 &&
+    std::find(components.begin(), components.end(), nc) == components.end())
+  {
+    std::string allowed;
+    for (int c : components)
+    {
+      allowed += (allowed.empty() ? "" : " or ") + std::to_string(c);
+    }
+    error = "the " + std::string(role) + " array '" + name + "' has " + std::to_string(nc) +
+      " component(s); it needs " + allowed;
+    return false;
+  }
+  return true;
+}
+
+vtkDataArray* FallBackToDefaultArray(vtkDataArray* found, vtkInformation* arrayInfo,
+  vtkImageData* input, int attribute, const char* fallbackName, int& association)
+{
+  if (found || !input)
+  {
+    return found;
+  }
+  const char* named = arrayInfo && arrayInfo->Has(vtkDataObject::FIELD_NAME())
+    ? arrayInfo->Get(vtkDataObject::FIELD_NAME())
+    : nullptr;
+  if (named && *named)
+  {
+    return nullptr; // the user asked for an array that is not there: an error
+  }
+  vtkDataArray* array = fallbackName ? input->GetPointData()->GetArray(fallbackName)
+                                     : input->GetPointData()->GetAttribute(attribute);
+  if (array)
+  {
+    association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+  }
+  return array;
+}
+
+void AddMapToOutput(const ImageRequest& request, const char* name, const cv::Mat& map)
+{
+  CV_Assert(map.type() == CV_32FC1 && map.isContinuous() && map.cols == request.Width &&
+    map.rows == request.Height);
+  request.Output->GetPointData()->AddArray(
+    CropToFloatArray(name, map.ptr<float>(), request.InputExtent, request.OutputExtent));
 }
 
 void PassImageData(vtkImageData* input, vtkImageData* output)

@@ -11,7 +11,11 @@
 #define AccentPencilImagePlumbing_h
 
 #include "vtkSmartPointer.h"
+#include "vtkType.h"
 
+#include <opencv2/core.hpp>
+
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -19,6 +23,8 @@ class vtkAlgorithm;
 class vtkDataArray;
 class vtkFloatArray;
 class vtkImageData;
+class vtkInformation;
+class vtkInformationVector;
 
 namespace accentpencil
 {
@@ -67,6 +73,67 @@ void PassImageData(vtkImageData* input, vtkImageData* output);
  */
 vtkSmartPointer<vtkFloatArray> CropToFloatArray(
   const char* name, const float* window, const int windowExtent[6], const int outputExtent[6]);
+
+/**
+ * An image array as a cv::Mat for the Core: 1 (grey) or 2 (grey + alpha) components give
+ * CV_32FC1, 3 (RGB) or 4 (RGBA) give CV_32FC3; alpha is dropped. Integer types are
+ * divided by their type's maximum (so unsigned char and unsigned short images both land
+ * in [0, 1]); floating-point values are kept. Non-finite values become 0 and are
+ * counted in `nonFinite`. Rows follow VTK's order (row 0 at the image origin).
+ * Returns an empty Mat and sets `error` for other component counts.
+ */
+cv::Mat ArrayToImage(
+  vtkDataArray* array, int width, int height, vtkIdType& nonFinite, std::string& error);
+
+/// Any array as a CV_32FC1 W x H map of its component `component` (non-finite -> 0).
+cv::Mat ArrayToMap(vtkDataArray* array, int width, int height, int component = 0);
+
+/**
+ * For filters that need the whole image (global normalisation, large blurs): ask
+ * every connection of input port `port` for its whole extent.
+ */
+void RequestWholeExtent(vtkInformationVector* portInputs);
+
+/// What every image filter's RequestData starts from.
+struct ImageRequest
+{
+  vtkImageData* Input = nullptr;
+  vtkImageData* Output = nullptr;
+  int InputExtent[6];
+  int OutputExtent[6];
+  ImagePlane Plane;
+  int Width = 0, Height = 0; ///< of the input extent, in the plane
+};
+
+/**
+ * Start RequestData: fetch input and output, give the output the requested extent and
+ * the input's arrays (cropped), find the plane. Returns 1 to go on, 0 for an empty
+ * request (the output is left empty: not an error, e.g. an MPI rank without data), and
+ * -1 for an error, with `error` set (a 3D volume, a missing input).
+ */
+int BeginImageRequest(vtkInformationVector** inputVector, vtkInformationVector* outputVector,
+  ImageRequest& request, std::string& error);
+
+/**
+ * Check an array chosen by SetInputArrayToProcess: present, point data, and (if
+ * `components` is not empty) a number of components in the list. `role` names it in
+ * the message, e.g. "vector", "image", "saliency".
+ */
+bool CheckInputArray(vtkDataArray* array, int association, const char* role,
+  std::initializer_list<int> components, std::string& error);
+
+/**
+ * When no array was found and none was named (ParaView sends an empty name when the
+ * input had not been updated yet as the filter was made), fall back to `fallbackName`
+ * if given, else to the input's active `attribute` (vtkDataSetAttributes::SCALARS,
+ * VECTORS): so a script that makes the whole pipeline at once still works.
+ */
+vtkDataArray* FallBackToDefaultArray(vtkDataArray* found, vtkInformation* arrayInfo,
+  vtkImageData* input, int attribute, const char* fallbackName, int& association);
+
+/// Add `map` (W x H CV_32F, laid out on the input extent) as float array `name`,
+/// cropped to the output extent.
+void AddMapToOutput(const ImageRequest& request, const char* name, const cv::Mat& map);
 
 /// Sets OpenCV's thread count for a scope (n <= 0 leaves it alone).
 class ScopedThreadCount

@@ -1,5 +1,7 @@
 set(classes
-  vtkLineIntegralConvolution)
+  vtkDrawMap
+  vtkLineIntegralConvolution
+  vtkSaliencyMap)
 
 vtk_module_add_module(AccentPencil::Filters
   CLASSES ${classes}

@@ -128,71 +128,37 @@ int vtkLineIntegralConvolution::RequestUpdateExtent(
 int vtkLineIntegralConvolution::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkImageData* input = vtkImageData::GetData(inputVector[0]);
-  vtkImageData* output = vtkImageData::GetData(outputVector);
-  vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  if (!input || !output)
-  {
-    vtkErrorMacro("Input and output must be vtkImageData.");
-    return 0;
-  }
-  int outExt[6], inExt[6], whole[6];
-  outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), outExt);
-  input->GetExtent(inExt);
-  inputVector[0]->GetInformationObject(0)->Get(
-    vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
-  output->SetExtent(outExt);
-  if (input->GetNumberOfPoints() == 0 || output->GetNumberOfPoints() == 0)
-  {
-    // An empty piece (e.g. a rank with no data): an empty output, not an error.
-    output->SetExtent(0, -1, 0, -1, 0, -1);
-    return 1;
-  }
-  for (int a = 0; a < 3; ++a)
-  {
-    if (outExt[2 * a] < inExt[2 * a] || outExt[2 * a + 1] > inExt[2 * a + 1])
-    {
-      vtkErrorMacro("The input does not cover the requested extent.");
-      return 0;
-    }
-  }
-  plumbing::PassImageData(input, output);
-
-  plumbing::ImagePlane plane;
+  plumbing::ImageRequest request;
   std::string error;
-  if (!plumbing::FindImagePlane(whole, plane, error))
+  const int begun = plumbing::BeginImageRequest(inputVector, outputVector, request, error);
+  if (begun <= 0)
+  {
+    if (begun < 0)
+    {
+      vtkErrorMacro("Cannot compute a LIC: " << error << ".");
+    }
+    return begun == 0 ? 1 : 0; // an empty piece (e.g. a rank without data) is no error
+  }
+  vtkImageData* input = request.Input;
+  vtkImageData* output = request.Output;
+  const int* inExt = request.InputExtent;
+  const int* outExt = request.OutputExtent;
+  const plumbing::ImagePlane& plane = request.Plane;
+  int association = -1;
+  vtkDataArray* vectors = plumbing::FallBackToDefaultArray(
+    this->GetInputArrayToProcess(0, inputVector, association), this->GetInputArrayInformation(0),
+    input, vtkDataSetAttributes::VECTORS, nullptr, association);
+  if (!plumbing::CheckInputArray(vectors, association, "vector", { 2, 3 }, error))
   {
     vtkErrorMacro("Cannot compute a LIC: " << error << ".");
-    return 0;
-  }
-  int association = -1;
-  vtkDataArray* vectors = this->GetInputArrayToProcess(0, inputVector, association);
-  if (!vectors)
-  {
-    vtkErrorMacro("No vector array to convolve along: select a point-data array with 2 or 3 "
-                  "components with SetInputArrayToProcess(0, ...) (the input has no active "
-                  "vectors).");
-    return 0;
-  }
-  if (association != vtkDataObject::FIELD_ASSOCIATION_POINTS)
-  {
-    vtkErrorMacro("The vector array '" << (vectors->GetName() ? vectors->GetName() : "")
-                                       << "' is not point data; convert it first (Cell Data to "
-                                          "Point Data).");
-    return 0;
-  }
-  const int nc = vectors->GetNumberOfComponents();
-  if (nc != 2 && nc != 3)
-  {
-    vtkErrorMacro("The vector array '" << (vectors->GetName() ? vectors->GetName() : "") << "' has "
-                                       << nc << " component(s); a LIC needs 2 or 3.");
     return 0;
   }
 
   const core::LICParameters p = MakeParameters(this);
   plumbing::ScopedThreadCount threads(this->NumberOfThreads);
   core::LICWindow window;
-  plumbing::PlaneSize(inExt, plane, window.Width, window.Height);
+  window.Width = request.Width;
+  window.Height = request.Height;
   window.OriginX = inExt[2 * plane.Axes[0]];
   window.OriginY = inExt[2 * plane.Axes[1]];
 

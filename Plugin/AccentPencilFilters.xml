@@ -42,8 +42,7 @@
         scalar point array. Without it, seeded white noise is used.</Documentation>
       </InputProperty>
       <StringVectorProperty name="Vectors" label="Vectors" command="SetInputArrayToProcess"
-                            number_of_elements="5" element_types="0 0 0 0 2"
-                            default_values="0" animateable="0">
+                            number_of_elements="5" element_types="0 0 0 0 2" animateable="0">
         <ArrayListDomain name="array_list" attribute_type="Vectors" input_domain_name="input_vectors">
           <RequiredProperties>
             <Property name="Input" function="Input"/>
@@ -176,6 +175,224 @@
         <Property name="Algorithm"/>
         <Property name="StreamlineExtension"/>
         <Property name="NumberOfThreads"/>
+      </PropertyGroup>
+      <Hints>
+        <ShowInMenu category="AccentPencil"/>
+      </Hints>
+    </SourceProxy>
+    <!-- ================================================================== -->
+    <SourceProxy name="AccentPencilSaliencyMap" class="vtkSaliencyMap" label="Saliency Map">
+      <Documentation
+        short_help="Itti, Koch and Niebur (1998) saliency map of a photograph."
+        long_help="Adds a Saliency array in [0, 1]: where a viewer's attention goes first.">
+        The saliency model of Itti, Koch and Niebur (1998) in full: 9-level Gaussian
+        pyramids of intensity, broadly tuned colour (red-green and blue-yellow double
+        opponency) and Gabor orientation (0, 45, 90, 135 degrees); 42 centre-surround
+        feature maps; the N(.) normalization that promotes maps with one strong peak; sums
+        at scale 4; S = the mean of the three normalized conspicuity maps, up-sampled to the
+        image and scaled to [0, 1]. A grey image leaves colour out. The whole image is
+        needed (N(.) is global), so every piece of a split run gets its part of one map.
+        Deviations from the paper are listed in the class documentation (Saliency.h).
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData"/>
+        </DataTypeDomain>
+        <InputArrayDomain name="input_image" attribute_type="point" number_of_components="1,2,3,4"/>
+        <Documentation>A 2D image: RGB(A) or grey(+alpha) point data, any scalar type.</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="ImageArray" label="Image Array" command="SetInputArrayToProcess"
+                            number_of_elements="5" element_types="0 0 0 0 2" animateable="0">
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_image">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>The colour (3 or 4 components) or grey (1 or 2) pixel array.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="ConspicuityMaps" label="Conspicuity Maps" command="SetConspicuityMaps"
+                         number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Also output IntensityConspicuity, ColorConspicuity and OrientationConspicuity.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="IntensityWeight" label="Intensity Weight" command="SetIntensityWeight"
+                            number_of_elements="1" default_values="1.0">
+        <DoubleRangeDomain name="range" min="0" max="4"/>
+        <Documentation>Weight of the intensity conspicuity map in S. Default 1 (the paper).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="ColorWeight" label="Color Weight" command="SetColorWeight"
+                            number_of_elements="1" default_values="1.0">
+        <DoubleRangeDomain name="range" min="0" max="4"/>
+        <Documentation>Weight of the colour conspicuity map in S. Default 1 (the paper).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="OrientationWeight" label="Orientation Weight" command="SetOrientationWeight"
+                            number_of_elements="1" default_values="1.0">
+        <DoubleRangeDomain name="range" min="0" max="4"/>
+        <Documentation>Weight of the orientation conspicuity map in S. Default 1 (the paper).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="PyramidLevels" label="Pyramid Levels" command="SetPyramidLevels"
+                         number_of_elements="1" default_values="9" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="12"/>
+        <Documentation>Gaussian pyramid levels (sigma 0 to sigma N-1). Default 9; small images use as many as fit.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="CenterMin" label="Center Min" command="SetCenterMin"
+                         number_of_elements="1" default_values="2" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="8"/>
+        <Documentation>Lowest centre level c. Default 2.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="CenterMax" label="Center Max" command="SetCenterMax"
+                         number_of_elements="1" default_values="4" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="8"/>
+        <Documentation>Highest centre level c. Default 4.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="DeltaMin" label="Delta Min" command="SetDeltaMin"
+                         number_of_elements="1" default_values="3" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="8"/>
+        <Documentation>Smallest surround offset delta (s = c + delta). Default 3.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="DeltaMax" label="Delta Max" command="SetDeltaMax"
+                         number_of_elements="1" default_values="4" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="8"/>
+        <Documentation>Largest surround offset delta. Default 4.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="OutputScale" label="Output Scale" command="SetOutputScale"
+                         number_of_elements="1" default_values="4" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="8"/>
+        <Documentation>Pyramid level at which the maps are summed. Default 4.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="GaborWavelength" label="Gabor Wavelength" command="SetGaborWavelength"
+                            number_of_elements="1" default_values="6.0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="2" max="32"/>
+        <Documentation>Wavelength of the Gabor filters, in pixels of a pyramid level. Default 6.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="GaborSigma" label="Gabor Sigma" command="SetGaborSigma"
+                            number_of_elements="1" default_values="2.4" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.5" max="16"/>
+        <Documentation>Gaussian envelope sigma of the Gabor filters, pixels of a level. Default 2.4.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="GaborAspectRatio" label="Gabor Aspect Ratio" command="SetGaborAspectRatio"
+                            number_of_elements="1" default_values="0.5" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.1" max="2"/>
+        <Documentation>Spatial aspect ratio of the Gabor envelope. Default 0.5.</Documentation>
+      </DoubleVectorProperty>
+      <StringVectorProperty name="OutputArrayName" label="Output Array Name" command="SetOutputArrayName"
+                            number_of_elements="1" default_values="Saliency" panel_visibility="advanced">
+        <Documentation>Name of the output array. Default Saliency.</Documentation>
+      </StringVectorProperty>
+      <PropertyGroup label="Channels">
+        <Property name="IntensityWeight"/>
+        <Property name="ColorWeight"/>
+        <Property name="OrientationWeight"/>
+        <Property name="ConspicuityMaps"/>
+      </PropertyGroup>
+      <PropertyGroup label="Pyramids">
+        <Property name="PyramidLevels"/>
+        <Property name="CenterMin"/>
+        <Property name="CenterMax"/>
+        <Property name="DeltaMin"/>
+        <Property name="DeltaMax"/>
+        <Property name="OutputScale"/>
+      </PropertyGroup>
+      <PropertyGroup label="Gabor">
+        <Property name="GaborWavelength"/>
+        <Property name="GaborSigma"/>
+        <Property name="GaborAspectRatio"/>
+      </PropertyGroup>
+      <Hints>
+        <ShowInMenu category="AccentPencil"/>
+      </Hints>
+    </SourceProxy>
+    <!-- ================================================================== -->
+    <SourceProxy name="AccentPencilDrawMap" class="vtkDrawMap" label="Draw Map">
+      <Documentation
+        short_help="Draw Map of Hata, Toyoura and Mao (2012): how much detail to draw where."
+        long_help="Adds a DrawMap array in [0, 1]: the Gaussian-smoothed square root of the saliency.">
+        DM = G_sigma * S^0.5 rescaled to [0, 1], sigma = 1/12 of the image's larger side
+        (plus or minus 3 sigma spans half the image). The pencil stages draw fine, dense
+        strokes where DM is high and rough, sparse ones where it is low. A user focus (a
+        spot around a point, or a mask array) can be blended into the saliency or replace
+        it, for when the model looks at the wrong thing.
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData"/>
+        </DataTypeDomain>
+        <InputArrayDomain name="input_saliency" attribute_type="point" number_of_components="1"/>
+        <Documentation>An image with a saliency array (the output of Saliency Map).</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="SaliencyArray" label="Saliency Array" command="SetInputArrayToProcess"
+                            number_of_elements="5" element_types="0 0 0 0 2" animateable="0">
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_saliency">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>The saliency array. Default Saliency.</Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="SigmaFraction" label="Sigma Fraction" command="SetSigmaFraction"
+                            number_of_elements="1" default_values="0.0833333">
+        <DoubleRangeDomain name="range" min="0" max="0.5"/>
+        <Documentation>Blur sigma as a fraction of the image's larger side. Default 1/12 (the paper).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Exponent" label="Exponent" command="SetExponent"
+                            number_of_elements="1" default_values="0.5">
+        <DoubleRangeDomain name="range" min="0.1" max="2"/>
+        <Documentation>Exponent applied to the saliency before the blur. Default 0.5 (the square root, the paper).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="FocusMode" label="Focus Mode" command="SetFocusMode"
+                         number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="None"/>
+          <Entry value="1" text="Blend"/>
+          <Entry value="2" text="Replace"/>
+        </EnumerationDomain>
+        <Documentation>How a user focus enters: None (saliency only), Blend ((1 - w) S + w F), Replace (F only).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="FocusPoint" label="Focus Point" command="SetFocusPoint"
+                            number_of_elements="3" default_values="0 0 0">
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="FocusMode" value="0" inverse="1"/>
+        </Hints>
+        <Documentation>Centre of the focus spot, world coordinates.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="FocusRadius" label="Focus Radius" command="SetFocusRadius"
+                            number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="FocusMode" value="0" inverse="1"/>
+        </Hints>
+        <Documentation>Gaussian radius of the focus spot, world units; 0 means no spot.</Documentation>
+      </DoubleVectorProperty>
+      <StringVectorProperty name="FocusMaskArrayName" label="Focus Mask Array" command="SetFocusMaskArrayName"
+                            number_of_elements="1" default_values="" panel_visibility="advanced">
+        <Documentation>Optional point array with a focus mask in [0, 1] (combined with the spot by their maximum).</Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="FocusWeight" label="Focus Weight" command="SetFocusWeight"
+                            number_of_elements="1" default_values="0.5">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="FocusMode" value="1"/>
+        </Hints>
+        <Documentation>Weight w of the focus in Blend mode. Default 0.5.</Documentation>
+      </DoubleVectorProperty>
+      <StringVectorProperty name="OutputArrayName" label="Output Array Name" command="SetOutputArrayName"
+                            number_of_elements="1" default_values="DrawMap" panel_visibility="advanced">
+        <Documentation>Name of the output array. Default DrawMap.</Documentation>
+      </StringVectorProperty>
+      <PropertyGroup label="User Focus">
+        <Property name="FocusMode"/>
+        <Property name="FocusPoint"/>
+        <Property name="FocusRadius"/>
+        <Property name="FocusWeight"/>
+        <Property name="FocusMaskArrayName"/>
       </PropertyGroup>
       <Hints>
         <ShowInMenu category="AccentPencil"/>

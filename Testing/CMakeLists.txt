@@ -5,21 +5,26 @@ file(MAKE_DIRECTORY "${CMAKE_BINARY_DIR}/Testing/Temporary")
 # The shared harness: baseline images and VTK error capture.
 add_library(AccentPencilTestHelpers STATIC Cxx/AccentPencilTestHelpers.cxx)
 target_link_libraries(AccentPencilTestHelpers PUBLIC
-  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOImage)
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOImage VTK::ImagingCore
+  GTest::gtest)
 target_compile_definitions(AccentPencilTestHelpers PUBLIC
   "ACCENTPENCIL_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\""
   "ACCENTPENCIL_BINARY_DIR=\"${PROJECT_BINARY_DIR}\"")
 target_include_directories(AccentPencilTestHelpers PUBLIC Cxx)
 
 # Core kernels alone (no VTK).
-add_executable(TestAccentPencilCore Cxx/TestLineIntegralConvolutionCore.cxx)
+add_executable(TestAccentPencilCore
+  Cxx/TestLineIntegralConvolutionCore.cxx
+  Cxx/TestSaliencyCore.cxx)
 target_link_libraries(TestAccentPencilCore PRIVATE AccentPencil::Core GTest::gtest_main)
 gtest_discover_tests(TestAccentPencilCore TEST_PREFIX "Core." DISCOVERY_TIMEOUT 60)
 
 # The VTK filters.
-add_executable(TestAccentPencilFilters Cxx/TestLineIntegralConvolution.cxx)
+add_executable(TestAccentPencilFilters
+  Cxx/TestLineIntegralConvolution.cxx
+  Cxx/TestSaliencyFilters.cxx)
 target_link_libraries(TestAccentPencilFilters PRIVATE
-  AccentPencil::Filters AccentPencilTestHelpers VTK::IOXML VTK::ImagingCore GTest::gtest_main)
+  AccentPencil::Filters AccentPencilTestHelpers VTK::IOXML GTest::gtest_main)
 gtest_discover_tests(TestAccentPencilFilters TEST_PREFIX "Filters." DISCOVERY_TIMEOUT 60)
 
 # Python: /usr/bin/python3 from the build tree, and ParaView's pvpython / pvbatch.
@@ -29,6 +34,8 @@ set(_python_env
   "ACCENTPENCIL_PLUGIN=$<TARGET_FILE:AccentPencil>")
 add_test(NAME Python.LineIntegralConvolution
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_lic_python.py")
+add_test(NAME Python.SaliencyAndDrawMap
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_saliency_python.py")
 add_test(NAME Python.FlowExample
   COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Examples/Python/flow_lic.py"
           -o "${CMAKE_BINARY_DIR}/Testing/Temporary/flow_lic.png")
@@ -40,7 +47,7 @@ add_test(NAME ParaView.PluginInPvpython
 add_test(NAME ParaView.PluginInPvbatch
   COMMAND "${PVBATCH_EXECUTABLE}" --force-offscreen-rendering
           "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_plugin_paraview.py")
-set_tests_properties(Python.LineIntegralConvolution Python.FlowExample
+set_tests_properties(Python.LineIntegralConvolution Python.SaliencyAndDrawMap Python.FlowExample
   ParaView.PluginInPvpython ParaView.PluginInPvbatch
   PROPERTIES ENVIRONMENT "${_python_env}" TIMEOUT 300)
 

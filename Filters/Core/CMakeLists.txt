@@ -2,8 +2,10 @@
 # and linked into the VTK module.
 add_library(AccentPencilCore STATIC
   ContrastEnhancement.cxx
+  DrawMap.cxx
   LineIntegralConvolution.cxx
-  Noise.cxx)
+  Noise.cxx
+  Saliency.cxx)
 add_library(AccentPencil::Core ALIAS AccentPencilCore)
 set_target_properties(AccentPencilCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(AccentPencilCore

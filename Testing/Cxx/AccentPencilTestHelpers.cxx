@@ -4,12 +4,16 @@
 #include "vtkAlgorithm.h"
 #include "vtkDataArray.h"
 #include "vtkExecutive.h"
+#include "vtkImageClip.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPNGReader.h"
 #include "vtkPNGWriter.h"
 #include "vtkPointData.h"
+#include "vtkTrivialProducer.h"
 #include "vtkUnsignedCharArray.h"
+
+#include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
@@ -152,6 +156,77 @@ bool CompareWithBaseline(const std::string& name, vtkImageData* image, const cha
               << "\n";
   }
   return pass;
+}
+
+namespace
+{
+vtkSmartPointer<vtkImageData> RunPiece(vtkImageData* image, vtkAlgorithm* filter, int extent[6])
+{
+  vtkNew<vtkTrivialProducer> producer;
+  producer->SetOutput(image);
+  vtkNew<vtkImageClip> clip; // hands the filter exactly the extent it asks for
+  clip->SetInputConnection(producer->GetOutputPort());
+  clip->ClipDataOn();
+  filter->SetInputConnection(clip->GetOutputPort());
+  filter->UpdateExtent(extent);
+  auto out = vtkSmartPointer<vtkImageData>::New();
+  out->DeepCopy(vtkImageData::SafeDownCast(filter->GetOutputDataObject(0)));
+  return out;
+}
+} // namespace
+
+void ExpectPiecesEqualWhole(
+  vtkImageData* image, vtkAlgorithm* filter, const char* array, const char* passed)
+{
+  vtkNew<vtkTrivialProducer> producer;
+  producer->SetOutput(image);
+  filter->SetInputConnection(producer->GetOutputPort());
+  filter->UpdateWholeExtent();
+  vtkNew<vtkImageData> whole;
+  whole->DeepCopy(vtkImageData::SafeDownCast(filter->GetOutputDataObject(0)));
+  int ext[6];
+  whole->GetExtent(ext);
+  int axes[2], na = 0; // the two in-plane axes, each split in two, unevenly
+  for (int a = 0; a < 3 && na < 2; ++a)
+  {
+    if (ext[2 * a + 1] > ext[2 * a])
+    {
+      axes[na++] = a;
+    }
+  }
+  ASSERT_EQ(na, 2);
+  const int m0 = (ext[2 * axes[0]] + ext[2 * axes[0] + 1]) / 3;
+  const int m1 = (ext[2 * axes[1]] + ext[2 * axes[1] + 1]) * 3 / 5;
+  vtkDataArray* wholeArray = whole->GetPointData()->GetArray(array);
+  vtkDataArray* wholePassed = whole->GetPointData()->GetArray(passed);
+  ASSERT_NE(wholeArray, nullptr);
+  ASSERT_NE(wholePassed, nullptr);
+  for (int q = 0; q < 4; ++q)
+  {
+    int piece[6];
+    std::copy(ext, ext + 6, piece);
+    piece[2 * axes[0] + (q % 2 ? 0 : 1)] = q % 2 ? m0 + 1 : m0;
+    piece[2 * axes[1] + (q / 2 ? 0 : 1)] = q / 2 ? m1 + 1 : m1;
+    auto part = RunPiece(image, filter, piece);
+    int got[6];
+    part->GetExtent(got);
+    ASSERT_TRUE(std::equal(got, got + 6, piece)) << "piece " << q;
+    vtkDataArray* a = part->GetPointData()->GetArray(array);
+    vtkDataArray* v = part->GetPointData()->GetArray(passed);
+    ASSERT_NE(a, nullptr);
+    ASSERT_NE(v, nullptr) << "the input's arrays are passed on, cropped";
+    ASSERT_EQ(a->GetNumberOfTuples(), part->GetNumberOfPoints());
+    for (int k = piece[4]; k <= piece[5]; ++k)
+      for (int j = piece[2]; j <= piece[3]; ++j)
+        for (int i = piece[0]; i <= piece[1]; ++i)
+        {
+          int ijk[3] = { i, j, k };
+          const vtkIdType pid = part->ComputePointId(ijk), wid = whole->ComputePointId(ijk);
+          ASSERT_EQ(a->GetComponent(pid, 0), wholeArray->GetComponent(wid, 0))
+            << "piece " << q << " at " << i << "," << j << "," << k;
+          ASSERT_EQ(v->GetComponent(pid, 0), wholePassed->GetComponent(wid, 0));
+        }
+  }
 }
 
 void ErrorRecorder::Execute(vtkObject*, unsigned long event, void* data)

@@ -21,6 +21,7 @@
 
 #include <string>
 
+class vtkAlgorithm;
 class vtkImageData;
 
 namespace accentpencil
@@ -34,6 +35,15 @@ std::string TemporaryDirectory();
 /// Compare array `arrayName` of `image` (values in [0, 1]) with baseline `name`.
 bool CompareWithBaseline(const std::string& name, vtkImageData* image, const char* arrayName,
   int pixelTolerance = 2, double maxBadFraction = 0.001);
+
+/**
+ * Run `filter` on `image` whole, then on 4 uneven pieces (extent requests, each fed
+ * exactly the input extent the filter asks for, as a streaming reader or an MPI rank
+ * would), and expect every piece's `array` (and the passed-on input array `passed`) to
+ * equal the same region of the whole result, bit for bit. gtest assertions.
+ */
+void ExpectPiecesEqualWhole(
+  vtkImageData* image, vtkAlgorithm* filter, const char* array, const char* passed);
 
 /// Records vtkCommand::ErrorEvent / WarningEvent messages instead of printing them.
 class ErrorRecorder : public vtkCommand

@@ -6,13 +6,11 @@
 
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
-#include "vtkImageClip.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkShortArray.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
-#include "vtkTrivialProducer.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkXMLImageDataReader.h"
 
@@ -94,84 +92,12 @@ void ExpectSameValues(vtkFloatArray* actual, vtkFloatArray* expected, const std:
   }
 }
 
-/// LIC of `piece` (an extent request) through the pipeline.
-vtkSmartPointer<vtkImageData> RunPiece(
-  vtkImageData* image, vtkLineIntegralConvolution* lic, const int extent[6])
-{
-  // The clip hands the filter exactly the extent it asks for (as a streaming reader or
-  // an MPI rank would), so a filter that pads too little gets too little data.
-  vtkNew<vtkTrivialProducer> producer;
-  producer->SetOutput(image);
-  vtkNew<vtkImageClip> clip;
-  clip->SetInputConnection(producer->GetOutputPort());
-  clip->ClipDataOn();
-  lic->SetInputConnection(clip->GetOutputPort());
-  lic->UpdateExtent(extent);
-  auto out = vtkSmartPointer<vtkImageData>::New();
-  out->DeepCopy(lic->GetOutput());
-  return out;
-}
-
 void ExpectPiecesEqualWhole(vtkImageData* image, vtkLineIntegralConvolution* lic)
 {
-  vtkNew<vtkTrivialProducer> producer;
-  producer->SetOutput(image);
-  lic->SetInputConnection(producer->GetOutputPort());
-  lic->UpdateWholeExtent();
-  vtkNew<vtkImageData> whole;
-  whole->DeepCopy(lic->GetOutput());
-  int ext[6];
-  whole->GetExtent(ext);
-  // 4 pieces: split the two in-plane axes in two, unevenly.
-  int axes[2], na = 0;
-  for (int a = 0; a < 3 && na < 2; ++a)
-  {
-    if (ext[2 * a + 1] > ext[2 * a])
-    {
-      axes[na++] = a;
-    }
-  }
-  ASSERT_EQ(na, 2);
-  const int m0 = (ext[2 * axes[0]] + ext[2 * axes[0] + 1]) / 3;
-  const int m1 = (ext[2 * axes[1]] + ext[2 * axes[1] + 1]) * 3 / 5;
   SCOPED_TRACE(std::string("algorithm ") + std::to_string(lic->GetAlgorithm()) + ", iterations " +
     std::to_string(lic->GetNumberOfIterations()) + ", contrast " +
     std::to_string(lic->GetContrastEnhancement()));
-  for (int q = 0; q < 4; ++q)
-  {
-    int piece[6];
-    std::copy(ext, ext + 6, piece);
-    if (q % 2)
-      piece[2 * axes[0]] = m0 + 1;
-    else
-      piece[2 * axes[0] + 1] = m0;
-    if (q / 2)
-      piece[2 * axes[1]] = m1 + 1;
-    else
-      piece[2 * axes[1] + 1] = m1;
-    auto part = RunPiece(image, lic, piece);
-    int got[6];
-    part->GetExtent(got);
-    ASSERT_TRUE(std::equal(got, got + 6, piece));
-    vtkDataArray* a = part->GetPointData()->GetArray("LIC");
-    vtkDataArray* v = part->GetPointData()->GetArray("Velocity");
-    ASSERT_NE(a, nullptr);
-    ASSERT_NE(v, nullptr) << "the input's arrays are passed on, cropped";
-    ASSERT_EQ(a->GetNumberOfTuples(), part->GetNumberOfPoints());
-    for (int k = piece[4]; k <= piece[5]; ++k)
-      for (int j = piece[2]; j <= piece[3]; ++j)
-        for (int i = piece[0]; i <= piece[1]; ++i)
-        {
-          int ijk[3] = { i, j, k };
-          const vtkIdType pid = part->ComputePointId(ijk);
-          const vtkIdType wid = whole->ComputePointId(ijk);
-          ASSERT_EQ(
-            a->GetComponent(pid, 0), whole->GetPointData()->GetArray("LIC")->GetComponent(wid, 0))
-            << "piece " << q << " at " << i << "," << j << "," << k;
-          ASSERT_EQ(v->GetComponent(pid, 0),
-            whole->GetPointData()->GetArray("Velocity")->GetComponent(wid, 0));
-        }
-  }
+  t::ExpectPiecesEqualWhole(image, lic, "LIC", "Velocity");
 }
 
 } // namespace

@@ -27,4 +27,21 @@ if not (array.min() >= 0.0 and array.max() <= 1.0 and array.std() > 0.2):
     sys.exit(f"FAIL: LIC values out of range or flat: {array.min()} {array.max()} {array.std()}")
 info = lic.GetDataInformation().GetPointDataInformation().GetArrayInformation("LIC")
 print("LIC range", info.GetComponentRange(0))
-print("PASS: plugin", plugin, "ran 'Line Integral Convolution'")
+
+# Saliency Map and Draw Map on a photograph, by their ParaView names.
+from paraview.simple import PNGSeriesReader  # noqa: E402
+
+photo = PNGSeriesReader(FileNames=[os.path.join(source, "Data", "Photographs", "chelsea.png")])
+saliency = SaliencyMap(Input=photo)  # noqa: F821
+saliency.ConspicuityMaps = 1
+draw = DrawMap(Input=saliency)  # noqa: F821
+draw.UpdatePipeline()
+pd = draw.GetDataInformation().GetPointDataInformation()
+for name in ("Saliency", "DrawMap", "ColorConspicuity"):
+    info = pd.GetArrayInformation(name)
+    if info is None:
+        sys.exit(f"FAIL: no {name} array from Saliency Map / Draw Map")
+    lo, hi = info.GetComponentRange(0)
+    if not (lo >= -1e-6 and abs(hi - 1.0) < 1e-5):
+        sys.exit(f"FAIL: {name} range {lo} {hi}")
+print("PASS: plugin", plugin, "ran 'Line Integral Convolution', 'Saliency Map', 'Draw Map'")

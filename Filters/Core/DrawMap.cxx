@@ -1,0 +1,72 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "DrawMap.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace accentpencil
+{
+namespace core
+{
+
+cv::Mat LargeGaussianBlur(const cv::Mat& image, double sigma)
+{
+  cv::Mat out;
+  if (!(sigma > 0.0) || image.empty())
+  {
+    return image.clone();
+  }
+  const double factor = std::max(1.0, sigma / 4.0);
+  const cv::Size small(std::max(1, static_cast<int>(std::lround(image.cols / factor))),
+    std::max(1, static_cast<int>(std::lround(image.rows / factor))));
+  if (factor <= 1.0 || small == image.size())
+  {
+    cv::GaussianBlur(image, out, cv::Size(), sigma, sigma, cv::BORDER_REFLECT101);
+    return out;
+  }
+  cv::Mat reduced, blurred;
+  cv::resize(image, reduced, small, 0, 0, cv::INTER_AREA);
+  const double sx = sigma * small.width / image.cols, sy = sigma * small.height / image.rows;
+  cv::GaussianBlur(reduced, blurred, cv::Size(), sx, sy, cv::BORDER_REFLECT101);
+  cv::resize(blurred, out, image.size(), 0, 0, cv::INTER_LINEAR);
+  return out;
+}
+
+cv::Mat ComputeDrawMap(const cv::Mat& saliency, const DrawMapParameters& p)
+{
+  cv::Mat s;
+  cv::max(saliency, 0.0, s);
+  cv::pow(s, p.Exponent, s);
+  const double sigma = p.SigmaFraction * std::max(saliency.cols, saliency.rows);
+  cv::Mat dm = LargeGaussianBlur(s, sigma);
+  double lo = 0.0, hi = 0.0;
+  cv::minMaxLoc(dm, &lo, &hi);
+  if (!(hi - lo > 1e-12))
+  {
+    return cv::Mat(saliency.size(), CV_32F, cv::Scalar(1.0));
+  }
+  dm.convertTo(dm, CV_32F, 1.0 / (hi - lo), -lo / (hi - lo));
+  cv::min(cv::max(dm, 0.0), 1.0, dm); // rounding must not leave [0, 1]
+  return dm;
+}
+
+cv::Mat FocusSpot(const cv::Size& size, double cx, double cy, double radius)
+{
+  cv::Mat spot(size, CV_32F);
+  const double inv = radius > 0.0 ? 1.0 / (2.0 * radius * radius) : 0.0;
+  for (int j = 0; j < size.height; ++j)
+  {
+    float* row = spot.ptr<float>(j);
+    for (int i = 0; i < size.width; ++i)
+    {
+      const double d2 = (i - cx) * (i - cx) + (j - cy) * (j - cy);
+      row[i] = radius > 0.0 ? static_cast<float>(std::exp(-d2 * inv)) : (d2 < 0.25 ? 1.f : 0.f);
+    }
+  }
+  return spot;
+}
+
+} // namespace core
+} // namespace accentpencil

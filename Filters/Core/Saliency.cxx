@@ -1,0 +1,286 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "Saliency.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace accentpencil
+{
+namespace core
+{
+namespace
+{
+
+/// |center ⊖ surround|: the surround up-sampled to the centre's size.
+cv::Mat AcrossScaleDifference(const cv::Mat& center, const cv::Mat& surround)
+{
+  cv::Mat up, diff;
+  cv::resize(surround, up, center.size(), 0, 0, cv::INTER_LINEAR);
+  cv::absdiff(center, up, diff);
+  return diff;
+}
+
+/// Accumulate `map` into `sum` at the output size (⊕).
+void AcrossScaleAdd(cv::Mat& sum, const cv::Mat& map, const cv::Size& size)
+{
+  cv::Mat resized;
+  if (map.size() == size)
+  {
+    resized = map;
+  }
+  else
+  {
+    cv::resize(map, resized, size, 0, 0, cv::INTER_AREA);
+  }
+  if (sum.empty())
+  {
+    sum = resized.clone();
+  }
+  else
+  {
+    sum += resized;
+  }
+}
+
+cv::Mat ToFullResolution(const cv::Mat& map, const cv::Size& size)
+{
+  cv::Mat full;
+  cv::resize(map, full, size, 0, 0, cv::INTER_CUBIC);
+  cv::max(full, 0.0, full);
+  double maxValue = 0.0;
+  cv::minMaxLoc(full, nullptr, &maxValue);
+  if (maxValue > 0.0)
+  {
+    full /= maxValue;
+  }
+  return full;
+}
+
+} // namespace
+
+std::vector<cv::Mat> GaussianPyramid(const cv::Mat& image, int levels)
+{
+  std::vector<cv::Mat> pyramid{ image };
+  while (static_cast<int>(pyramid.size()) < levels)
+  {
+    const cv::Mat& last = pyramid.back();
+    const cv::Size next((last.cols + 1) / 2, (last.rows + 1) / 2);
+    if (last.cols < 2 || last.rows < 2 || next.width < 2 || next.height < 2)
+    {
+      break;
+    }
+    cv::Mat down;
+    cv::pyrDown(last, down, next, cv::BORDER_REFLECT101);
+    pyramid.push_back(down);
+  }
+  return pyramid;
+}
+
+GaborEnergy ComputeGaborEnergy(const cv::Mat& image, const GaborParameters& p)
+{
+  const int half = static_cast<int>(std::ceil(3.0 * p.Sigma));
+  const cv::Size ksize(2 * half + 1, 2 * half + 1);
+  GaborEnergy energy;
+  for (int o = 0; o < GaborOrientations; ++o)
+  {
+    const double theta = o * CV_PI / 4.0;
+    cv::Mat even =
+      cv::getGaborKernel(ksize, p.Sigma, theta, p.Wavelength, p.AspectRatio, 0.0, CV_32F);
+    cv::Mat odd =
+      cv::getGaborKernel(ksize, p.Sigma, theta, p.Wavelength, p.AspectRatio, -CV_PI / 2, CV_32F);
+    even -= cv::mean(even)[0]; // zero-mean: no response to uniform regions
+    cv::Mat e, d;
+    cv::filter2D(image, e, CV_32F, even, cv::Point(-1, -1), 0.0, cv::BORDER_REFLECT101);
+    cv::filter2D(image, d, CV_32F, odd, cv::Point(-1, -1), 0.0, cv::BORDER_REFLECT101);
+    cv::magnitude(e, d, energy[o]);
+  }
+  return energy;
+}
+
+cv::Mat NormalizeMap(const cv::Mat& map)
+{
+  double lo = 0.0, hi = 0.0;
+  cv::Point hiAt;
+  cv::minMaxLoc(map, &lo, &hi, nullptr, &hiAt);
+  cv::Mat scaled(map.size(), CV_32F, cv::Scalar(0));
+  // No contrast, nothing stands out. The tolerance keeps N(.) from blowing float
+  // rounding (a pyramid of a uniform image is uniform only to ~1e-7) up to a full map.
+  if (!(hi - lo > 1e-5 * std::max(1.0, std::abs(hi))))
+  {
+    return scaled;
+  }
+  const double M = 1.0;
+  map.convertTo(scaled, CV_32F, M / (hi - lo), -lo * M / (hi - lo));
+  // Local maxima: not below any 8-neighbour, and at least M/10.
+  cv::Mat dilated;
+  cv::dilate(scaled, dilated, cv::Mat(), cv::Point(-1, -1), 1, cv::BORDER_REPLICATE);
+  double sum = 0.0;
+  int count = 0;
+  bool globalSkipped = false;
+  for (int j = 0; j < scaled.rows; ++j)
+  {
+    const float* s = scaled.ptr<float>(j);
+    const float* d = dilated.ptr<float>(j);
+    for (int i = 0; i < scaled.cols; ++i)
+    {
+      if (s[i] >= d[i] && s[i] >= 0.1f * static_cast<float>(M))
+      {
+        if (!globalSkipped && i == hiAt.x && j == hiAt.y)
+        {
+          globalSkipped = true; // the global maximum itself is left out of the mean
+          continue;
+        }
+        sum += s[i];
+        ++count;
+      }
+    }
+  }
+  const double meanOthers = count > 0 ? sum / count : 0.0;
+  scaled *= (M - meanOthers) * (M - meanOthers);
+  return scaled;
+}
+
+SaliencyResult ComputeSaliency(const cv::Mat& image, const SaliencyParameters& p, bool conspicuity)
+{
+  SaliencyResult result;
+  CV_Assert(image.depth() == CV_32F && (image.channels() == 1 || image.channels() == 3));
+  const cv::Size fullSize = image.size();
+  result.Saliency = cv::Mat(fullSize, CV_32F, cv::Scalar(0));
+  if (image.empty())
+  {
+    return result;
+  }
+
+  // Intensity I = (r + g + b) / 3, and the broadly tuned colour channels.
+  cv::Mat intensity;
+  std::vector<cv::Mat> rgb;
+  result.UsedColor = image.channels() == 3 && p.ColorWeight > 0.0;
+  if (image.channels() == 3)
+  {
+    cv::split(image, rgb);
+    intensity = (rgb[0] + rgb[1] + rgb[2]) / 3.0;
+  }
+  else
+  {
+    intensity = image.clone();
+  }
+  std::vector<cv::Mat> R, G, B, Y;
+  const std::vector<cv::Mat> I = GaussianPyramid(intensity, std::max(1, p.PyramidLevels));
+  const int levels = static_cast<int>(I.size());
+  result.LevelsUsed = levels;
+  if (levels < p.PyramidLevels)
+  {
+    result.Warnings.push_back("the image is too small for " + std::to_string(p.PyramidLevels) +
+      " pyramid levels; using " + std::to_string(levels));
+  }
+  if (result.UsedColor)
+  {
+    double maxI = 0.0;
+    cv::minMaxLoc(intensity, nullptr, &maxI);
+    cv::Mat valid = intensity > maxI / 10.0; // hue is meaningless in the dark
+    cv::Mat inv;
+    cv::divide(1.0, cv::max(intensity, 1e-12), inv);
+    inv.setTo(0, ~valid);
+    const cv::Mat r = rgb[0].mul(inv), g = rgb[1].mul(inv), b = rgb[2].mul(inv);
+    cv::Mat Rf = cv::max(r - (g + b) / 2, 0), Gf = cv::max(g - (r + b) / 2, 0);
+    cv::Mat Bf = cv::max(b - (r + g) / 2, 0);
+    cv::Mat absRG;
+    cv::absdiff(r, g, absRG);
+    cv::Mat Yf = cv::max((r + g) / 2 - absRG / 2 - b, 0);
+    R = GaussianPyramid(Rf, levels);
+    G = GaussianPyramid(Gf, levels);
+    B = GaussianPyramid(Bf, levels);
+    Y = GaussianPyramid(Yf, levels);
+  }
+
+  // The centre-surround pairs that fit.
+  std::vector<std::pair<int, int>> pairs;
+  for (int c = p.CenterMin; c <= p.CenterMax; ++c)
+  {
+    for (int d = p.DeltaMin; d <= p.DeltaMax; ++d)
+    {
+      if (c >= 0 && c + d < levels)
+      {
+        pairs.emplace_back(c, c + d);
+      }
+    }
+  }
+  if (pairs.empty())
+  {
+    result.Warnings.push_back(
+      "the image is too small for any centre-surround pair; the saliency map is zero");
+    if (conspicuity)
+    {
+      result.Intensity = result.Color = result.Orientation = result.Saliency.clone();
+    }
+    return result;
+  }
+  const int scale = std::min(std::max(0, p.OutputScale), levels - 1);
+  const cv::Size outSize = I[scale].size();
+
+  // Orientation: Gabor energy at the levels the pairs use.
+  std::vector<GaborEnergy> O(levels);
+  for (const auto& cs : pairs)
+  {
+    for (int level : { cs.first, cs.second })
+    {
+      if (O[level][0].empty())
+      {
+        O[level] = ComputeGaborEnergy(I[level], p.Gabor);
+      }
+    }
+  }
+
+  cv::Mat Ibar, Cbar, Obar;
+  std::array<cv::Mat, GaborOrientations> Otheta;
+  for (const auto& cs : pairs)
+  {
+    const int c = cs.first, s = cs.second;
+    AcrossScaleAdd(Ibar, NormalizeMap(AcrossScaleDifference(I[c], I[s])), outSize);
+    ++result.FeatureMaps;
+    if (result.UsedColor)
+    {
+      const cv::Mat rg = AcrossScaleDifference(R[c] - G[c], G[s] - R[s]);
+      const cv::Mat by = AcrossScaleDifference(B[c] - Y[c], Y[s] - B[s]);
+      AcrossScaleAdd(Cbar, NormalizeMap(rg) + NormalizeMap(by), outSize);
+      result.FeatureMaps += 2;
+    }
+    for (int o = 0; o < GaborOrientations; ++o)
+    {
+      AcrossScaleAdd(Otheta[o], NormalizeMap(AcrossScaleDifference(O[c][o], O[s][o])), outSize);
+      ++result.FeatureMaps;
+    }
+  }
+  for (int o = 0; o < GaborOrientations; ++o)
+  {
+    AcrossScaleAdd(Obar, NormalizeMap(Otheta[o]), outSize);
+  }
+
+  const cv::Mat nI = NormalizeMap(Ibar), nO = NormalizeMap(Obar);
+  cv::Mat nC = result.UsedColor ? NormalizeMap(Cbar) : cv::Mat();
+  double weights =
+    p.IntensityWeight + p.OrientationWeight + (result.UsedColor ? p.ColorWeight : 0.0);
+  cv::Mat S = p.IntensityWeight * nI + p.OrientationWeight * nO;
+  if (result.UsedColor)
+  {
+    S += p.ColorWeight * nC;
+  }
+  if (weights > 0.0)
+  {
+    S /= weights;
+  }
+  result.Saliency = ToFullResolution(S, fullSize);
+  if (conspicuity)
+  {
+    result.Intensity = ToFullResolution(nI, fullSize);
+    result.Orientation = ToFullResolution(nO, fullSize);
+    result.Color =
+      result.UsedColor ? ToFullResolution(nC, fullSize) : cv::Mat(fullSize, CV_32F, cv::Scalar(0));
+  }
+  return result;
+}
+
+} // namespace core
+} // namespace accentpencil

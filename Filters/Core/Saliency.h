@@ -1,0 +1,107 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file Saliency.h
+ * @brief Itti, Koch & Niebur (1998) saliency map, and the Gabor pyramid it shares.
+ *
+ * "A model of saliency-based visual attention for rapid scene analysis", IEEE PAMI
+ * 20(11), 1998. Followed as written; where the paper leaves a choice open, or where this
+ * implementation differs, it says so here:
+ *
+ * - Pyramids: dyadic Gaussian pyramids by cv::pyrDown (the 5-tap 1-4-6-4-1 filter of
+ *   Burt & Adelson, as in the paper), level 0 the input. Images too small for 9 levels
+ *   use the levels that fit (a level needs at least 2 x 2 pixels).
+ * - Across-scale difference (the paper's ⊖): the surround level is up-sampled to the
+ *   centre level's size by bilinear interpolation (cv::resize INTER_LINEAR) and the
+ *   absolute point-by-point difference taken. The paper does not name the interpolation.
+ * - Colour: r, g, b normalised by I where I > (max over the image of I) / 10, else 0;
+ *   R = r - (g + b)/2, G = g - (r + b)/2, B = b - (r + g)/2, Y = (r + g)/2 - |r - g|/2 - b,
+ *   negative values set to zero (the paper's definitions).
+ * - Orientation: the paper uses Gabor pyramids (Greenspan et al. 1994). Here each level
+ *   of the intensity pyramid is filtered with an even/odd Gabor pair (cv::getGaborKernel,
+ *   phase 0 and -pi/2; the even kernel made zero-mean so uniform regions give no energy)
+ *   and the energy sqrt(even^2 + odd^2) is taken: phase-free, as the pencil stage needs.
+ *   Defaults: wavelength 6 px, sigma 2.4 px, aspect ratio 0.5, kernel 2 * ceil(3 sigma) + 1.
+ *   Orientation maps are only computed at the levels the centre-surround pairs use.
+ * - N(.): the map is scaled to [0, M] (M = 1); the local maxima are the pixels not below
+ *   any of their 8 neighbours and at least M/10 (so a flat background or noise floor does
+ *   not count: a threshold the paper does not give; iLab's toolkit uses the same one);
+ *   m̄ is the mean of the local maxima other than the global maximum (one pixel of it);
+ *   the map is multiplied by (M - m̄)^2. A map without contrast (max - min at most 1e-5
+ *   of its magnitude: float rounding, not a feature) becomes zero.
+ *   With no local maximum besides the global one, m̄ = 0.
+ * - Across-scale addition (⊕): each map is resized to the output scale (default 4) with
+ *   area interpolation, then added.
+ * - S = (wI N(Ī) + wC N(C̄) + wO N(Ō)) / (wI + wC + wO), weights 1 by default as in the
+ *   paper; a grayscale input leaves the colour term (and its weight) out.
+ * - The full-resolution map is S up-sampled from the output scale (bicubic, clamped at
+ *   zero) and divided by its maximum, so it spans [0, 1] (all zero if S is all zero).
+ */
+#ifndef accentpencil_core_Saliency_h
+#define accentpencil_core_Saliency_h
+
+#include <opencv2/core.hpp>
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace accentpencil
+{
+namespace core
+{
+
+struct GaborParameters
+{
+  double Wavelength = 6.0; ///< pixels of the pyramid level
+  double Sigma = 2.4;      ///< pixels of the pyramid level
+  double AspectRatio = 0.5;
+};
+
+/// The four orientations, in order: 0, 45, 90, 135 degrees (counter-clockwise from +x).
+constexpr int GaborOrientations = 4;
+using GaborEnergy = std::array<cv::Mat, GaborOrientations>;
+
+/**
+ * Phase-free Gabor energy sqrt(even^2 + odd^2) of a CV_32F image at the four
+ * orientations. Shared by the saliency map and the pencil orientation field.
+ */
+GaborEnergy ComputeGaborEnergy(const cv::Mat& image, const GaborParameters& parameters);
+
+/// Dyadic Gaussian pyramid of a CV_32F image: level 0 is `image`; at most `levels`
+/// levels, stopping before a level smaller than 2 x 2.
+std::vector<cv::Mat> GaussianPyramid(const cv::Mat& image, int levels);
+
+struct SaliencyParameters
+{
+  int PyramidLevels = 9; ///< sigma 0 .. sigma 8
+  int CenterMin = 2, CenterMax = 4;
+  int DeltaMin = 3, DeltaMax = 4;
+  int OutputScale = 4;
+  double IntensityWeight = 1.0, ColorWeight = 1.0, OrientationWeight = 1.0;
+  GaborParameters Gabor;
+};
+
+struct SaliencyResult
+{
+  cv::Mat Saliency;                      ///< CV_32F, full resolution, [0, 1]
+  cv::Mat Intensity, Color, Orientation; ///< conspicuity maps N(.), full resolution, [0, 1]
+  int LevelsUsed = 0;
+  int FeatureMaps = 0; ///< 42 for a colour image with 9 levels
+  bool UsedColor = false;
+  std::vector<std::string> Warnings;
+};
+
+/**
+ * The saliency map of a CV_32FC3 (RGB, any range) or CV_32FC1 (grey) image.
+ * `conspicuity` also returns the three conspicuity maps at full resolution.
+ */
+SaliencyResult ComputeSaliency(
+  const cv::Mat& image, const SaliencyParameters& parameters, bool conspicuity = false);
+
+/// The N(.) operator on a CV_32F map (see the file comment), returned as a new map.
+cv::Mat NormalizeMap(const cv::Mat& map);
+
+} // namespace core
+} // namespace accentpencil
+
+#endif

@@ -1,0 +1,115 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkDrawMap
+ * @brief   The Draw Map of Hata, Toyoura & Mao (2012): how much detail to draw where.
+ *
+ * Adds a float point array "DrawMap" in [0, 1]:
+ * DM = G_sigma * S^Exponent, rescaled to [0, 1], where S is the saliency array chosen
+ * with SetInputArrayToProcess(0, ...) (default: the point array "Saliency") and
+ * sigma = SigmaFraction x the image's larger side (the paper's 1/12: +-3 sigma spans
+ * half the image). Exponent 0.5 undoes the saliency map's winner-take-all sharpening so
+ * the periphery keeps context. A constant result (nothing stands out) becomes 1: draw
+ * everything at full detail.
+ *
+ * Beyond the paper, for users who know better than the model (the paper's Fig. 14
+ * failure: the horse's flank instead of its head): a user focus F in [0, 1], made of a
+ * Gaussian spot exp(-d^2 / (2 r^2)) around FocusPoint with r = FocusRadius (world
+ * coordinates, used when FocusRadius > 0) and/or a mask array FocusMaskArrayName (values
+ * in [0, 1]); with both, F is their maximum. FocusMode BLEND gives
+ * S' = (1 - FocusWeight) S + FocusWeight F, REPLACE gives S' = F; the Draw Map is then
+ * formed from S'.
+ *
+ * The blur and the rescaling are global: the whole extent is requested and each piece
+ * gets its part of the one map.
+ */
+#ifndef vtkDrawMap_h
+#define vtkDrawMap_h
+
+#include "AccentPencilFiltersModule.h" // for export macro
+#include "vtkImageAlgorithm.h"
+
+class ACCENTPENCILFILTERS_EXPORT vtkDrawMap : public vtkImageAlgorithm
+{
+public:
+  static vtkDrawMap* New();
+  vtkTypeMacro(vtkDrawMap, vtkImageAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum FocusModes
+  {
+    NO_FOCUS = 0,
+    BLEND = 1,
+    REPLACE = 2
+  };
+
+  ///@{
+  /// Exponent applied to the saliency before blurring. Default 0.5 (the square root).
+  vtkSetClampMacro(Exponent, double, 0.05, 4.0);
+  vtkGetMacro(Exponent, double);
+  ///@}
+
+  ///@{
+  /// Gaussian sigma as a fraction of the image's larger side. Default 1/12.
+  vtkSetClampMacro(SigmaFraction, double, 0.0, 1.0);
+  vtkGetMacro(SigmaFraction, double);
+  ///@}
+
+  ///@{
+  /// NO_FOCUS (default), BLEND or REPLACE: how the user focus enters.
+  vtkSetClampMacro(FocusMode, int, NO_FOCUS, REPLACE);
+  vtkGetMacro(FocusMode, int);
+  ///@}
+
+  ///@{
+  /// Centre of the focus spot, world coordinates. Default (0, 0, 0).
+  vtkSetVector3Macro(FocusPoint, double);
+  vtkGetVector3Macro(FocusPoint, double);
+  ///@}
+
+  ///@{
+  /// Radius (Gaussian sigma) of the focus spot, world units; 0 (default) = no spot.
+  vtkSetClampMacro(FocusRadius, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(FocusRadius, double);
+  ///@}
+
+  ///@{
+  /// Optional point array with a user focus mask in [0, 1]. Default none.
+  vtkSetStringMacro(FocusMaskArrayName);
+  vtkGetStringMacro(FocusMaskArrayName);
+  ///@}
+
+  ///@{
+  /// Weight of the focus in BLEND mode. Default 0.5.
+  vtkSetClampMacro(FocusWeight, double, 0.0, 1.0);
+  vtkGetMacro(FocusWeight, double);
+  ///@}
+
+  ///@{
+  /// Name of the output array. Default "DrawMap".
+  vtkSetStringMacro(OutputArrayName);
+  vtkGetStringMacro(OutputArrayName);
+  ///@}
+
+protected:
+  vtkDrawMap();
+  ~vtkDrawMap() override;
+
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double Exponent = 0.5;
+  double SigmaFraction = 1.0 / 12.0;
+  int FocusMode = NO_FOCUS;
+  double FocusPoint[3] = { 0.0, 0.0, 0.0 };
+  double FocusRadius = 0.0;
+  char* FocusMaskArrayName = nullptr;
+  double FocusWeight = 0.5;
+  char* OutputArrayName = nullptr;
+
+private:
+  vtkDrawMap(const vtkDrawMap&) = delete;
+  void operator=(const vtkDrawMap&) = delete;
+};
+
+#endif

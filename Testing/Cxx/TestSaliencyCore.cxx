@@ -1,0 +1,261 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The Itti-Koch-Niebur saliency map and the Draw Map (Filters/Core), without VTK.
+#include "DrawMap.h"
+#include "Saliency.h"
+
+#include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
+
+#include <random>
+
+using namespace accentpencil::core;
+
+namespace
+{
+
+struct Scene
+{
+  cv::Mat Image;    // CV_32FC3, RGB in [0, 1]
+  cv::Point Target; // centre of the odd item
+  double TargetRadius;
+};
+
+/// Positions for `n` items of radius r without overlap, and the target's index 0.
+std::vector<cv::Point> Layout(std::mt19937& rng, cv::Size size, int n, int r)
+{
+  std::uniform_int_distribution<int> ux(2 * r, size.width - 2 * r), uy(2 * r, size.height - 2 * r);
+  std::vector<cv::Point> points;
+  while (static_cast<int>(points.size()) < n)
+  {
+    const cv::Point c(ux(rng), uy(rng));
+    bool ok = true;
+    for (const cv::Point& q : points)
+    {
+      ok = ok && cv::norm(c - q) > 4.5 * r;
+    }
+    if (ok)
+    {
+      points.push_back(c);
+    }
+  }
+  return points;
+}
+
+Scene ColorPopOut(int seed)
+{
+  std::mt19937 rng(seed);
+  Scene s{ cv::Mat(480, 640, CV_32FC3, cv::Scalar(0.1, 0.1, 0.1)), {}, 16 };
+  const auto points = Layout(rng, s.Image.size(), 16, 16);
+  for (size_t k = 0; k < points.size(); ++k)
+  {
+    const cv::Scalar color = k == 0 ? cv::Scalar(0.9, 0.1, 0.1) : cv::Scalar(0.1, 0.8, 0.1);
+    cv::circle(s.Image, points[k], 16, color, cv::FILLED, cv::LINE_AA);
+  }
+  s.Target = points[0];
+  return s;
+}
+
+Scene OrientationPopOut(int seed)
+{
+  std::mt19937 rng(seed);
+  Scene s{ cv::Mat(480, 640, CV_32FC3, cv::Scalar(0, 0, 0)), {}, 24 };
+  const auto points = Layout(rng, s.Image.size(), 16, 18);
+  for (size_t k = 0; k < points.size(); ++k)
+  {
+    const double angle = k == 0 ? 90.0 : 0.0;
+    const cv::RotatedRect bar(points[k], cv::Size2f(40, 8), static_cast<float>(angle));
+    cv::Point2f corners[4];
+    bar.points(corners);
+    std::vector<cv::Point> poly(corners, corners + 4);
+    cv::fillConvexPoly(s.Image, poly, cv::Scalar(1, 1, 1), cv::LINE_AA);
+  }
+  s.Target = points[0];
+  return s;
+}
+
+Scene BrightOnTexture(int seed)
+{
+  std::mt19937 rng(seed);
+  cv::Mat noise(480 / 4, 640 / 4, CV_32F);
+  cv::randu(noise, 0.0, 0.25);
+  cv::theRNG().state = seed;
+  cv::randu(noise, 0.0, 0.25);
+  cv::Mat texture;
+  cv::resize(noise, texture, cv::Size(640, 480), 0, 0, cv::INTER_NEAREST);
+  Scene s{ cv::Mat(), {}, 16 };
+  cv::Mat channels[3] = { texture, texture, texture };
+  cv::merge(channels, 3, s.Image);
+  std::uniform_int_distribution<int> ux(48, 640 - 48), uy(48, 480 - 48);
+  s.Target = cv::Point(ux(rng), uy(rng));
+  cv::circle(s.Image, s.Target, 16, cv::Scalar(1, 1, 1), cv::FILLED, cv::LINE_AA);
+  return s;
+}
+
+void ExpectTargetIsTheMaximum(const Scene& s, const char* what, int seed)
+{
+  const SaliencyResult r = ComputeSaliency(s.Image, SaliencyParameters());
+  cv::Point at;
+  double maxValue = 0;
+  cv::minMaxLoc(r.Saliency, nullptr, &maxValue, nullptr, &at);
+  const double distance = cv::norm(at - s.Target);
+  // The map lives at scale 4 (16 px cells): "within the item" up to one cell.
+  EXPECT_LE(distance, s.TargetRadius + 16)
+    << what << ", layout " << seed << ": maximum at " << at << ", target at " << s.Target;
+  EXPECT_EQ(r.FeatureMaps, 42);
+  EXPECT_FLOAT_EQ(static_cast<float>(maxValue), 1.f);
+}
+
+} // namespace
+
+TEST(SaliencyCore, AnOddColouredDiskPopsOut)
+{
+  for (int seed = 1; seed <= 5; ++seed)
+  {
+    ExpectTargetIsTheMaximum(ColorPopOut(seed), "odd colour", seed);
+  }
+}
+
+TEST(SaliencyCore, AnOddOrientedBarPopsOut)
+{
+  for (int seed = 1; seed <= 5; ++seed)
+  {
+    ExpectTargetIsTheMaximum(OrientationPopOut(seed), "odd orientation", seed);
+  }
+}
+
+TEST(SaliencyCore, ABrightItemOnADarkTexturePopsOut)
+{
+  for (int seed = 1; seed <= 5; ++seed)
+  {
+    ExpectTargetIsTheMaximum(BrightOnTexture(seed), "bright item", seed);
+  }
+}
+
+TEST(SaliencyCore, AUniformImageHasZeroSaliency)
+{
+  const SaliencyResult r = ComputeSaliency(
+    cv::Mat(300, 400, CV_32FC3, cv::Scalar(0.3, 0.6, 0.2)), SaliencyParameters(), true);
+  EXPECT_EQ(cv::countNonZero(r.Saliency), 0);
+  EXPECT_TRUE(cv::checkRange(r.Saliency));
+  EXPECT_EQ(cv::countNonZero(r.Color), 0);
+}
+
+TEST(SaliencyCore, GreyInputSkipsColour)
+{
+  Scene s = BrightOnTexture(3);
+  cv::Mat grey;
+  cv::cvtColor(s.Image, grey, cv::COLOR_RGB2GRAY);
+  const SaliencyResult r = ComputeSaliency(grey, SaliencyParameters(), true);
+  EXPECT_FALSE(r.UsedColor);
+  EXPECT_EQ(r.FeatureMaps, 6 + 24);
+  EXPECT_EQ(cv::countNonZero(r.Color), 0);
+  cv::Point at;
+  cv::minMaxLoc(r.Saliency, nullptr, nullptr, nullptr, &at);
+  EXPECT_LE(cv::norm(at - s.Target), s.TargetRadius + 16);
+}
+
+TEST(SaliencyCore, NormalizationPromotesOnePeakAndSuppressesMany)
+{
+  // One peak of height 3 among a flat zero map: scaled to [0, 1], no other maximum,
+  // so the factor is (1 - 0)^2 = 1.
+  cv::Mat one(40, 40, CV_32F, cv::Scalar(0));
+  one.at<float>(20, 20) = 3.f;
+  cv::Mat n1 = NormalizeMap(one);
+  EXPECT_FLOAT_EQ(n1.at<float>(20, 20), 1.f);
+  // Four equal peaks: m̄ = 1 (the other three), factor 0.
+  cv::Mat four(40, 40, CV_32F, cv::Scalar(0));
+  for (cv::Point p : { cv::Point(5, 5), cv::Point(30, 5), cv::Point(5, 30), cv::Point(30, 30) })
+  {
+    four.at<float>(p) = 2.f;
+  }
+  EXPECT_FLOAT_EQ(static_cast<float>(cv::norm(NormalizeMap(four), cv::NORM_INF)), 0.f);
+  // A peak of 1 and two of 0.5 (after scaling): m̄ = 0.5, factor 0.25.
+  cv::Mat three(40, 40, CV_32F, cv::Scalar(0));
+  three.at<float>(10, 10) = 4.f;
+  three.at<float>(30, 10) = 2.f;
+  three.at<float>(10, 30) = 2.f;
+  cv::Mat n3 = NormalizeMap(three);
+  EXPECT_NEAR(n3.at<float>(10, 10), 0.25, 1e-6);
+  EXPECT_NEAR(n3.at<float>(30, 10), 0.125, 1e-6);
+  // Maxima below M/10 do not count: a peak and a faint bump keep the factor 1.
+  cv::Mat faint = one.clone();
+  faint.at<float>(5, 5) = 0.2f;
+  EXPECT_FLOAT_EQ(NormalizeMap(faint).at<float>(20, 20), 1.f);
+  // A constant map has no contrast: zero.
+  EXPECT_EQ(cv::countNonZero(NormalizeMap(cv::Mat(8, 8, CV_32F, cv::Scalar(5)))), 0);
+}
+
+TEST(SaliencyCore, SmallImagesUseTheLevelsThatFit)
+{
+  cv::Mat small(40, 60, CV_32FC3, cv::Scalar(0.2, 0.2, 0.2));
+  cv::circle(small, cv::Point(30, 20), 5, cv::Scalar(1, 0, 0), cv::FILLED);
+  const SaliencyResult r = ComputeSaliency(small, SaliencyParameters());
+  EXPECT_EQ(r.LevelsUsed, 6); // 40 rows: 40, 20, 10, 5, 3, 2
+  EXPECT_FALSE(r.Warnings.empty());
+  EXPECT_TRUE(cv::checkRange(r.Saliency));
+  EXPECT_EQ(r.Saliency.size(), small.size());
+  for (cv::Size size : { cv::Size(1, 1), cv::Size(3, 2), cv::Size(7, 5) })
+  {
+    const SaliencyResult t =
+      ComputeSaliency(cv::Mat(size, CV_32FC3, cv::Scalar(0.5, 0.1, 0.9)), SaliencyParameters());
+    EXPECT_EQ(t.Saliency.size(), size);
+    EXPECT_EQ(cv::countNonZero(t.Saliency), 0);
+    EXPECT_FALSE(t.Warnings.empty());
+  }
+}
+
+TEST(SaliencyCore, GaborEnergyIsPhaseFreeAndOriented)
+{
+  // Vertical stripes (varying along x): the 0-degree filter (wave along x) responds,
+  // the 90-degree one hardly; shifting the stripes by a quarter period changes little.
+  for (double phase : { 0.0, CV_PI / 2 })
+  {
+    cv::Mat stripes(64, 64, CV_32F);
+    for (int j = 0; j < 64; ++j)
+      for (int i = 0; i < 64; ++i)
+        stripes.at<float>(j, i) =
+          static_cast<float>(0.5 + 0.5 * std::cos(2 * CV_PI * i / 6.0 + phase));
+    const GaborEnergy e = ComputeGaborEnergy(stripes, GaborParameters());
+    const cv::Rect inner(16, 16, 32, 32);
+    const double e0 = cv::mean(e[0](inner))[0], e90 = cv::mean(e[2](inner))[0];
+    EXPECT_GT(e0, 10 * e90) << "phase " << phase;
+    cv::Scalar mean, sd;
+    cv::meanStdDev(e[0](inner), mean, sd);
+    EXPECT_LT(sd[0], 0.05 * mean[0]) << "phase-free energy is flat over the stripes";
+  }
+}
+
+TEST(DrawMapCore, SigmaFollowsTheImageSizeAndTheRangeIsTheUnitInterval)
+{
+  // A single salient point: the Draw Map's half-maximum radius scales with the image.
+  double previous = 0;
+  for (int n : { 120, 240, 480 })
+  {
+    cv::Mat s(n, n, CV_32F, cv::Scalar(0));
+    s.at<float>(n / 2, n / 2) = 1.f;
+    const cv::Mat dm = ComputeDrawMap(s, DrawMapParameters());
+    double lo, hi;
+    cv::minMaxLoc(dm, &lo, &hi);
+    EXPECT_FLOAT_EQ(static_cast<float>(lo), 0.f);
+    EXPECT_FLOAT_EQ(static_cast<float>(hi), 1.f);
+    const int halfWidth = cv::countNonZero(dm.row(n / 2) > 0.5);
+    const double expected = 2 * 1.1774 * n / 12.0; // FWHM of a Gaussian of sigma n/12
+    EXPECT_NEAR(halfWidth, expected, 0.15 * expected) << n;
+    EXPECT_GT(halfWidth, previous);
+    previous = halfWidth;
+  }
+  // Nothing stands out: draw everything.
+  const cv::Mat flat = ComputeDrawMap(cv::Mat(50, 80, CV_32F, cv::Scalar(0)), DrawMapParameters());
+  EXPECT_EQ(cv::countNonZero(flat == 1.f), 50 * 80);
+}
+
+TEST(DrawMapCore, TheSquareRootKeepsContext)
+{
+  cv::Mat s(200, 200, CV_32F, cv::Scalar(0.04));
+  s(cv::Rect(90, 90, 20, 20)) = 1.0;
+  DrawMapParameters linear;
+  linear.Exponent = 1.0;
+  const cv::Mat a = ComputeDrawMap(s, DrawMapParameters()), b = ComputeDrawMap(s, linear);
+  // Halfway out, the square-root map keeps more of the periphery.
+  EXPECT_GT(a.at<float>(100, 150), b.at<float>(100, 150));
+}
