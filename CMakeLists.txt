@@ -71,6 +71,7 @@ paraview_plugin_build(
   LIBRARY_SUBDIRECTORY "${PARAVIEW_PLUGIN_SUBDIR}"
   PLUGINS_FILE_NAME    "accentpencil.plugins.xml")
 
+add_subdirectory(Applications/accent-pencil)
 add_subdirectory(Benchmarks)
 if (BUILD_TESTING)
   add_subdirectory(Testing)

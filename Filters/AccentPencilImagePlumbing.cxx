@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <type_traits>
 
@@ -114,6 +115,19 @@ void PlaneSize(const int extent[6], const ImagePlane& plane, int& width, int& he
 {
   width = extent[2 * plane.Axes[0] + 1] - extent[2 * plane.Axes[0]] + 1;
   height = extent[2 * plane.Axes[1] + 1] - extent[2 * plane.Axes[1]] + 1;
+}
+
+void ImageSize(vtkImageData* image, int& width, int& height)
+{
+  int extent[6];
+  image->GetExtent(extent);
+  ImagePlane plane;
+  std::string error;
+  width = height = 0;
+  if (FindImagePlane(extent, plane, error))
+  {
+    PlaneSize(extent, plane, width, height);
+  }
 }
 
 void PadExtent(int extent[6], const ImagePlane& plane, int pad, const int whole[6])
@@ -235,7 +249,7 @@ int BeginImageRequest(vtkInformationVector** inputVector, vtkInformationVector* 
 }
 
 bool CheckInputArray(vtkDataArray* array, int association, const char* role,
-  std::initializer_list<int> components, std::string& error)
+  const std::vector<int>& components, std::string& error)
 {
   if (!array)
   {
@@ -251,7 +265,7 @@ bool CheckInputArray(vtkDataArray* array, int association, const char* role,
     return false;
   }
   const int nc = array->GetNumberOfComponents();
-  if (components.size() > 0 &&
+  if (!components.empty() &&
     std::find(components.begin(), components.end(), nc) == components.end())
   {
     std::string allowed;
@@ -276,7 +290,11 @@ vtkDataArray* FallBackToDefaultArray(vtkDataArray* found, vtkInformation* arrayI
   const char* named = arrayInfo && arrayInfo->Has(vtkDataObject::FIELD_NAME())
     ? arrayInfo->Get(vtkDataObject::FIELD_NAME())
     : nullptr;
-  if (named && *named)
+  // ParaView leaves the index ("0", "1", ...) as the name when the proxy was made before
+  // its input had data: that is no name either.
+  const bool placeholder = named && *named &&
+    std::all_of(named, named + std::strlen(named), [](char c) { return c >= '0' && c <= '9'; });
+  if (named && *named && !placeholder)
   {
     return nullptr; // the user asked for an array that is not there: an error
   }
@@ -289,12 +307,66 @@ vtkDataArray* FallBackToDefaultArray(vtkDataArray* found, vtkInformation* arrayI
   return array;
 }
 
+void AddMap(vtkImageData* output, const char* name, const cv::Mat& map, const int inputExtent[6],
+  const int outputExtent[6])
+{
+  CV_Assert(map.type() == CV_32FC1 && map.isContinuous());
+  output->GetPointData()->AddArray(
+    CropToFloatArray(name, map.ptr<float>(), inputExtent, outputExtent));
+}
+
 void AddMapToOutput(const ImageRequest& request, const char* name, const cv::Mat& map)
 {
-  CV_Assert(map.type() == CV_32FC1 && map.isContinuous() && map.cols == request.Width &&
-    map.rows == request.Height);
-  request.Output->GetPointData()->AddArray(
-    CropToFloatArray(name, map.ptr<float>(), request.InputExtent, request.OutputExtent));
+  CV_Assert(map.cols == request.Width && map.rows == request.Height);
+  AddMap(request.Output, name, map, request.InputExtent, request.OutputExtent);
+}
+
+cv::Mat ArrayToField(vtkDataArray* array, vtkImageData* image)
+{
+  ImagePlane plane;
+  std::string error;
+  int extent[6], w = 0, h = 0;
+  image->GetExtent(extent);
+  FindImagePlane(extent, plane, error);
+  PlaneSize(extent, plane, w, h);
+  std::vector<float> vectors;
+  ExtractPlaneVectors(array, plane, image->GetSpacing(), vectors);
+  cv::Mat field(h, w, CV_32FC2);
+  std::copy(vectors.begin(), vectors.end(), field.ptr<float>());
+  for (size_t i = 0; i < 2 * field.total(); ++i)
+  {
+    float& v = field.ptr<float>()[i];
+    v = std::isfinite(v) ? v : 0.f;
+  }
+  return field;
+}
+
+void AddField(vtkImageData* output, const char* name, const cv::Mat& field, vtkImageData* input,
+  const int outputExtent[6])
+{
+  CV_Assert(field.type() == CV_32FC2 && field.isContinuous());
+  int inExt[6];
+  input->GetExtent(inExt);
+  ImagePlane plane;
+  std::string error;
+  FindImagePlane(inExt, plane, error);
+  const double* spacing = input->GetSpacing();
+  std::vector<cv::Mat> xy;
+  cv::split(field, xy);
+  auto a = CropToFloatArray("x", xy[0].ptr<float>(), inExt, outputExtent);
+  auto b = CropToFloatArray("y", xy[1].ptr<float>(), inExt, outputExtent);
+  auto vectors = vtkSmartPointer<vtkFloatArray>::New();
+  vectors->SetName(name);
+  vectors->SetNumberOfComponents(3);
+  vectors->SetNumberOfTuples(a->GetNumberOfTuples());
+  for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
+  {
+    float t[3] = { 0.f, 0.f, 0.f };
+    t[plane.Axes[0]] = static_cast<float>(a->GetValue(i) * spacing[plane.Axes[0]]);
+    t[plane.Axes[1]] = static_cast<float>(b->GetValue(i) * spacing[plane.Axes[1]]);
+    vectors->SetTypedTuple(i, t);
+  }
+  output->GetPointData()->AddArray(vectors);
 }
 
 void PassImageData(vtkImageData* input, vtkImageData* output)

@@ -15,7 +15,6 @@
 
 #include <opencv2/core.hpp>
 
-#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -46,6 +45,9 @@ bool FindImagePlane(const int extent[6], ImagePlane& plane, std::string& error);
 
 /// Width and height of `extent` in `plane`.
 void PlaneSize(const int extent[6], const ImagePlane& plane, int& width, int& height);
+
+/// Width and height, in its plane, of an image's extent (0 x 0 for a 3D volume).
+void ImageSize(vtkImageData* image, int& width, int& height);
 
 /// Grow `extent` by `pad` pixels along the in-plane axes, clamped to `whole`.
 void PadExtent(int extent[6], const ImagePlane& plane, int pad, const int whole[6]);
@@ -120,11 +122,12 @@ int BeginImageRequest(vtkInformationVector** inputVector, vtkInformationVector* 
  * the message, e.g. "vector", "image", "saliency".
  */
 bool CheckInputArray(vtkDataArray* array, int association, const char* role,
-  std::initializer_list<int> components, std::string& error);
+  const std::vector<int>& components, std::string& error);
 
 /**
- * When no array was found and none was named (ParaView sends an empty name when the
- * input had not been updated yet as the filter was made), fall back to `fallbackName`
+ * When no array was found and none was named (ParaView sends an empty name, or the
+ * array index as the name, when the input had not been updated yet as the filter was
+ * made), fall back to `fallbackName`
  * if given, else to the input's active `attribute` (vtkDataSetAttributes::SCALARS,
  * VECTORS): so a script that makes the whole pipeline at once still works.
  */
@@ -134,6 +137,19 @@ vtkDataArray* FallBackToDefaultArray(vtkDataArray* found, vtkInformation* arrayI
 /// Add `map` (W x H CV_32F, laid out on the input extent) as float array `name`,
 /// cropped to the output extent.
 void AddMapToOutput(const ImageRequest& request, const char* name, const cv::Mat& map);
+
+/// Add a W x H CV_32F map laid out on `inputExtent` to `output` as float array `name`,
+/// cropped to `outputExtent`.
+void AddMap(vtkImageData* output, const char* name, const cv::Mat& map, const int inputExtent[6],
+  const int outputExtent[6]);
+
+/// A 2- or 3-component vector array as a CV_32FC2 field in index units of the plane.
+cv::Mat ArrayToField(vtkDataArray* array, vtkImageData* image);
+
+/// Add a CV_32FC2 index-unit field as a 3-component world vector array `name` (the
+/// in-plane components scaled by the spacing, the normal one 0), cropped.
+void AddField(vtkImageData* output, const char* name, const cv::Mat& field, vtkImageData* input,
+  const int outputExtent[6]);
 
 /// Sets OpenCV's thread count for a scope (n <= 0 leaves it alone).
 class ScopedThreadCount

@@ -1,4 +1,11 @@
 set(classes
+  vtkAccentedPencilDrawing
+  vtkPencilStageAlgorithm
+  vtkGaborOrientationField
+  vtkMultiResolutionImage
+  vtkPencilComposite
+  vtkPencilEdges
+  vtkPencilStrokes
   vtkDrawMap
   vtkLineIntegralConvolution
   vtkSaliencyMap)

@@ -121,7 +121,9 @@ int vtkDrawMap::RequestData(
   p.Exponent = this->Exponent;
   p.SigmaFraction = this->SigmaFraction;
   const char* name = this->OutputArrayName ? this->OutputArrayName : "DrawMap";
-  plumbing::AddMapToOutput(request, name, core::ComputeDrawMap(saliency, p));
+  plumbing::AddMapToOutput(request, name,
+    this->Uniform ? cv::Mat(saliency.size(), CV_32F, cv::Scalar(1.0))
+                  : core::ComputeDrawMap(saliency, p));
   request.Output->GetPointData()->SetActiveScalars(name);
   return 1;
 }
@@ -140,6 +142,7 @@ void vtkDrawMap::PrintSelf(ostream& os, vtkIndent indent)
      << "FocusMaskArrayName: " << (this->FocusMaskArrayName ? this->FocusMaskArrayName : "(none)")
      << "\n";
   os << indent << "FocusWeight: " << this->FocusWeight << "\n";
+  os << indent << "Uniform: " << this->Uniform << "\n";
   os << indent << "OutputArrayName: " << (this->OutputArrayName ? this->OutputArrayName : "(none)")
      << "\n";
 }

@@ -85,6 +85,15 @@ public:
   ///@}
 
   ///@{
+  /// On: the Draw Map is 1 everywhere, every pixel drawn at the top layer: the uniform
+  /// (unaccentuated) drawing of Mao et al. 2001 that the paper compares against.
+  /// Default off.
+  vtkSetMacro(Uniform, vtkTypeBool);
+  vtkGetMacro(Uniform, vtkTypeBool);
+  vtkBooleanMacro(Uniform, vtkTypeBool);
+  ///@}
+
+  ///@{
   /// Name of the output array. Default "DrawMap".
   vtkSetStringMacro(OutputArrayName);
   vtkGetStringMacro(OutputArrayName);
@@ -105,6 +114,7 @@ protected:
   double FocusRadius = 0.0;
   char* FocusMaskArrayName = nullptr;
   double FocusWeight = 0.5;
+  vtkTypeBool Uniform = 0;
   char* OutputArrayName = nullptr;
 
 private:

@@ -398,5 +398,448 @@
         <ShowInMenu category="AccentPencil"/>
       </Hints>
     </SourceProxy>
+    <!-- ================================================================== -->
+    <SourceProxy name="AccentPencilAccentedPencilDrawing" class="vtkAccentedPencilDrawing" label="Accentuated Pencil Drawing">
+      <Documentation short_help="Photograph to accentuated pencil drawing (Hata, Toyoura and Mao 2012)." long_help="Photograph to accentuated pencil drawing (Hata, Toyoura and Mao 2012).">
+        The whole method as one filter: Saliency Map, Draw Map, Gabor Orientation Field, Multi-Resolution Image, Pencil Edges, Pencil Strokes and Pencil Composite in an internal pipeline. The focus of attention is drawn with fine, dense strokes and crisp edges, the periphery with rough, sparse ones. Every intermediate array is kept, so you can colour by any of them. Uniform gives the unaccentuated drawing of Mao et al. 2001 for comparison.
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData"/>
+        </DataTypeDomain>
+        <InputArrayDomain name="input_image" attribute_type="point" number_of_components="1,2,3,4"/>
+        <Documentation>A photograph: a 2D image with RGB(A) or grey point data.</Documentation>
+      </InputProperty>
+      <InputProperty name="Paper" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData"/>
+        </DataTypeDomain>
+        <Hints>
+          <Optional/>
+        </Hints>
+        <Documentation>Optional paper texture (any image, tiled).</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="ImageArray" label="Image Array" command="SetInputArrayToProcess"
+                            number_of_elements="5" element_types="0 0 0 0 2" default_values="0" animateable="0">
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_image">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>The photograph's pixel array.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="Uniform" label="Uniform (Mao 2001)" command="SetUniform" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Draw every pixel at the top layer: the unaccentuated drawing the paper compares against.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Depth" label="Depth" command="SetDepth" number_of_elements="1" default_values="3">
+        <IntRangeDomain name="range" min="0" max="6"/>
+        <Documentation>Pyramid depth N: layers 0 (1/2^N) to N (full resolution). Default 3 (the paper).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="StrokeLength" label="Stroke Length" command="SetStrokeLength" number_of_elements="1" default_values="10">
+        <IntRangeDomain name="range" min="0" max="50"/>
+        <Documentation>Stroke LIC half length at every layer, layer pixels. Default 10 (the paper).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="EdgeOffset" label="Edge Offset (E)" command="SetEdgeOffset" number_of_elements="1" default_values="0.03">
+        <DoubleRangeDomain name="range" min="-0.2" max="0.3"/>
+        <Documentation>Adaptive threshold offset E: density and width of edges. Default 0.03.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="EdgeNoiseThreshold" label="Edge Noise Threshold" command="SetEdgeNoiseThreshold" number_of_elements="1" default_values="0.3">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Edge pixels with a lower 5x5 mean edge strength are dropped. Default 0.3.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="EdgeLength" label="Edge Length" command="SetEdgeLength" number_of_elements="1" default_values="6" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="50"/>
+        <Documentation>Edge LIC half length, pixels. Default 6.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="SigmaFraction" label="Draw Map Sigma Fraction" command="SetSigmaFraction" number_of_elements="1" default_values="0.0833333">
+        <DoubleRangeDomain name="range" min="0" max="0.5"/>
+        <Documentation>Draw Map blur as a fraction of the larger side. Default 1/12 (the paper).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="FieldSmoothing" label="Field Smoothing" command="SetFieldSmoothing" number_of_elements="1" default_values="3.0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="16"/>
+        <Documentation>Orientation smoothing, layer pixels (beyond the paper; 0 = raw). Default 3.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="ContrastTop" label="Contrast Top" command="SetContrastTop" number_of_elements="1" default_values="1.5" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="3"/>
+        <Documentation>Contrast gain of the full-resolution layer (enhanced). Default 1.5.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="ContrastBottom" label="Contrast Bottom" command="SetContrastBottom" number_of_elements="1" default_values="0.5" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="3"/>
+        <Documentation>Contrast gain of the lowest layer (flattened). Default 0.5.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="FocusMode" label="Focus Mode" command="SetFocusMode" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="None"/>
+          <Entry value="1" text="Blend"/>
+          <Entry value="2" text="Replace"/>
+        </EnumerationDomain>
+        <Documentation>A user focus for when the model looks at the wrong thing: Blend it into the saliency, or Replace the saliency with it.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="FocusPoint" label="Focus Point" command="SetFocusPoint" number_of_elements="3" default_values="0 0 0">
+        <Documentation>Centre of the focus spot, world coordinates.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="FocusRadius" label="Focus Radius" command="SetFocusRadius" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="100000"/>
+        <Documentation>Gaussian radius of the focus spot, world units; 0 = no spot.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="FocusWeight" label="Focus Weight" command="SetFocusWeight" number_of_elements="1" default_values="0.5">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Blend weight of the focus. Default 0.5.</Documentation>
+      </DoubleVectorProperty>
+      <StringVectorProperty name="FocusMaskArrayName" label="Focus Mask Array" command="SetFocusMaskArrayName" number_of_elements="1" default_values="" panel_visibility="advanced">
+        <Documentation>Optional point array with a focus mask in [0, 1].</Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="PaperStrength" label="Paper Strength" command="SetPaperStrength" number_of_elements="1" default_values="0.15">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>How much the paper grain shows. Default 0.15.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="Seed" label="Seed" command="SetSeed" number_of_elements="1" default_values="1">
+        <IntRangeDomain name="range" min="0" max="2147483647"/>
+        <Documentation>Seed of the dithering and the paper: the same seed gives the same drawing.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="LICAlgorithm" label="LIC Algorithm" command="SetLICAlgorithm" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Per Pixel (exact)"/>
+          <Entry value="1" text="Streamline Reuse (FastLIC)"/>
+        </EnumerationDomain>
+        <Documentation>The LIC kernel's algorithm: exact per pixel (default) or streamline reuse (faster, approximate).</Documentation>
+      </IntVectorProperty>
+      <PropertyGroup label="Accentuation">
+        <Property name="Uniform"/>
+        <Property name="Depth"/>
+        <Property name="SigmaFraction"/>
+        <Property name="ContrastTop"/>
+        <Property name="ContrastBottom"/>
+      </PropertyGroup>
+      <PropertyGroup label="Strokes and Edges">
+        <Property name="StrokeLength"/>
+        <Property name="EdgeOffset"/>
+        <Property name="EdgeNoiseThreshold"/>
+        <Property name="EdgeLength"/>
+        <Property name="FieldSmoothing"/>
+        <Property name="LICAlgorithm"/>
+      </PropertyGroup>
+      <PropertyGroup label="User Focus">
+        <Property name="FocusMode"/>
+        <Property name="FocusPoint"/>
+        <Property name="FocusRadius"/>
+        <Property name="FocusWeight"/>
+        <Property name="FocusMaskArrayName"/>
+      </PropertyGroup>
+      <PropertyGroup label="Paper">
+        <Property name="PaperStrength"/>
+        <Property name="Seed"/>
+      </PropertyGroup>
+      <Hints>
+        <ShowInMenu category="AccentPencil"/>
+      </Hints>
+    </SourceProxy>
+    <!-- ================================================================== -->
+    <SourceProxy name="AccentPencilGaborOrientationField" class="vtkGaborOrientationField" label="Gabor Orientation Field">
+      <Documentation short_help="Stroke direction field from Gabor energy, blended by the Draw Map." long_help="Stroke direction field from Gabor energy, blended by the Draw Map.">
+        Step 5 of Hata, Toyoura and Mao (2012): Gabor energy at 0, 45, 90 and 135 degrees (the saliency model's filters), V = sum (G - min G) e with the 180-degree rule, turned to run along the texture; one field per pyramid layer, blended by the Draw Map into the Orientation vectors. The field is sign-free: use Line Integral Convolution in Orientation mode to look at it.
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData"/>
+        </DataTypeDomain>
+        <InputArrayDomain name="input_image" attribute_type="point" number_of_components="1,2,3,4"/>
+        <Documentation>The photograph with a DrawMap array (run Saliency Map and Draw Map first).</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="ImageArray" label="Image Array" command="SetInputArrayToProcess"
+                            number_of_elements="5" element_types="0 0 0 0 2" default_values="0" animateable="0">
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_image">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>The photograph's pixel array.</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="DrawMapArray" label="Draw Map Array" command="SetInputArrayToProcess"
+                            number_of_elements="5" element_types="0 0 0 0 2" default_values="1" animateable="0">
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_image">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>The Draw Map array. Default DrawMap.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="Depth" label="Depth" command="SetDepth" number_of_elements="1" default_values="3">
+        <IntRangeDomain name="range" min="0" max="6"/>
+        <Documentation>Pyramid depth N: layers 0 (1/2^N) to N (full resolution). Default 3 (the paper).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Smoothing" label="Smoothing" command="SetSmoothing" number_of_elements="1" default_values="3.0">
+        <DoubleRangeDomain name="range" min="0" max="16"/>
+        <Documentation>Beyond the paper: Gaussian sigma (layer pixels) over which orientations are averaged, so strokes hatch instead of swirling; 0 = the raw field. Default 3.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="GaborWavelength" label="Gabor Wavelength" command="SetGaborWavelength" number_of_elements="1" default_values="6.0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="2" max="32"/>
+        <Documentation>Gabor wavelength, layer pixels. Default 6.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="GaborSigma" label="Gabor Sigma" command="SetGaborSigma" number_of_elements="1" default_values="2.4" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.5" max="16"/>
+        <Documentation>Gabor envelope sigma, layer pixels. Default 2.4.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="GaborAspectRatio" label="Gabor Aspect Ratio" command="SetGaborAspectRatio" number_of_elements="1" default_values="0.5" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.1" max="2"/>
+        <Documentation>Gabor aspect ratio. Default 0.5.</Documentation>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="AccentPencil"/>
+      </Hints>
+    </SourceProxy>
+    <!-- ================================================================== -->
+    <SourceProxy name="AccentPencilMultiResolutionImage" class="vtkMultiResolutionImage" label="Multi-Resolution Image">
+      <Documentation short_help="Multi-contrast Gaussian pyramid blended by the Draw Map (MI)." long_help="Multi-contrast Gaussian pyramid blended by the Draw Map (MI).">
+        Steps 2 and 3 of Hata et al. (2012): a Gaussian pyramid of the grey image whose contrast falls with resolution (gain Contrast Top at full resolution, Contrast Bottom at the lowest layer, linear between), blended by the Draw Map: full resolution at the focus, blurred and flat in the periphery.
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData"/>
+        </DataTypeDomain>
+        <InputArrayDomain name="input_image" attribute_type="point" number_of_components="1,2,3,4"/>
+        <Documentation>The photograph with a DrawMap array.</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="ImageArray" label="Image Array" command="SetInputArrayToProcess"
+                            number_of_elements="5" element_types="0 0 0 0 2" default_values="0" animateable="0">
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_image">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>The photograph's pixel array.</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="DrawMapArray" label="Draw Map Array" command="SetInputArrayToProcess"
+                            number_of_elements="5" element_types="0 0 0 0 2" default_values="1" animateable="0">
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_image">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>The Draw Map array. Default DrawMap.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="Depth" label="Depth" command="SetDepth" number_of_elements="1" default_values="3">
+        <IntRangeDomain name="range" min="0" max="6"/>
+        <Documentation>Pyramid depth N: layers 0 (1/2^N) to N (full resolution). Default 3 (the paper).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="ContrastTop" label="Contrast Top" command="SetContrastTop" number_of_elements="1" default_values="1.5">
+        <DoubleRangeDomain name="range" min="0" max="3"/>
+        <Documentation>Contrast gain of the full-resolution layer (enhanced). Default 1.5.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="ContrastBottom" label="Contrast Bottom" command="SetContrastBottom" number_of_elements="1" default_values="0.5">
+        <DoubleRangeDomain name="range" min="0" max="3"/>
+        <Documentation>Contrast gain of the lowest layer (flattened). Default 0.5.</Documentation>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="AccentPencil"/>
+      </Hints>
+    </SourceProxy>
+    <!-- ================================================================== -->
+    <SourceProxy name="AccentPencilPencilEdges" class="vtkPencilEdges" label="Pencil Edges">
+      <Documentation short_help="Edges by adaptive threshold of MI, refined by LIC along the field." long_help="Edges by adaptive threshold of MI, refined by LIC along the field.">
+        Step 4 of Hata et al. (2012): ATH = 1 where MI is above its 5x5 mean minus E, edge pixels with a low 5x5 mean edge strength dropped, then a LIC of the edge image along the Orientation field so edges become pencil lines. Edges grow sparser and lighter away from the focus.
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData"/>
+        </DataTypeDomain>
+        <InputArrayDomain name="input_arrays" attribute_type="point" number_of_components="0"/>
+        <Documentation>An image with MultiResolution and Orientation arrays.</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="MultiResolutionArray" label="Multi-Resolution Array" command="SetInputArrayToProcess"
+                            number_of_elements="5" element_types="0 0 0 0 2" default_values="0" animateable="0">
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_arrays">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>The MI array. Default MultiResolution.</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="OrientationArray" label="Orientation Array" command="SetInputArrayToProcess"
+                            number_of_elements="5" element_types="0 0 0 0 2" default_values="1" animateable="0">
+        <ArrayListDomain name="array_list" attribute_type="Vectors" input_domain_name="input_arrays">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>The field. Default Orientation.</Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="Offset" label="Offset (E)" command="SetOffset" number_of_elements="1" default_values="0.03">
+        <DoubleRangeDomain name="range" min="-0.2" max="0.3"/>
+        <Documentation>E: the offset below the local 5x5 mean; larger E, fewer and thinner edges. Default 0.03.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="NoiseThreshold" label="Noise Threshold" command="SetNoiseThreshold" number_of_elements="1" default_values="0.3">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Edge pixels whose 5x5 mean edge strength is below this are noise. Default 0.3.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="KernelHalfLength" label="Kernel Half Length" command="SetKernelHalfLength" number_of_elements="1" default_values="6">
+        <IntRangeDomain name="range" min="0" max="50"/>
+        <Documentation>LIC half length along the field, pixels. Default 6.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="LICAlgorithm" label="LIC Algorithm" command="SetAlgorithm" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Per Pixel (exact)"/>
+          <Entry value="1" text="Streamline Reuse (FastLIC)"/>
+        </EnumerationDomain>
+        <Documentation>The LIC kernel's algorithm: exact per pixel (default) or streamline reuse (faster, approximate).</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="AccentPencil"/>
+      </Hints>
+    </SourceProxy>
+    <!-- ================================================================== -->
+    <SourceProxy name="AccentPencilPencilStrokes" class="vtkPencilStrokes" label="Pencil Strokes">
+      <Documentation short_help="Noise pyramid by dithering, LIC of each layer along the field, blended by the Draw Map." long_help="Noise pyramid by dithering, LIC of each layer along the field, blended by the Draw Map.">
+        Steps 6 and 7 of Hata et al. (2012): the noise pyramid (a pixel of layer n is black with probability (n/N)(1 - PI(n)): none at layer 0), each layer convolved along the field (Kernel Half Length layer pixels, so low layers give wide, rough strokes), up-sampled and blended by the Draw Map. The same Seed gives the same strokes.
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData"/>
+        </DataTypeDomain>
+        <InputArrayDomain name="input_image" attribute_type="point" number_of_components="1,2,3,4"/>
+        <Documentation>The photograph with DrawMap and Orientation arrays.</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="ImageArray" label="Image Array" command="SetInputArrayToProcess"
+                            number_of_elements="5" element_types="0 0 0 0 2" default_values="0" animateable="0">
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_image">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>The photograph's pixel array.</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="DrawMapArray" label="Draw Map Array" command="SetInputArrayToProcess"
+                            number_of_elements="5" element_types="0 0 0 0 2" default_values="1" animateable="0">
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_image">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>The Draw Map array. Default DrawMap.</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="OrientationArray" label="Orientation Array" command="SetInputArrayToProcess"
+                            number_of_elements="5" element_types="0 0 0 0 2" default_values="2" animateable="0">
+        <ArrayListDomain name="array_list" attribute_type="Vectors" input_domain_name="input_image">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>The field. Default Orientation.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="Depth" label="Depth" command="SetDepth" number_of_elements="1" default_values="3">
+        <IntRangeDomain name="range" min="0" max="6"/>
+        <Documentation>Pyramid depth N: layers 0 (1/2^N) to N (full resolution). Default 3 (the paper).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="KernelHalfLength" label="Kernel Half Length" command="SetKernelHalfLength" number_of_elements="1" default_values="10">
+        <IntRangeDomain name="range" min="0" max="50"/>
+        <Documentation>Stroke LIC half length at every layer, layer pixels. Default 10 (the paper).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Seed" label="Seed" command="SetSeed" number_of_elements="1" default_values="1">
+        <IntRangeDomain name="range" min="0" max="2147483647"/>
+        <Documentation>Seed of the dithering threshold.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="ContrastTop" label="Contrast Top" command="SetContrastTop" number_of_elements="1" default_values="1.5" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="3"/>
+        <Documentation>Contrast gain of the full-resolution layer (enhanced). Default 1.5.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="ContrastBottom" label="Contrast Bottom" command="SetContrastBottom" number_of_elements="1" default_values="0.5" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="3"/>
+        <Documentation>Contrast gain of the lowest layer (flattened). Default 0.5.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="LICAlgorithm" label="LIC Algorithm" command="SetAlgorithm" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Per Pixel (exact)"/>
+          <Entry value="1" text="Streamline Reuse (FastLIC)"/>
+        </EnumerationDomain>
+        <Documentation>The LIC kernel's algorithm: exact per pixel (default) or streamline reuse (faster, approximate).</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="AccentPencil"/>
+      </Hints>
+    </SourceProxy>
+    <!-- ================================================================== -->
+    <SourceProxy name="AccentPencilPencilComposite" class="vtkPencilComposite" label="Pencil Composite">
+      <Documentation short_help="Edges and strokes composited on paper: the drawing." long_help="Edges and strokes composited on paper: the drawing.">
+        Steps 8 and 9 of Hata et al. (2012): Pencil = Edges x Strokes x paper grain (the optional Paper input, tiled, or a seeded procedural grain). Adds Pencil (float) and PencilRGB (unsigned char, ready for File, Save Data as PNG).
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData"/>
+        </DataTypeDomain>
+        <InputArrayDomain name="input_arrays" attribute_type="point" number_of_components="0"/>
+        <Documentation>An image with Edges and Strokes arrays.</Documentation>
+      </InputProperty>
+      <InputProperty name="Paper" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData"/>
+        </DataTypeDomain>
+        <Hints>
+          <Optional/>
+        </Hints>
+        <Documentation>Optional paper texture (any image, tiled).</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="EdgesArray" label="Edges Array" command="SetInputArrayToProcess"
+                            number_of_elements="5" element_types="0 0 0 0 2" default_values="0" animateable="0">
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_arrays">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>The edge array. Default Edges.</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="StrokesArray" label="Strokes Array" command="SetInputArrayToProcess"
+                            number_of_elements="5" element_types="0 0 0 0 2" default_values="1" animateable="0">
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_arrays">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>The stroke array. Default Strokes.</Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="PaperStrength" label="Paper Strength" command="SetPaperStrength" number_of_elements="1" default_values="0.15">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>How much the paper grain shows, 0 to 1. Default 0.15.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="Seed" label="Seed" command="SetSeed" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="2147483647"/>
+        <Documentation>Seed of the procedural paper.</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="AccentPencil"/>
+      </Hints>
+    </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

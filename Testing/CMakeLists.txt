@@ -15,14 +15,16 @@ target_include_directories(AccentPencilTestHelpers PUBLIC Cxx)
 # Core kernels alone (no VTK).
 add_executable(TestAccentPencilCore
   Cxx/TestLineIntegralConvolutionCore.cxx
-  Cxx/TestSaliencyCore.cxx)
+  Cxx/TestSaliencyCore.cxx
+  Cxx/TestPencilCore.cxx)
 target_link_libraries(TestAccentPencilCore PRIVATE AccentPencil::Core GTest::gtest_main)
 gtest_discover_tests(TestAccentPencilCore TEST_PREFIX "Core." DISCOVERY_TIMEOUT 60)
 
 # The VTK filters.
 add_executable(TestAccentPencilFilters
   Cxx/TestLineIntegralConvolution.cxx
-  Cxx/TestSaliencyFilters.cxx)
+  Cxx/TestSaliencyFilters.cxx
+  Cxx/TestPencilFilters.cxx)
 target_link_libraries(TestAccentPencilFilters PRIVATE
   AccentPencil::Filters AccentPencilTestHelpers VTK::IOXML GTest::gtest_main)
 gtest_discover_tests(TestAccentPencilFilters TEST_PREFIX "Filters." DISCOVERY_TIMEOUT 60)

@@ -5,6 +5,8 @@ add_library(AccentPencilCore STATIC
   DrawMap.cxx
   LineIntegralConvolution.cxx
   Noise.cxx
+  Pencil.cxx
+  Pyramid.cxx
   Saliency.cxx)
 add_library(AccentPencil::Core ALIAS AccentPencilCore)
 set_target_properties(AccentPencilCore PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,0 +1,347 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// accent-pencil: photograph in, accentuated pencil drawing out (Hata, Toyoura & Mao 2012).
+// Run `accent-pencil --help` for the options.
+#include "vtkAccentedPencilDrawing.h"
+#include "vtkLineIntegralConvolution.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkImageReader2.h"
+#include "vtkImageReader2Factory.h"
+#include "vtkImageWriter.h"
+#include "vtkJPEGWriter.h"
+#include "vtkNew.h"
+#include "vtkOutputWindow.h"
+#include "vtkPNGWriter.h"
+#include "vtkPointData.h"
+#include "vtkSmartPointer.h"
+#include "vtkTIFFWriter.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <functional>
+#include <map>
+#include <string>
+#include <sys/stat.h>
+#include <vector>
+
+namespace
+{
+
+const char* Usage = R"(usage: accent-pencil INPUT -o OUTPUT [options]
+
+Turns a photograph into an accentuated pencil drawing (Hata, Toyoura & Mao 2012): the
+focus of attention (an Itti-Koch-Niebur saliency map) is drawn with fine, dense strokes
+and crisp edges, the periphery with rough, sparse ones.
+
+INPUT    any image VTK's reader factory reads (PNG, JPEG, TIFF, BMP, PNM, ...)
+OUTPUT   .png (default), .jpg/.jpeg or .tif/.tiff
+
+options (defaults in brackets):
+  -o, --output FILE         where to write the drawing (required)
+  --uniform                 the unaccentuated drawing of Mao et al. 2001
+  --depth N                 pyramid depth [3]
+  --stroke-length L         stroke LIC half length, layer pixels [10]
+  --edge-offset E           adaptive-threshold offset: more E, fewer edges [0.03]
+  --edge-noise T            edge noise threshold [0.3]
+  --edge-length L           edge LIC half length [6]
+  --sigma-fraction F        Draw Map blur, fraction of the larger side [0.0833]
+  --field-smoothing S       orientation smoothing, pixels [3]
+  --contrast-top C          contrast at full resolution [1.5]
+  --contrast-bottom C       contrast at the lowest layer [0.5]
+  --focus X,Y,R             a focus spot at pixel (X, Y) (from the top left), radius R px
+  --focus-mode MODE         blend or replace [blend when --focus is given]
+  --focus-weight W          blend weight [0.5]
+  --paper FILE              a paper texture image (tiled) instead of the procedural grain
+  --paper-strength P        paper grain strength, 0..1 [0.15]
+  --seed S                  seed of the dithering and the paper [1]
+  --fast                    streamline-reuse LIC (faster, approximate)
+  --save-stages DIR         also write every intermediate as PNG into DIR
+  --quiet                   no progress bar
+  -h, --help                this text
+)";
+
+struct Options
+{
+  std::string Input, Output, Paper, StagesDir;
+  bool Uniform = false, Fast = false, Quiet = false;
+  std::map<std::string, double> Numbers;
+  bool HasFocus = false;
+  double Focus[3] = { 0, 0, 0 };
+  std::string FocusMode;
+};
+
+[[noreturn]] void Fail(int code, const std::string& message)
+{
+  std::fprintf(stderr, "accent-pencil: %s\n", message.c_str());
+  if (code == 2)
+  {
+    std::fprintf(stderr, "Run 'accent-pencil --help' for the options.\n");
+  }
+  std::exit(code);
+}
+
+double ParseNumber(const std::string& option, const char* text)
+{
+  char* end = nullptr;
+  const double v = std::strtod(text, &end);
+  if (!text[0] || *end)
+  {
+    Fail(2, "option " + option + " needs a number, not '" + text + "'");
+  }
+  return v;
+}
+
+Options Parse(int argc, char* argv[])
+{
+  Options o;
+  const std::vector<std::string> numeric = { "--depth", "--stroke-length", "--edge-offset",
+    "--edge-noise", "--edge-length", "--sigma-fraction", "--field-smoothing", "--contrast-top",
+    "--contrast-bottom", "--focus-weight", "--paper-strength", "--seed" };
+  for (int a = 1; a < argc; ++a)
+  {
+    const std::string arg = argv[a];
+    auto value = [&]() -> const char*
+    {
+      if (a + 1 >= argc)
+      {
+        Fail(2, "option " + arg + " needs a value");
+      }
+      return argv[++a];
+    };
+    if (arg == "-h" || arg == "--help")
+    {
+      std::fputs(Usage, stdout);
+      std::exit(0);
+    }
+    else if (arg == "-o" || arg == "--output")
+      o.Output = value();
+    else if (arg == "--uniform")
+      o.Uniform = true;
+    else if (arg == "--fast")
+      o.Fast = true;
+    else if (arg == "--quiet")
+      o.Quiet = true;
+    else if (arg == "--paper")
+      o.Paper = value();
+    else if (arg == "--save-stages")
+      o.StagesDir = value();
+    else if (arg == "--focus-mode")
+    {
+      o.FocusMode = value();
+      if (o.FocusMode != "blend" && o.FocusMode != "replace")
+        Fail(2, "--focus-mode is blend or replace, not '" + o.FocusMode + "'");
+    }
+    else if (arg == "--focus")
+    {
+      const std::string v = value();
+      if (std::sscanf(v.c_str(), "%lf,%lf,%lf", &o.Focus[0], &o.Focus[1], &o.Focus[2]) != 3 ||
+        o.Focus[2] <= 0)
+        Fail(2, "--focus needs X,Y,R in pixels with R > 0, not '" + v + "'");
+      o.HasFocus = true;
+    }
+    else if (std::find(numeric.begin(), numeric.end(), arg) != numeric.end())
+      o.Numbers[arg] = ParseNumber(arg, value());
+    else if (!arg.empty() && arg[0] == '-')
+      Fail(2, "unknown option '" + arg + "'");
+    else if (o.Input.empty())
+      o.Input = arg;
+    else
+      Fail(2, "more than one input: '" + o.Input + "' and '" + arg + "'");
+  }
+  if (o.Input.empty())
+    Fail(2, "no input image");
+  if (o.Output.empty())
+    Fail(2, "no output: give -o OUTPUT.png");
+  return o;
+}
+
+vtkSmartPointer<vtkImageData> Read(const std::string& path)
+{
+  struct stat st;
+  if (stat(path.c_str(), &st) != 0)
+  {
+    Fail(1, "cannot read '" + path + "': no such file");
+  }
+  vtkNew<vtkImageReader2Factory> factory;
+  vtkSmartPointer<vtkImageReader2> reader;
+  reader.TakeReference(factory->CreateImageReader2(path.c_str()));
+  if (!reader)
+  {
+    Fail(1, "cannot read '" + path + "': not an image format VTK reads");
+  }
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkImageData* image = reader->GetOutput();
+  if (!image || image->GetNumberOfPoints() == 0 || !image->GetPointData()->GetScalars())
+  {
+    Fail(1, "cannot read '" + path + "': the file holds no image");
+  }
+  auto copy = vtkSmartPointer<vtkImageData>::New();
+  copy->ShallowCopy(image);
+  return copy;
+}
+
+std::string Lower(std::string s)
+{
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+  return s;
+}
+
+bool EndsWith(const std::string& s, const std::string& suffix)
+{
+  return s.size() >= suffix.size() &&
+    s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+/// Write `array` of `image` (1 component in [0, 1], or 3 x unsigned char) as a picture.
+void Write(vtkImageData* image, const char* array, const std::string& path)
+{
+  vtkDataArray* values = image->GetPointData()->GetArray(array);
+  vtkNew<vtkImageData> picture;
+  picture->SetDimensions(image->GetDimensions());
+  vtkNew<vtkUnsignedCharArray> bytes;
+  const int nc = values->GetNumberOfComponents();
+  bytes->SetNumberOfComponents(nc == 3 ? 3 : 1);
+  bytes->SetNumberOfTuples(values->GetNumberOfTuples());
+  for (vtkIdType i = 0; i < values->GetNumberOfTuples(); ++i)
+  {
+    for (int c = 0; c < bytes->GetNumberOfComponents(); ++c)
+    {
+      const double v = values->GetComponent(i, c);
+      const double b = values->GetDataType() == VTK_UNSIGNED_CHAR ? v : 255.0 * v;
+      bytes->SetValue(i * bytes->GetNumberOfComponents() + c,
+        static_cast<unsigned char>(std::min(255.0, std::max(0.0, b + 0.5))));
+    }
+  }
+  picture->GetPointData()->SetScalars(bytes);
+  const std::string lower = Lower(path);
+  vtkSmartPointer<vtkImageWriter> writer;
+  if (EndsWith(lower, ".jpg") || EndsWith(lower, ".jpeg"))
+    writer = vtkSmartPointer<vtkJPEGWriter>::New();
+  else if (EndsWith(lower, ".tif") || EndsWith(lower, ".tiff"))
+    writer = vtkSmartPointer<vtkTIFFWriter>::New();
+  else
+    writer = vtkSmartPointer<vtkPNGWriter>::New();
+  writer->SetInputData(picture);
+  writer->SetFileName(path.c_str());
+  writer->Write();
+  if (writer->GetErrorCode() != 0)
+  {
+    Fail(1, "cannot write '" + path + "'");
+  }
+}
+
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  const Options o = Parse(argc, argv);
+  auto photo = Read(o.Input);
+  int dims[3];
+  photo->GetDimensions(dims);
+  if (dims[2] > 1)
+  {
+    Fail(1, "'" + o.Input + "' is a 3D volume, not a photograph");
+  }
+  if (dims[0] < 16 || dims[1] < 16)
+  {
+    Fail(1,
+      "'" + o.Input + "' is " + std::to_string(dims[0]) + " x " + std::to_string(dims[1]) +
+        " pixels: too small to draw (16 x 16 at least)");
+  }
+
+  vtkNew<vtkAccentedPencilDrawing> drawing;
+  drawing->SetInputData(photo);
+  auto number = [&](const char* name, double fallback)
+  {
+    auto it = o.Numbers.find(name);
+    return it == o.Numbers.end() ? fallback : it->second;
+  };
+  drawing->SetUniform(o.Uniform);
+  drawing->SetDepth(static_cast<int>(number("--depth", 3)));
+  drawing->SetStrokeLength(static_cast<int>(number("--stroke-length", 10)));
+  drawing->SetEdgeOffset(number("--edge-offset", 0.03));
+  drawing->SetEdgeNoiseThreshold(number("--edge-noise", 0.3));
+  drawing->SetEdgeLength(static_cast<int>(number("--edge-length", 6)));
+  drawing->SetSigmaFraction(number("--sigma-fraction", 1.0 / 12.0));
+  drawing->SetFieldSmoothing(number("--field-smoothing", 3));
+  drawing->SetContrastTop(number("--contrast-top", 1.5));
+  drawing->SetContrastBottom(number("--contrast-bottom", 0.5));
+  drawing->SetPaperStrength(number("--paper-strength", 0.15));
+  drawing->SetSeed(static_cast<int>(number("--seed", 1)));
+  drawing->SetLICAlgorithm(
+    o.Fast ? vtkLineIntegralConvolution::STREAMLINE_REUSE : vtkLineIntegralConvolution::PER_PIXEL);
+  if (o.HasFocus)
+  {
+    // Pixels from the top left, as image viewers show them; VTK's rows start at the bottom.
+    const double* origin = photo->GetOrigin();
+    const double* spacing = photo->GetSpacing();
+    drawing->SetFocusPoint(origin[0] + spacing[0] * o.Focus[0],
+      origin[1] + spacing[1] * (dims[1] - 1 - o.Focus[1]), origin[2]);
+    drawing->SetFocusRadius(o.Focus[2] * spacing[0]);
+    drawing->SetFocusMode(o.FocusMode == "replace" ? 2 : 1);
+    drawing->SetFocusWeight(number("--focus-weight", 0.5));
+  }
+  vtkSmartPointer<vtkImageData> paper;
+  if (!o.Paper.empty())
+  {
+    paper = Read(o.Paper);
+    drawing->SetInputData(1, paper);
+  }
+
+  vtkNew<vtkCallbackCommand> progress;
+  progress->SetCallback(
+    [](vtkObject* caller, unsigned long, void*, void*)
+    {
+      const double f = static_cast<vtkAlgorithm*>(caller)->GetProgress();
+      const int width = 40, done = static_cast<int>(f * width + 0.5);
+      std::fprintf(stderr, "\r[%s%s] %3d%%", std::string(done, '#').c_str(),
+        std::string(width - done, ' ').c_str(), static_cast<int>(f * 100 + 0.5));
+      std::fflush(stderr);
+    });
+  if (!o.Quiet)
+  {
+    drawing->AddObserver(vtkCommand::ProgressEvent, progress);
+  }
+  drawing->Update();
+  if (!o.Quiet)
+  {
+    std::fprintf(stderr, "\n");
+  }
+  vtkImageData* out = drawing->GetOutput();
+  if (!out->GetPointData()->GetArray("PencilRGB"))
+  {
+    Fail(1, "the drawing failed (see the messages above)");
+  }
+  Write(out, "PencilRGB", o.Output);
+
+  if (!o.StagesDir.empty())
+  {
+    mkdir(o.StagesDir.c_str(), 0755);
+    // The orientation field, drawn as a LIC of noise so a person can see it.
+    vtkNew<vtkLineIntegralConvolution> fieldPicture;
+    fieldPicture->SetInputData(out);
+    fieldPicture->SetInputArrayToProcess(
+      0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Orientation");
+    fieldPicture->SetVectorMode(vtkLineIntegralConvolution::ORIENTATION);
+    fieldPicture->SetKernelHalfLength(12);
+    fieldPicture->SetContrastEnhancement(vtkLineIntegralConvolution::HISTOGRAM_EQUALIZATION);
+    fieldPicture->SetOutputArrayName("OrientationLIC");
+    fieldPicture->Update();
+    const std::pair<const char*, const char*> stages[] = { { "Saliency", "saliency" },
+      { "DrawMap", "drawmap" }, { "MultiResolution", "multiresolution" }, { "Edges", "edges" },
+      { "Strokes", "strokes" }, { "Pencil", "pencil" } };
+    for (const auto& stage : stages)
+    {
+      Write(out, stage.first, o.StagesDir + "/" + stage.second + ".png");
+    }
+    Write(fieldPicture->GetOutput(), "OrientationLIC", o.StagesDir + "/orientation.png");
+  }
+  return 0;
+}

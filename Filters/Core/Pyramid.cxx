@@ -1,0 +1,72 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "Pyramid.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace accentpencil
+{
+namespace core
+{
+
+cv::Size LayerSize(const cv::Size& full, int depth, int n)
+{
+  cv::Size size = full;
+  for (int k = n; k < depth; ++k)
+  {
+    size = cv::Size(std::max(1, (size.width + 1) / 2), std::max(1, (size.height + 1) / 2));
+  }
+  return size;
+}
+
+cv::Mat Upsample(const cv::Mat& image, const cv::Size& size)
+{
+  if (image.size() == size)
+  {
+    return image;
+  }
+  cv::Mat out;
+  cv::resize(image, out, size, 0, 0, cv::INTER_LINEAR);
+  return out;
+}
+
+cv::Mat BlendLayersByDrawMap(const std::vector<cv::Mat>& layers, const cv::Mat& drawMap)
+{
+  CV_Assert(!layers.empty() && drawMap.type() == CV_32FC1);
+  const int N = static_cast<int>(layers.size()) - 1;
+  const int channels = layers[0].channels();
+  std::vector<cv::Mat> full(layers.size());
+  for (size_t n = 0; n < layers.size(); ++n)
+  {
+    full[n] = Upsample(layers[n], drawMap.size());
+  }
+  cv::Mat out(drawMap.size(), CV_32FC(channels));
+  cv::parallel_for_(cv::Range(0, drawMap.rows),
+    [&](const cv::Range& rows)
+    {
+      for (int j = rows.start; j < rows.end; ++j)
+      {
+        const float* dm = drawMap.ptr<float>(j);
+        float* o = out.ptr<float>(j);
+        for (int i = 0; i < drawMap.cols; ++i)
+        {
+          const float r = std::min(std::max(dm[i], 0.f), 1.f) * N;
+          const int lo = std::min(static_cast<int>(r), std::max(N - 1, 0));
+          const int hi = std::min(lo + 1, N);
+          const float a = r - lo;
+          const float* l0 = full[lo].ptr<float>(j) + i * channels;
+          const float* l1 = full[hi].ptr<float>(j) + i * channels;
+          for (int c = 0; c < channels; ++c)
+          {
+            o[i * channels + c] = (1.f - a) * l0[c] + a * l1[c];
+          }
+        }
+      }
+    });
+  return out;
+}
+
+} // namespace core
+} // namespace accentpencil

@@ -1,0 +1,40 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file Pyramid.h
+ * @brief The multi-resolution layers of the accentuated drawing and their blending.
+ *
+ * Hata et al. number the layers the other way round from a Gaussian pyramid: with depth
+ * N, layer N is the full resolution and layer 0 the lowest (1 / 2^N). A pixel takes
+ * r = DM(x, y) N and blends layers floor(r) and floor(r) + 1 with weight a = r - floor(r),
+ * every layer first up-sampled to full size. This one blend serves the multi-resolution
+ * image, the orientation field and the strokes.
+ */
+#ifndef accentpencil_core_Pyramid_h
+#define accentpencil_core_Pyramid_h
+
+#include <opencv2/core.hpp>
+
+#include <vector>
+
+namespace accentpencil
+{
+namespace core
+{
+
+/// The size of layer n (0 .. depth) of an image of `full` size: full / 2^(depth - n),
+/// rounded up, at least 1 x 1 (the sizes cv::pyrDown makes).
+cv::Size LayerSize(const cv::Size& full, int depth, int n);
+
+/// Bilinear resize of any CV_32F image (any channel count) to `size`.
+cv::Mat Upsample(const cv::Mat& image, const cv::Size& size);
+
+/**
+ * Blend layers 0 .. N (each at its own size, any channel count, CV_32F) by the Draw
+ * Map `drawMap` (full size, [0, 1]) as above; the result has the Draw Map's size.
+ */
+cv::Mat BlendLayersByDrawMap(const std::vector<cv::Mat>& layers, const cv::Mat& drawMap);
+
+} // namespace core
+} // namespace accentpencil
+
+#endif

@@ -1,0 +1,225 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkAccentedPencilDrawing.h"
+
+#include "AccentPencilImagePlumbing.h"
+#include "vtkDrawMap.h"
+#include "vtkGaborOrientationField.h"
+#include "vtkMultiResolutionImage.h"
+#include "vtkPencilComposite.h"
+#include "vtkPencilEdges.h"
+#include "vtkPencilStrokes.h"
+#include "vtkSaliencyMap.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkTrivialProducer.h"
+
+#include <string>
+
+namespace plumbing = accentpencil::plumbing;
+
+vtkStandardNewMacro(vtkAccentedPencilDrawing);
+
+vtkAccentedPencilDrawing::vtkAccentedPencilDrawing()
+{
+  this->SetNumberOfInputPorts(2);
+  this->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
+}
+
+vtkAccentedPencilDrawing::~vtkAccentedPencilDrawing()
+{
+  this->SetFocusMaskArrayName(nullptr);
+}
+
+int vtkAccentedPencilDrawing::FillInputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  }
+  return 1;
+}
+
+int vtkAccentedPencilDrawing::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkDataObject::SetPointDataActiveScalarInfo(
+    outputVector->GetInformationObject(0), VTK_UNSIGNED_CHAR, 3);
+  return 1;
+}
+
+int vtkAccentedPencilDrawing::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  plumbing::RequestWholeExtent(inputVector[0]);
+  plumbing::RequestWholeExtent(inputVector[1]);
+  return 1;
+}
+
+int vtkAccentedPencilDrawing::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  plumbing::ImageRequest request;
+  std::string error;
+  const int begun = plumbing::BeginImageRequest(inputVector, outputVector, request, error);
+  if (begun <= 0)
+  {
+    if (begun < 0)
+    {
+      vtkErrorMacro("Cannot draw: " << error << ".");
+    }
+    return begun == 0 ? 1 : 0;
+  }
+
+  // The internal pipeline runs on a shallow copy of the whole input. Every stage that
+  // reads the photograph names its array: the active scalars change along the chain.
+  int association = -1;
+  vtkDataArray* pixels = plumbing::FallBackToDefaultArray(
+    this->GetInputArrayToProcess(0, inputVector, association), this->GetInputArrayInformation(0),
+    request.Input, vtkDataSetAttributes::SCALARS, nullptr, association);
+  if (!plumbing::CheckInputArray(pixels, association, "image", { 1, 2, 3, 4 }, error))
+  {
+    vtkErrorMacro("Cannot draw: " << error << ".");
+    return 0;
+  }
+  vtkNew<vtkImageData> photo;
+  photo->ShallowCopy(request.Input);
+  std::string pixelsName = pixels->GetName() ? pixels->GetName() : "";
+  if (pixelsName.empty())
+  {
+    pixelsName = "Photograph";
+    vtkSmartPointer<vtkDataArray> named;
+    named.TakeReference(pixels->NewInstance());
+    named->ShallowCopy(pixels);
+    named->SetName(pixelsName.c_str());
+    photo->GetPointData()->AddArray(named);
+  }
+  vtkNew<vtkTrivialProducer> source;
+  source->SetOutput(photo);
+
+  vtkNew<vtkSaliencyMap> saliency;
+  saliency->SetInputConnection(source->GetOutputPort());
+  saliency->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, pixelsName.c_str());
+  vtkNew<vtkDrawMap> drawMap;
+  drawMap->SetInputConnection(saliency->GetOutputPort());
+  drawMap->SetSigmaFraction(this->SigmaFraction);
+  drawMap->SetUniform(this->Uniform);
+  drawMap->SetFocusMode(this->FocusMode);
+  drawMap->SetFocusPoint(this->FocusPoint);
+  drawMap->SetFocusRadius(this->FocusRadius);
+  drawMap->SetFocusWeight(this->FocusWeight);
+  drawMap->SetFocusMaskArrayName(this->FocusMaskArrayName);
+  vtkNew<vtkGaborOrientationField> field;
+  field->SetInputConnection(drawMap->GetOutputPort());
+  field->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, pixelsName.c_str());
+  field->SetDepth(this->Depth);
+  field->SetSmoothing(this->FieldSmoothing);
+  vtkNew<vtkMultiResolutionImage> multiResolution;
+  multiResolution->SetInputConnection(field->GetOutputPort());
+  multiResolution->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, pixelsName.c_str());
+  multiResolution->SetDepth(this->Depth);
+  multiResolution->SetContrastTop(this->ContrastTop);
+  multiResolution->SetContrastBottom(this->ContrastBottom);
+  vtkNew<vtkPencilEdges> edges;
+  edges->SetInputConnection(multiResolution->GetOutputPort());
+  edges->SetOffset(this->EdgeOffset);
+  edges->SetNoiseThreshold(this->EdgeNoiseThreshold);
+  edges->SetKernelHalfLength(this->EdgeLength);
+  edges->SetAlgorithm(this->LICAlgorithm);
+  vtkNew<vtkPencilStrokes> strokes;
+  strokes->SetInputConnection(edges->GetOutputPort());
+  strokes->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, pixelsName.c_str());
+  strokes->SetDepth(this->Depth);
+  strokes->SetContrastTop(this->ContrastTop);
+  strokes->SetContrastBottom(this->ContrastBottom);
+  strokes->SetKernelHalfLength(this->StrokeLength);
+  strokes->SetSeed(this->Seed);
+  strokes->SetAlgorithm(this->LICAlgorithm);
+  vtkNew<vtkPencilComposite> composite;
+  composite->SetInputConnection(strokes->GetOutputPort());
+  composite->SetPaperStrength(this->PaperStrength);
+  composite->SetSeed(this->Seed);
+  vtkNew<vtkTrivialProducer> paperSource;
+  if (vtkImageData* paper = vtkImageData::GetData(inputVector[1]))
+  {
+    paperSource->SetOutput(paper);
+    composite->SetInputConnection(1, paperSource->GetOutputPort());
+  }
+
+  // Each stage's progress is a share of ours; errors surface as ours.
+  vtkAlgorithm* stages[] = { saliency, drawMap, field, multiResolution, edges, strokes, composite };
+  const double shares[] = { 0.1, 0.02, 0.2, 0.03, 0.2, 0.4, 0.05 };
+  struct Relay
+  {
+    vtkAccentedPencilDrawing* Self;
+    double Start, Share;
+  };
+  std::vector<Relay> relays;
+  relays.reserve(7);
+  double start = 0.0;
+  std::vector<vtkSmartPointer<vtkCallbackCommand>> callbacks;
+  for (int s = 0; s < 7; ++s)
+  {
+    relays.push_back({ this, start, shares[s] });
+    start += shares[s];
+    auto cb = vtkSmartPointer<vtkCallbackCommand>::New();
+    cb->SetClientData(&relays.back());
+    cb->SetCallback(
+      [](vtkObject* caller, unsigned long, void* client, void*)
+      {
+        auto* relay = static_cast<Relay*>(client);
+        relay->Self->UpdateProgress(
+          relay->Start + relay->Share * static_cast<vtkAlgorithm*>(caller)->GetProgress());
+      });
+    stages[s]->AddObserver(vtkCommand::ProgressEvent, cb);
+    callbacks.push_back(cb);
+  }
+  composite->Update();
+  vtkImageData* drawing = composite->GetOutput();
+  if (!drawing || !drawing->GetPointData()->GetArray("PencilRGB"))
+  {
+    vtkErrorMacro("Cannot draw: a stage failed (see the error above).");
+    return 0;
+  }
+  plumbing::PassImageData(drawing, request.Output);
+  request.Output->GetPointData()->SetActiveScalars("PencilRGB");
+  return 1;
+}
+
+void vtkAccentedPencilDrawing::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Depth: " << this->Depth << "\n";
+  os << indent << "StrokeLength: " << this->StrokeLength << "\n";
+  os << indent << "EdgeOffset: " << this->EdgeOffset << "\n";
+  os << indent << "EdgeNoiseThreshold: " << this->EdgeNoiseThreshold << "\n";
+  os << indent << "EdgeLength: " << this->EdgeLength << "\n";
+  os << indent << "SigmaFraction: " << this->SigmaFraction << "\n";
+  os << indent << "FieldSmoothing: " << this->FieldSmoothing << "\n";
+  os << indent << "Contrast (top, bottom): " << this->ContrastTop << ", " << this->ContrastBottom
+     << "\n";
+  os << indent << "FocusMode: " << this->FocusMode << "\n";
+  os << indent << "FocusPoint: " << this->FocusPoint[0] << ", " << this->FocusPoint[1] << ", "
+     << this->FocusPoint[2] << "\n";
+  os << indent << "FocusRadius: " << this->FocusRadius << "\n";
+  os << indent << "FocusWeight: " << this->FocusWeight << "\n";
+  os << indent
+     << "FocusMaskArrayName: " << (this->FocusMaskArrayName ? this->FocusMaskArrayName : "(none)")
+     << "\n";
+  os << indent << "PaperStrength: " << this->PaperStrength << "\n";
+  os << indent << "Seed: " << this->Seed << "\n";
+  os << indent << "Uniform: " << this->Uniform << "\n";
+  os << indent << "LICAlgorithm: " << this->LICAlgorithm << "\n";
+}

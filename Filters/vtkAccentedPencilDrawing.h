@@ -1,0 +1,158 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkAccentedPencilDrawing
+ * @brief   The accentuated pencil drawing of Hata, Toyoura & Mao (2012), photograph in,
+ *          drawing out, as one filter.
+ *
+ * Builds the stages into an internal VTK pipeline and runs it on the whole image:
+ * vtkSaliencyMap -> vtkDrawMap -> vtkGaborOrientationField -> vtkMultiResolutionImage ->
+ * vtkPencilEdges -> vtkPencilStrokes -> vtkPencilComposite. The output has the input's
+ * arrays, every intermediate ("Saliency", "DrawMap", "Orientation", "MultiResolution",
+ * "Edges", "Strokes") and the drawing ("Pencil", float, and "PencilRGB", the active
+ * scalars, ready for a PNG writer). Uniform = on gives the unaccentuated drawing of Mao
+ * et al. 2001 (every pixel at the top layer) that the paper compares against.
+ *
+ * Input: a 2D photograph (RGB(A) or grey, any scalar type), its active scalars or the
+ * array chosen with SetInputArrayToProcess(0, ...). Optional port 1: a paper texture.
+ */
+#ifndef vtkAccentedPencilDrawing_h
+#define vtkAccentedPencilDrawing_h
+
+#include "AccentPencilFiltersModule.h" // for export macro
+#include "vtkImageAlgorithm.h"
+
+class ACCENTPENCILFILTERS_EXPORT vtkAccentedPencilDrawing : public vtkImageAlgorithm
+{
+public:
+  static vtkAccentedPencilDrawing* New();
+  vtkTypeMacro(vtkAccentedPencilDrawing, vtkImageAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// Connect an optional paper texture (port 1); without it a procedural grain is used.
+  void SetPaperConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
+
+  ///@{
+  /// Pyramid depth N (layers 0..N). Default 3 (the paper).
+  vtkSetClampMacro(Depth, int, 0, 8);
+  vtkGetMacro(Depth, int);
+  ///@}
+
+  ///@{
+  /// Stroke LIC half length at every layer (layer pixels). Default 10 (the paper).
+  vtkSetClampMacro(StrokeLength, int, 0, 100);
+  vtkGetMacro(StrokeLength, int);
+  ///@}
+
+  ///@{
+  /// Edge threshold offset E (density and width of edges). Default 0.03.
+  vtkSetClampMacro(EdgeOffset, double, -1.0, 1.0);
+  vtkGetMacro(EdgeOffset, double);
+  ///@}
+
+  ///@{
+  /// Edge noise threshold (mean 5x5 edge strength). Default 0.3.
+  vtkSetClampMacro(EdgeNoiseThreshold, double, 0.0, 1.0);
+  vtkGetMacro(EdgeNoiseThreshold, double);
+  ///@}
+
+  ///@{
+  /// Edge LIC half length (pixels). Default 6.
+  vtkSetClampMacro(EdgeLength, int, 0, 100);
+  vtkGetMacro(EdgeLength, int);
+  ///@}
+
+  ///@{
+  /// Orientation smoothing (see vtkGaborOrientationField). Default 3.
+  vtkSetClampMacro(FieldSmoothing, double, 0.0, 32.0);
+  vtkGetMacro(FieldSmoothing, double);
+  ///@}
+
+  ///@{
+  /// Draw Map sigma as a fraction of the image's larger side. Default 1/12 (the paper).
+  vtkSetClampMacro(SigmaFraction, double, 0.0, 1.0);
+  vtkGetMacro(SigmaFraction, double);
+  ///@}
+
+  ///@{
+  /// Contrast gains of the multi-contrast pyramid at layer N and layer 0. 1.5 and 0.5.
+  vtkSetClampMacro(ContrastTop, double, 0.0, 4.0);
+  vtkGetMacro(ContrastTop, double);
+  vtkSetClampMacro(ContrastBottom, double, 0.0, 4.0);
+  vtkGetMacro(ContrastBottom, double);
+  ///@}
+
+  ///@{
+  /// User focus, as in vtkDrawMap: mode (0 none, 1 blend, 2 replace), point (world),
+  /// radius (world; 0 = no spot), blend weight, mask array name.
+  vtkSetClampMacro(FocusMode, int, 0, 2);
+  vtkGetMacro(FocusMode, int);
+  vtkSetVector3Macro(FocusPoint, double);
+  vtkGetVector3Macro(FocusPoint, double);
+  vtkSetClampMacro(FocusRadius, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(FocusRadius, double);
+  vtkSetClampMacro(FocusWeight, double, 0.0, 1.0);
+  vtkGetMacro(FocusWeight, double);
+  vtkSetStringMacro(FocusMaskArrayName);
+  vtkGetStringMacro(FocusMaskArrayName);
+  ///@}
+
+  ///@{
+  /// Paper grain strength (0..1). Default 0.15.
+  vtkSetClampMacro(PaperStrength, double, 0.0, 1.0);
+  vtkGetMacro(PaperStrength, double);
+  ///@}
+
+  ///@{
+  /// Seed of the dithering and the paper: the same seed gives the same drawing. Default 1.
+  vtkSetMacro(Seed, int);
+  vtkGetMacro(Seed, int);
+  ///@}
+
+  ///@{
+  /// On: the uniform drawing of Mao et al. 2001 (no accentuation). Default off.
+  vtkSetMacro(Uniform, vtkTypeBool);
+  vtkGetMacro(Uniform, vtkTypeBool);
+  vtkBooleanMacro(Uniform, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /// LIC algorithm of the strokes and edges (vtkLineIntegralConvolution::PER_PIXEL, the
+  /// default, or STREAMLINE_REUSE: faster, approximate).
+  vtkSetClampMacro(LICAlgorithm, int, 0, 1);
+  vtkGetMacro(LICAlgorithm, int);
+  ///@}
+
+protected:
+  vtkAccentedPencilDrawing();
+  ~vtkAccentedPencilDrawing() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int Depth = 3;
+  int StrokeLength = 10;
+  double EdgeOffset = 0.03;
+  double EdgeNoiseThreshold = 0.3;
+  int EdgeLength = 6;
+  double SigmaFraction = 1.0 / 12.0;
+  double FieldSmoothing = 3.0;
+  double ContrastTop = 1.5;
+  double ContrastBottom = 0.5;
+  int FocusMode = 0;
+  double FocusPoint[3] = { 0.0, 0.0, 0.0 };
+  double FocusRadius = 0.0;
+  double FocusWeight = 0.5;
+  char* FocusMaskArrayName = nullptr;
+  double PaperStrength = 0.15;
+  int Seed = 1;
+  vtkTypeBool Uniform = 0;
+  int LICAlgorithm = 0;
+
+private:
+  vtkAccentedPencilDrawing(const vtkAccentedPencilDrawing&) = delete;
+  void operator=(const vtkAccentedPencilDrawing&) = delete;
+};
+
+#endif

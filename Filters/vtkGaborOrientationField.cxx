@@ -1,0 +1,71 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkGaborOrientationField.h"
+
+#include "AccentPencilImagePlumbing.h"
+#include "Core/Pencil.h"
+
+#include "vtkDataArray.h"
+#include "vtkDataSetAttributes.h"
+#include "vtkImageData.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+
+namespace core = accentpencil::core;
+namespace plumbing = accentpencil::plumbing;
+
+vtkStandardNewMacro(vtkGaborOrientationField);
+
+vtkGaborOrientationField::vtkGaborOrientationField()
+{
+  this->SetOutputArrayName("Orientation");
+  this->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
+  this->SetInputArrayToProcess(1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "DrawMap");
+}
+
+vtkGaborOrientationField::~vtkGaborOrientationField()
+{
+  this->SetOutputArrayName(nullptr);
+}
+
+bool vtkGaborOrientationField::ExecuteStage(vtkInformationVector** inputVector, vtkImageData* input,
+  vtkImageData* output, const int[6], const int outExt[6])
+{
+  vtkDataArray* pixels = this->GetStageArray(0, inputVector, input, nullptr, "image", 1, 2, 3, 4);
+  vtkDataArray* drawMap = this->GetStageArray(1, inputVector, input, "DrawMap", "Draw Map", 1);
+  if (!pixels || !drawMap)
+  {
+    return false;
+  }
+  int w = 0, h = 0;
+  plumbing::ImageSize(input, w, h);
+  vtkIdType nonFinite = 0;
+  std::string error;
+  const cv::Mat image = plumbing::ArrayToImage(pixels, w, h, nonFinite, error);
+  if (image.empty())
+  {
+    vtkErrorMacro("Cannot compute " << this->GetStageName() << ": " << error << ".");
+    return false;
+  }
+  core::GaborParameters gabor;
+  gabor.Wavelength = this->GaborWavelength;
+  gabor.Sigma = this->GaborSigma;
+  gabor.AspectRatio = this->GaborAspectRatio;
+  const cv::Mat field = core::AccentedOrientationField(
+    core::Grey(image), plumbing::ArrayToMap(drawMap, w, h), this->Depth, gabor, this->Smoothing);
+  const char* name = this->OutputArrayName ? this->OutputArrayName : "Orientation";
+  plumbing::AddField(output, name, field, input, outExt);
+  output->GetPointData()->SetActiveVectors(name);
+  return true;
+}
+
+void vtkGaborOrientationField::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Depth: " << this->Depth << "\n";
+  os << indent << "Gabor (wavelength, sigma, aspect): " << this->GaborWavelength << ", "
+     << this->GaborSigma << ", " << this->GaborAspectRatio << "\n";
+  os << indent << "Smoothing: " << this->Smoothing << "\n";
+  os << indent << "OutputArrayName: " << (this->OutputArrayName ? this->OutputArrayName : "(none)")
+     << "\n";
+}

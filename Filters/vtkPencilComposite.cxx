@@ -1,0 +1,101 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkPencilComposite.h"
+
+#include "AccentPencilImagePlumbing.h"
+#include "Core/Pencil.h"
+
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <opencv2/core.hpp>
+
+namespace core = accentpencil::core;
+namespace plumbing = accentpencil::plumbing;
+
+vtkStandardNewMacro(vtkPencilComposite);
+
+vtkPencilComposite::vtkPencilComposite()
+{
+  this->SetNumberOfInputPorts(2);
+  this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Edges");
+  this->SetInputArrayToProcess(1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Strokes");
+}
+
+vtkPencilComposite::~vtkPencilComposite() = default;
+
+int vtkPencilComposite::FillInputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  }
+  return 1;
+}
+
+bool vtkPencilComposite::ExecuteStage(vtkInformationVector** inputVector, vtkImageData* input,
+  vtkImageData* output, const int inExt[6], const int outExt[6])
+{
+  vtkDataArray* edges = this->GetStageArray(0, inputVector, input, "Edges", "edge", 1);
+  vtkDataArray* strokes = this->GetStageArray(1, inputVector, input, "Strokes", "stroke", 1);
+  if (!edges || !strokes)
+  {
+    return false;
+  }
+  int w = 0, h = 0;
+  plumbing::ImageSize(input, w, h);
+  cv::Mat paper;
+  if (vtkImageData* texture = vtkImageData::GetData(inputVector[1]))
+  {
+    vtkDataArray* scalars = texture->GetPointData()->GetScalars();
+    int tw = 0, th = 0;
+    plumbing::ImageSize(texture, tw, th);
+    vtkIdType nonFinite = 0;
+    std::string error;
+    cv::Mat tile = scalars ? plumbing::ArrayToImage(scalars, tw, th, nonFinite, error) : cv::Mat();
+    if (tile.empty())
+    {
+      vtkErrorMacro("Cannot use the paper texture (port 1): "
+        << (scalars ? error : std::string("it has no active scalars")) << ".");
+      return false;
+    }
+    tile = core::Grey(tile);
+    cv::normalize(tile, tile, 0.0, 1.0, cv::NORM_MINMAX);
+    cv::repeat(tile, (h + th - 1) / th, (w + tw - 1) / tw, paper);
+    paper = paper(cv::Rect(0, 0, w, h)).clone();
+  }
+  else
+  {
+    paper = core::ProceduralPaper(cv::Size(w, h), static_cast<std::uint64_t>(this->Seed));
+  }
+  const cv::Mat pencil = core::PencilComposite(plumbing::ArrayToMap(edges, w, h),
+    plumbing::ArrayToMap(strokes, w, h), paper, this->PaperStrength);
+  plumbing::AddMap(output, "Pencil", pencil, inExt, outExt);
+  vtkDataArray* grey = output->GetPointData()->GetArray("Pencil");
+  vtkNew<vtkUnsignedCharArray> rgb;
+  rgb->SetName("PencilRGB");
+  rgb->SetNumberOfComponents(3);
+  rgb->SetNumberOfTuples(grey->GetNumberOfTuples());
+  for (vtkIdType i = 0; i < grey->GetNumberOfTuples(); ++i)
+  {
+    const auto v = static_cast<unsigned char>(grey->GetComponent(i, 0) * 255.0 + 0.5);
+    rgb->SetTypedComponent(i, 0, v);
+    rgb->SetTypedComponent(i, 1, v);
+    rgb->SetTypedComponent(i, 2, v);
+  }
+  output->GetPointData()->AddArray(rgb);
+  output->GetPointData()->SetActiveScalars("PencilRGB");
+  return true;
+}
+
+void vtkPencilComposite::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "PaperStrength: " << this->PaperStrength << "\n";
+  os << indent << "Seed: " << this->Seed << "\n";
+}

@@ -1,0 +1,80 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkPencilStrokes
+ * @brief   Steps 6-7 of Hata et al. (2012): noise pyramid, LIC pyramid, blend.
+ *
+ * The multi-contrast pyramid PI(0..N) of the grey image (as vtkMultiResolutionImage
+ * makes it), the noise pyramid by the paper's dithering rule (NP(n) = 0 where
+ * 1 + (n / N)(PI(n) - 1) < T, T seeded uniform noise: no black at layer 0, the full tone
+ * at layer N), each noise layer convolved along the orientation field resampled to that
+ * layer (KernelHalfLength layer pixels: wide, rough strokes once low layers are
+ * up-sampled), then blended by the Draw Map. Adds the float point array "Strokes".
+ * The same Seed gives the same drawing.
+ *
+ * Input arrays: 0 = the image (active scalars), 1 = "DrawMap", 2 = "Orientation".
+ */
+#ifndef vtkPencilStrokes_h
+#define vtkPencilStrokes_h
+
+#include "AccentPencilFiltersModule.h" // for export macro
+#include "vtkPencilStageAlgorithm.h"
+
+class ACCENTPENCILFILTERS_EXPORT vtkPencilStrokes : public vtkPencilStageAlgorithm
+{
+public:
+  static vtkPencilStrokes* New();
+  vtkTypeMacro(vtkPencilStrokes, vtkPencilStageAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// Pyramid depth N. Default 3.
+  vtkSetClampMacro(Depth, int, 0, 8);
+  vtkGetMacro(Depth, int);
+  ///@}
+
+  ///@{
+  /// Contrast gains of the pyramid (see vtkMultiResolutionImage). Defaults 1.5, 0.5.
+  vtkSetClampMacro(ContrastTop, double, 0.0, 4.0);
+  vtkGetMacro(ContrastTop, double);
+  vtkSetClampMacro(ContrastBottom, double, 0.0, 4.0);
+  vtkGetMacro(ContrastBottom, double);
+  ///@}
+
+  ///@{
+  /// LIC half length at every layer, in that layer's pixels. Default 10 (the paper).
+  vtkSetClampMacro(KernelHalfLength, int, 0, 100);
+  vtkGetMacro(KernelHalfLength, int);
+  ///@}
+
+  ///@{
+  /// Seed of the dithering threshold. Default 1.
+  vtkSetMacro(Seed, int);
+  vtkGetMacro(Seed, int);
+  ///@}
+
+  ///@{
+  /// The LIC algorithm (vtkLineIntegralConvolution::PER_PIXEL or STREAMLINE_REUSE).
+  vtkSetClampMacro(Algorithm, int, 0, 1);
+  vtkGetMacro(Algorithm, int);
+  ///@}
+
+protected:
+  vtkPencilStrokes();
+  ~vtkPencilStrokes() override;
+  bool ExecuteStage(
+    vtkInformationVector**, vtkImageData*, vtkImageData*, const int[6], const int[6]) override;
+  const char* GetStageName() override { return "pencil strokes"; }
+
+  int Depth = 3;
+  double ContrastTop = 1.5;
+  double ContrastBottom = 0.5;
+  int KernelHalfLength = 10;
+  int Seed = 1;
+  int Algorithm = 0;
+
+private:
+  vtkPencilStrokes(const vtkPencilStrokes&) = delete;
+  void operator=(const vtkPencilStrokes&) = delete;
+};
+
+#endif

@@ -1,0 +1,173 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Properties of the pencil stages (Filters/Core/Pencil, Pyramid), without VTK.
+#include "Pencil.h"
+#include "Pyramid.h"
+
+#include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
+
+#include <cmath>
+
+using namespace accentpencil::core;
+
+namespace
+{
+
+/// Stripes whose crests run along the direction `degrees` (counter-clockwise from +x).
+cv::Mat Stripes(cv::Size size, double degrees, double wavelength)
+{
+  const double a = degrees * CV_PI / 180.0;
+  const double nx = -std::sin(a), ny = std::cos(a); // the wave runs across the stripes
+  cv::Mat m(size, CV_32F);
+  for (int j = 0; j < size.height; ++j)
+    for (int i = 0; i < size.width; ++i)
+      m.at<float>(j, i) =
+        static_cast<float>(0.5 + 0.4 * std::cos(2 * CV_PI * (i * nx + j * ny) / wavelength));
+  return m;
+}
+
+/// Mean angle (degrees, sign-free) between the field and `degrees` over the inner region.
+double MeanAngleError(const cv::Mat& field, double degrees)
+{
+  const double a = degrees * CV_PI / 180.0;
+  double sum = 0;
+  int n = 0;
+  for (int j = field.rows / 4; j < 3 * field.rows / 4; ++j)
+    for (int i = field.cols / 4; i < 3 * field.cols / 4; ++i)
+    {
+      const cv::Vec2f v = field.at<cv::Vec2f>(j, i);
+      const double len = std::hypot(v[0], v[1]);
+      if (len <= 0)
+        continue;
+      const double c = std::abs(v[0] * std::cos(a) + v[1] * std::sin(a)) / len;
+      sum += std::acos(std::min(1.0, c)) * 180.0 / CV_PI;
+      ++n;
+    }
+  return n ? sum / n : 90.0;
+}
+
+} // namespace
+
+TEST(PencilCore, TheFieldRunsAlongStripes)
+{
+  for (double degrees : { 0.0, 30.0, 45.0, 60.0, 90.0, 120.0, 135.0, 160.0 })
+  {
+    const cv::Mat stripes = Stripes(cv::Size(96, 96), degrees, 6.0);
+    const cv::Mat field = GaborOrientationField(stripes, GaborParameters(), 3.0);
+    const double error = MeanAngleError(field, degrees);
+    // The paper's estimator (a linear sum over 4 orientations) is biased towards the
+    // filter axes between them: measured 15.4 degrees at 30, 60, 120; exact at 0, 45, 90.
+    std::cout << "stripes at " << degrees << " degrees: mean error " << error << "\n";
+    EXPECT_LT(error, 18.0) << "stripes at " << degrees << " degrees";
+    // And it is not the direction across them.
+    EXPECT_GT(MeanAngleError(field, degrees + 90.0), 60.0) << degrees;
+  }
+}
+
+TEST(PencilCore, TheAccentedFieldIsTheFineFieldAtTheFocus)
+{
+  const cv::Mat stripes = Stripes(cv::Size(128, 128), 30.0, 6.0);
+  const cv::Mat ones(stripes.size(), CV_32F, cv::Scalar(1.0));
+  EXPECT_LT(
+    MeanAngleError(AccentedOrientationField(stripes, ones, 3, GaborParameters(), 3.0), 30.0), 18.0);
+  // Resampling keeps the orientation (v and -v must not cancel).
+  cv::Mat flipping = GaborOrientationField(stripes, GaborParameters(), 3.0);
+  for (int j = 0; j < flipping.rows; ++j)
+    for (int i = (j % 2); i < flipping.cols; i += 2)
+      flipping.at<cv::Vec2f>(j, i) *= -1.f;
+  EXPECT_LT(MeanAngleError(ResampleOrientationField(flipping, cv::Size(32, 32)), 30.0), 18.0);
+}
+
+TEST(PencilCore, MultiResolutionImageIsLayerNAtDrawMapOneAndLayerZeroAtZero)
+{
+  cv::Mat grey(120, 160, CV_32F);
+  cv::randu(grey, 0.0, 1.0);
+  MultiResolutionParameters p;
+  const std::vector<cv::Mat> pyramid = MultiContrastPyramid(grey, p);
+  ASSERT_EQ(pyramid.size(), 4u);
+  EXPECT_EQ(pyramid[3].size(), grey.size());
+  EXPECT_EQ(pyramid[0].size(), cv::Size(20, 15));
+  cv::Mat dm(grey.size(), CV_32F, cv::Scalar(0));
+  dm.colRange(0, 80) = 1.0;
+  const cv::Mat mi = MultiResolutionImage(pyramid, dm);
+  const cv::Mat low = Upsample(pyramid[0], grey.size());
+  for (int j = 0; j < 120; j += 7)
+  {
+    EXPECT_FLOAT_EQ(mi.at<float>(j, 10), pyramid[3].at<float>(j, 10));
+    EXPECT_FLOAT_EQ(mi.at<float>(j, 150), low.at<float>(j, 150));
+  }
+  // Contrast falls with resolution.
+  cv::Scalar m3, s3, m0, s0;
+  cv::meanStdDev(pyramid[3], m3, s3);
+  cv::meanStdDev(Upsample(pyramid[0], grey.size()), m0, s0);
+  EXPECT_GT(s3[0], 3 * s0[0]);
+}
+
+TEST(PencilCore, BlendIsLinearBetweenAdjacentLayers)
+{
+  std::vector<cv::Mat> layers;
+  for (int n = 0; n <= 3; ++n)
+    layers.push_back(cv::Mat(LayerSize(cv::Size(16, 16), 3, n), CV_32F, cv::Scalar(n * 10.0)));
+  cv::Mat dm(16, 16, CV_32F);
+  for (int i = 0; i < 16; ++i)
+    dm.col(i) = i / 15.0;
+  const cv::Mat out = BlendLayersByDrawMap(layers, dm);
+  for (int i = 0; i < 16; ++i)
+    EXPECT_NEAR(out.at<float>(5, i), 30.0 * i / 15.0, 1e-4) << i; // r = 3 DM, value 10 r
+}
+
+TEST(PencilCore, NoiseDensityFollowsTheDitheringRule)
+{
+  std::vector<cv::Mat> pyramid;
+  for (int n = 0; n <= 3; ++n)
+    pyramid.push_back(cv::Mat(256, 256, CV_32F, cv::Scalar(0.3)));
+  const std::vector<cv::Mat> noise = NoisePyramid(pyramid, 7);
+  for (int n = 0; n <= 3; ++n)
+  {
+    const double black = 1.0 - cv::mean(noise[n])[0];
+    EXPECT_NEAR(black, n / 3.0 * 0.7, 0.01) << "layer " << n;
+  }
+  EXPECT_EQ(cv::countNonZero(noise[0] == 0.f), 0) << "no strokes at the lowest layer";
+  // Seeded: the same seed, the same dots; another seed, others.
+  const std::vector<cv::Mat> again = NoisePyramid(pyramid, 7), other = NoisePyramid(pyramid, 8);
+  EXPECT_EQ(cv::norm(noise[3], again[3], cv::NORM_L1), 0.0);
+  EXPECT_GT(cv::norm(noise[3], other[3], cv::NORM_L1), 1000.0);
+}
+
+TEST(PencilCore, FewerEdgesWhereTheDrawMapIsLow)
+{
+  cv::Mat grey(128, 256, CV_32F);
+  cv::randu(grey, 0.0, 1.0);
+  cv::GaussianBlur(grey, grey, cv::Size(), 1.5);
+  cv::normalize(grey, grey, 0, 1, cv::NORM_MINMAX);
+  cv::Mat dm(grey.size(), CV_32F, cv::Scalar(0));
+  dm.colRange(0, 128) = 1.0;
+  const cv::Mat mi =
+    MultiResolutionImage(MultiContrastPyramid(grey, MultiResolutionParameters()), dm);
+  const cv::Mat ath = AdaptiveThresholdEdges(mi, EdgeParameters());
+  const int left = cv::countNonZero(ath.colRange(8, 120) == 0.f);
+  const int right = cv::countNonZero(ath.colRange(136, 248) == 0.f);
+  std::cout << "edge pixels: focus " << left << ", periphery " << right << "\n";
+  EXPECT_GT(left, 3 * right + 10);
+  // The LIC keeps edges as lines: values stay in [0, 1], white where there was no edge.
+  const cv::Mat field(grey.size(), CV_32FC2, cv::Scalar(1, 0));
+  const cv::Mat edges = PencilEdges(mi, field, EdgeParameters());
+  double lo, hi;
+  cv::minMaxLoc(edges, &lo, &hi);
+  EXPECT_GE(lo, 0.0);
+  EXPECT_LE(hi, 1.0 + 1e-6);
+}
+
+TEST(PencilCore, CompositeMultipliesGraphiteAndPaper)
+{
+  const cv::Mat e(4, 4, CV_32F, cv::Scalar(0.5)), s(4, 4, CV_32F, cv::Scalar(0.8));
+  const cv::Mat paper(4, 4, CV_32F, cv::Scalar(0.0));
+  EXPECT_FLOAT_EQ(PencilComposite(e, s, cv::Mat(), 0.2).at<float>(1, 1), 0.4f);
+  EXPECT_FLOAT_EQ(PencilComposite(e, s, paper, 0.25).at<float>(1, 1), 0.3f);
+  const cv::Mat grain = ProceduralPaper(cv::Size(64, 64), 3);
+  double lo, hi;
+  cv::minMaxLoc(grain, &lo, &hi);
+  EXPECT_FLOAT_EQ(static_cast<float>(lo), 0.f);
+  EXPECT_FLOAT_EQ(static_cast<float>(hi), 1.f);
+  EXPECT_EQ(cv::norm(grain, ProceduralPaper(cv::Size(64, 64), 3), cv::NORM_L1), 0.0);
+}

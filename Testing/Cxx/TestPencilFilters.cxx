@@ -1,0 +1,240 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The pencil stages and vtkAccentedPencilDrawing as VTK filters: baselines, the
+// accentuation metric, determinism, pieces, bad input.
+#include "AccentPencilTestHelpers.h"
+#include "vtkAccentedPencilDrawing.h"
+#include "vtkDrawMap.h"
+#include "vtkGaborOrientationField.h"
+#include "vtkMultiResolutionImage.h"
+#include "vtkPencilComposite.h"
+#include "vtkPencilEdges.h"
+#include "vtkPencilStrokes.h"
+#include "vtkSaliencyMap.h"
+
+#include "vtkDataArray.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkImageReader2.h"
+#include "vtkImageReader2Factory.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace t = accentpencil::testing;
+
+namespace
+{
+
+vtkSmartPointer<vtkImageData> ReadPhotograph(const std::string& name)
+{
+  const std::string path = t::SourceDirectory() + "/Data/Photographs/" + name;
+  vtkNew<vtkImageReader2Factory> factory;
+  vtkSmartPointer<vtkImageReader2> reader;
+  reader.TakeReference(factory->CreateImageReader2(path.c_str()));
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->DeepCopy(reader->GetOutput());
+  return image;
+}
+
+vtkSmartPointer<vtkImageData> Draw(vtkImageData* photo, bool uniform, int seed = 1)
+{
+  vtkNew<vtkAccentedPencilDrawing> drawing;
+  drawing->SetInputData(photo);
+  drawing->SetUniform(uniform);
+  drawing->SetSeed(seed);
+  drawing->Update();
+  auto out = vtkSmartPointer<vtkImageData>::New();
+  out->DeepCopy(drawing->GetOutput());
+  return out;
+}
+
+/**
+ * The accentuation metric: the pixels of the top quarter of the (accentuated) Draw Map
+ * against those of its bottom quarter; ink = mean of 1 - Pencil, edge density = the
+ * fraction of pixels with Edges < 0.5. Returns focus / periphery for each.
+ */
+struct Accentuation
+{
+  double InkRatio, EdgeRatio;
+};
+
+Accentuation Measure(vtkImageData* drawing, vtkDataArray* drawMap)
+{
+  vtkDataArray* pencil = drawing->GetPointData()->GetArray("Pencil");
+  vtkDataArray* edges = drawing->GetPointData()->GetArray("Edges");
+  std::vector<double> dm(drawMap->GetNumberOfTuples());
+  for (vtkIdType i = 0; i < drawMap->GetNumberOfTuples(); ++i)
+  {
+    dm[i] = drawMap->GetComponent(i, 0);
+  }
+  std::vector<double> sorted = dm;
+  std::sort(sorted.begin(), sorted.end());
+  const double lo = sorted[sorted.size() / 4], hi = sorted[3 * sorted.size() / 4];
+  double ink[2] = { 0, 0 }, edge[2] = { 0, 0 }, n[2] = { 0, 0 };
+  for (size_t i = 0; i < dm.size(); ++i)
+  {
+    const int region = dm[i] >= hi ? 0 : (dm[i] <= lo ? 1 : -1);
+    if (region < 0)
+      continue;
+    ink[region] += 1.0 - pencil->GetComponent(i, 0);
+    edge[region] += edges->GetComponent(i, 0) < 0.5 ? 1.0 : 0.0;
+    n[region] += 1;
+  }
+  const double eps = 1e-6;
+  return { (ink[0] / n[0] + eps) / (ink[1] / n[1] + eps),
+    (edge[0] / n[0] + eps) / (edge[1] / n[1] + eps) };
+}
+
+} // namespace
+
+TEST(AccentedPencilDrawing, EveryStageMatchesItsBaseline)
+{
+  auto photo = ReadPhotograph("chelsea.png");
+  auto drawing = Draw(photo, false);
+  for (const char* name : { "Saliency", "DrawMap", "Orientation", "MultiResolution", "Edges",
+         "Strokes", "Pencil", "PencilRGB" })
+  {
+    ASSERT_NE(drawing->GetPointData()->GetArray(name), nullptr) << name;
+  }
+  // The field as a picture: its angle (sign-free) over [0, 180) degrees.
+  vtkDataArray* field = drawing->GetPointData()->GetArray("Orientation");
+  vtkNew<vtkFloatArray> angle;
+  angle->SetName("OrientationAngle");
+  angle->SetNumberOfTuples(field->GetNumberOfTuples());
+  for (vtkIdType i = 0; i < field->GetNumberOfTuples(); ++i)
+  {
+    double a = std::atan2(field->GetComponent(i, 1), field->GetComponent(i, 0));
+    a = a < 0 ? a + M_PI : a;
+    angle->SetValue(i, static_cast<float>(std::fmod(a, M_PI) / M_PI));
+  }
+  drawing->GetPointData()->AddArray(angle);
+  EXPECT_TRUE(t::CompareWithBaseline("Orientation_chelsea", drawing, "OrientationAngle", 2, 0.01));
+  EXPECT_TRUE(t::CompareWithBaseline("MultiResolution_chelsea", drawing, "MultiResolution"));
+  EXPECT_TRUE(t::CompareWithBaseline("Edges_chelsea", drawing, "Edges"));
+  EXPECT_TRUE(t::CompareWithBaseline("Strokes_chelsea", drawing, "Strokes"));
+  EXPECT_TRUE(t::CompareWithBaseline("Pencil_chelsea", drawing, "Pencil"));
+  auto uniform = Draw(photo, true);
+  EXPECT_TRUE(t::CompareWithBaseline("Pencil_chelsea_uniform", uniform, "Pencil"));
+}
+
+TEST(AccentedPencilDrawing, TheFocusGetsMoreInkAndMoreEdgesThanInTheUniformDrawing)
+{
+  for (const char* name :
+    { "chelsea.png", "astronaut.png", "coffee.png", "rocket.jpg", "camera.png" })
+  {
+    auto photo = ReadPhotograph(name);
+    auto accented = Draw(photo, false);
+    auto uniform = Draw(photo, true);
+    vtkDataArray* dm = accented->GetPointData()->GetArray("DrawMap");
+    const Accentuation a = Measure(accented, dm), u = Measure(uniform, dm);
+    std::cout << name << ": focus/periphery ink " << a.InkRatio << " (uniform " << u.InkRatio
+              << "), edges " << a.EdgeRatio << " (uniform " << u.EdgeRatio << ")\n";
+    EXPECT_GT(a.InkRatio, 1.3 * u.InkRatio) << name;
+    EXPECT_GT(a.EdgeRatio, 1.3 * u.EdgeRatio) << name;
+  }
+}
+
+TEST(AccentedPencilDrawing, SameSeedSameDrawingOtherSeedOther)
+{
+  auto photo = ReadPhotograph("coffee.png");
+  auto a = Draw(photo, false, 5), b = Draw(photo, false, 5), c = Draw(photo, false, 6);
+  vtkDataArray* pa = a->GetPointData()->GetArray("Pencil");
+  vtkDataArray* pb = b->GetPointData()->GetArray("Pencil");
+  vtkDataArray* pc = c->GetPointData()->GetArray("Pencil");
+  double same = 0, other = 0;
+  for (vtkIdType i = 0; i < pa->GetNumberOfTuples(); ++i)
+  {
+    same += std::abs(pa->GetComponent(i, 0) - pb->GetComponent(i, 0));
+    other += std::abs(pa->GetComponent(i, 0) - pc->GetComponent(i, 0));
+  }
+  EXPECT_EQ(same, 0.0);
+  EXPECT_GT(other / pa->GetNumberOfTuples(), 0.005);
+}
+
+TEST(AccentedPencilDrawing, PiecesEqualTheWhole)
+{
+  auto photo = ReadPhotograph("chelsea.png");
+  vtkNew<vtkAccentedPencilDrawing> drawing;
+  t::ExpectPiecesEqualWhole(photo, drawing, "Pencil", "PNGImage");
+}
+
+TEST(PencilStages, BadInputGivesAClearErrorNotACrash)
+{
+  auto photo = ReadPhotograph("chelsea.png");
+  // Each stage on the bare photograph: the arrays of earlier stages are missing.
+  struct Case
+  {
+    vtkSmartPointer<vtkAlgorithm> Filter;
+    const char* Expected;
+  };
+  std::vector<Case> cases = {
+    { vtkSmartPointer<vtkGaborOrientationField>::New(), "No Draw Map array" },
+    { vtkSmartPointer<vtkMultiResolutionImage>::New(), "No Draw Map array" },
+    { vtkSmartPointer<vtkPencilEdges>::New(), "No multi-resolution image array" },
+    { vtkSmartPointer<vtkPencilStrokes>::New(), "No Draw Map array" },
+    { vtkSmartPointer<vtkPencilComposite>::New(), "No edge array" },
+  };
+  for (Case& c : cases)
+  {
+    auto errors = t::RecordErrors(c.Filter);
+    c.Filter->SetInputDataObject(photo);
+    c.Filter->Update();
+    EXPECT_NE(errors->Errors.find(c.Expected), std::string::npos)
+      << c.Filter->GetClassName() << ": " << errors->Errors;
+  }
+  // A wrong component count: a 1-component array as the orientation field.
+  auto drawing = Draw(photo, false);
+  vtkNew<vtkPencilEdges> edges;
+  auto errors = t::RecordErrors(edges);
+  edges->SetInputData(drawing);
+  edges->SetInputArrayToProcess(1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "DrawMap");
+  edges->Update();
+  EXPECT_NE(errors->Errors.find("needs 2 or 3"), std::string::npos) << errors->Errors;
+}
+
+TEST(AccentedPencilDrawing, TinyThinAndVolumeInputs)
+{
+  // Smaller than the pyramid needs, very thin, and 3D: defined output or a clear error.
+  for (auto dims :
+    { std::vector<int>{ 3, 3 }, std::vector<int>{ 9, 7 }, std::vector<int>{ 2000, 12 } })
+  {
+    vtkNew<vtkImageData> image;
+    image->SetDimensions(dims[0], dims[1], 1);
+    vtkNew<vtkUnsignedCharArray> rgb;
+    rgb->SetNumberOfComponents(3);
+    rgb->SetNumberOfTuples(static_cast<vtkIdType>(dims[0]) * dims[1]);
+    for (vtkIdType i = 0; i < rgb->GetNumberOfValues(); ++i)
+      rgb->SetValue(i, static_cast<unsigned char>((i * 37) % 256));
+    image->GetPointData()->SetScalars(rgb);
+    vtkNew<vtkAccentedPencilDrawing> drawing;
+    auto errors = t::RecordErrors(drawing);
+    drawing->SetInputData(image);
+    drawing->Update();
+    EXPECT_EQ(errors->Errors, "") << dims[0] << "x" << dims[1];
+    vtkDataArray* pencil = drawing->GetOutput()->GetPointData()->GetArray("Pencil");
+    ASSERT_NE(pencil, nullptr) << dims[0] << "x" << dims[1];
+    for (vtkIdType i = 0; i < pencil->GetNumberOfTuples(); ++i)
+    {
+      ASSERT_TRUE(std::isfinite(pencil->GetComponent(i, 0)));
+    }
+  }
+  vtkNew<vtkImageData> volume;
+  volume->SetDimensions(16, 16, 4);
+  vtkNew<vtkUnsignedCharArray> grey;
+  grey->SetNumberOfTuples(16 * 16 * 4);
+  grey->Fill(100);
+  volume->GetPointData()->SetScalars(grey);
+  vtkNew<vtkAccentedPencilDrawing> drawing;
+  auto errors = t::RecordErrors(drawing);
+  drawing->SetInputData(volume);
+  drawing->Update();
+  EXPECT_NE(errors->Errors.find("3D volume"), std::string::npos) << errors->Errors;
+}
