@@ -5,9 +5,21 @@
 //
 // Every figure is the median of N runs (default 5) of the VTK filter as a user runs
 // it (array conversion, noise, LIC, output array), on a vortex field.
+#include "vtkAccentedPencilDrawing.h"
 #include "vtkDrawMap.h"
+#include "vtkGaborOrientationField.h"
 #include "vtkLineIntegralConvolution.h"
+#include "vtkMultiResolutionImage.h"
+#include "vtkPencilComposite.h"
+#include "vtkPencilEdges.h"
+#include "vtkPencilStrokes.h"
 #include "vtkSaliencyMap.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <opencv2/core.hpp>
+#include <opencv2/photo.hpp>
+
+#include <sys/resource.h>
 
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -128,6 +140,86 @@ void BenchmarkSaliency(int width, int height, int repeat, int threads)
   Row("Draw Map (vtkDrawMap)", width, height, "sigma = 1/12 of the larger side", threads, dm);
 }
 
+double PeakMegabytes()
+{
+  rusage usage;
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss / 1024.0; // kilobytes on Linux
+}
+
+/// The whole drawing, stage by stage, then as the one filter, then cv::pencilSketch.
+void BenchmarkDrawing(int width, int height, int repeat, int threads, int licAlgorithm)
+{
+  auto photo = MakePhotograph(width, height);
+  vtkNew<vtkSaliencyMap> saliency;
+  vtkNew<vtkDrawMap> drawMap;
+  vtkNew<vtkGaborOrientationField> field;
+  vtkNew<vtkMultiResolutionImage> multiResolution;
+  vtkNew<vtkPencilEdges> edges;
+  vtkNew<vtkPencilStrokes> strokes;
+  vtkNew<vtkPencilComposite> composite;
+  saliency->SetInputData(photo);
+  const char* pixels = photo->GetPointData()->GetScalars()->GetName();
+  vtkAlgorithm* chain[] = { saliency, drawMap, field, multiResolution, edges, strokes, composite };
+  const char* names[] = { "  saliency", "  draw map", "  orientation field", "  multi-resolution",
+    "  edges", "  strokes", "  composite" };
+  for (int k = 1; k < 7; ++k)
+  {
+    chain[k]->SetInputConnection(chain[k - 1]->GetOutputPort());
+  }
+  for (vtkAlgorithm* stage : { static_cast<vtkAlgorithm*>(field),
+         static_cast<vtkAlgorithm*>(multiResolution), static_cast<vtkAlgorithm*>(strokes) })
+  {
+    stage->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, pixels);
+  }
+  edges->SetAlgorithm(licAlgorithm);
+  strokes->SetAlgorithm(licAlgorithm);
+  const std::string lic = licAlgorithm ? "LIC streamline-reuse" : "LIC per-pixel";
+  double total = 0;
+  for (int k = 0; k < 7; ++k)
+  {
+    for (int u = 0; u <= k; ++u)
+    {
+      chain[u]->Update(); // upstream cached
+    }
+    const double ms = MedianMilliseconds(repeat,
+      [&]
+      {
+        chain[k]->Modified();
+        chain[k]->Update();
+      });
+    total += ms;
+    Row(names[k], width, height, lic, threads, ms);
+  }
+  Row("  sum of the stages", width, height, lic, threads, total);
+  vtkNew<vtkAccentedPencilDrawing> drawing;
+  drawing->SetInputData(photo);
+  drawing->SetLICAlgorithm(licAlgorithm);
+  const double whole = MedianMilliseconds(repeat,
+    [&]
+    {
+      drawing->Modified();
+      drawing->Update();
+    });
+  Row("Accentuated drawing (one filter)", width, height, lic, threads, whole);
+
+  // OpenCV's pencilSketch on the same pixels (BGR, top row first does not matter here).
+  vtkDataArray* rgb = photo->GetPointData()->GetScalars();
+  cv::Mat bgr(height, width, CV_8UC3);
+  for (vtkIdType i = 0; i < rgb->GetNumberOfTuples(); ++i)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      bgr.ptr<unsigned char>()[3 * i + 2 - c] = static_cast<unsigned char>(rgb->GetComponent(i, c));
+    }
+  }
+  cv::Mat grey, colour;
+  const double sketch = MedianMilliseconds(repeat, [&] { cv::pencilSketch(bgr, grey, colour); });
+  Row("cv::pencilSketch (no accentuation)", width, height, "defaults", threads, sketch);
+  std::printf("%-34s %5dx%-5d peak resident memory so far: %.0f MB\n", "", width, height,
+    PeakMegabytes());
+}
+
 } // namespace
 
 int main(int argc, char* argv[])
@@ -177,9 +269,13 @@ int main(int argc, char* argv[])
     }
   }
   BenchmarkSaliency(962, 642, repeat, cores);
+  BenchmarkDrawing(962, 642, repeat, cores, 0);
+  BenchmarkDrawing(962, 642, repeat, cores, 1);
   if (!quick)
   {
     BenchmarkSaliency(4096, 4096, std::min(repeat, 3), cores);
+    BenchmarkDrawing(4896, 3264, 1, cores, 1); // 16 megapixels
+    BenchmarkDrawing(4896, 3264, 1, cores, 0);
   }
   // Cost against kernel length (full 21..161-sample kernels).
   auto image = MakeVortex(962, 642);

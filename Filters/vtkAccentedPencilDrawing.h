@@ -116,8 +116,8 @@ public:
   ///@}
 
   ///@{
-  /// LIC algorithm of the strokes and edges (vtkLineIntegralConvolution::PER_PIXEL, the
-  /// default, or STREAMLINE_REUSE: faster, approximate).
+  /// LIC algorithm of the strokes and edges: vtkLineIntegralConvolution::STREAMLINE_REUSE
+  /// (default; about twice as fast, and a drawing shows no difference) or PER_PIXEL.
   vtkSetClampMacro(LICAlgorithm, int, 0, 1);
   vtkGetMacro(LICAlgorithm, int);
   ///@}
@@ -148,7 +148,7 @@ protected:
   double PaperStrength = 0.15;
   int Seed = 1;
   vtkTypeBool Uniform = 0;
-  int LICAlgorithm = 0;
+  int LICAlgorithm = 1;
 
 private:
   vtkAccentedPencilDrawing(const vtkAccentedPencilDrawing&) = delete;

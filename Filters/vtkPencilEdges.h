@@ -44,7 +44,8 @@ public:
   ///@}
 
   ///@{
-  /// The LIC algorithm (vtkLineIntegralConvolution::PER_PIXEL or STREAMLINE_REUSE).
+  /// The LIC algorithm: vtkLineIntegralConvolution::STREAMLINE_REUSE (default: a pencil
+  /// line needs no exact LIC, and it is about twice as fast) or PER_PIXEL.
   vtkSetClampMacro(Algorithm, int, 0, 1);
   vtkGetMacro(Algorithm, int);
   ///@}
@@ -59,7 +60,7 @@ protected:
   double Offset = 0.03;
   double NoiseThreshold = 0.3;
   int KernelHalfLength = 6;
-  int Algorithm = 0;
+  int Algorithm = 1;
 
 private:
   vtkPencilEdges(const vtkPencilEdges&) = delete;

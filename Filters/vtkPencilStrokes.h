@@ -53,7 +53,8 @@ public:
   ///@}
 
   ///@{
-  /// The LIC algorithm (vtkLineIntegralConvolution::PER_PIXEL or STREAMLINE_REUSE).
+  /// The LIC algorithm: vtkLineIntegralConvolution::STREAMLINE_REUSE (default: strokes
+  /// need no exact LIC, and it is about twice as fast) or PER_PIXEL.
   vtkSetClampMacro(Algorithm, int, 0, 1);
   vtkGetMacro(Algorithm, int);
   ///@}
@@ -70,7 +71,7 @@ protected:
   double ContrastBottom = 0.5;
   int KernelHalfLength = 10;
   int Seed = 1;
-  int Algorithm = 0;
+  int Algorithm = 1;
 
 private:
   vtkPencilStrokes(const vtkPencilStrokes&) = delete;

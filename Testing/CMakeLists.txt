@@ -38,6 +38,9 @@ add_test(NAME Python.LineIntegralConvolution
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_lic_python.py")
 add_test(NAME Python.SaliencyAndDrawMap
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_saliency_python.py")
+add_test(NAME Python.NumpyDrawingExample
+  COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Examples/Python/numpy_drawing.py"
+          -o "${CMAKE_BINARY_DIR}/Testing/Temporary/numpy_drawing.png")
 add_test(NAME Python.FlowExample
   COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Examples/Python/flow_lic.py"
           -o "${CMAKE_BINARY_DIR}/Testing/Temporary/flow_lic.png")
@@ -49,7 +52,8 @@ add_test(NAME ParaView.PluginInPvpython
 add_test(NAME ParaView.PluginInPvbatch
   COMMAND "${PVBATCH_EXECUTABLE}" --force-offscreen-rendering
           "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_plugin_paraview.py")
-set_tests_properties(Python.LineIntegralConvolution Python.SaliencyAndDrawMap Python.FlowExample
+set_tests_properties(Python.LineIntegralConvolution Python.SaliencyAndDrawMap
+  Python.NumpyDrawingExample Python.FlowExample
   ParaView.PluginInPvpython ParaView.PluginInPvbatch
   PROPERTIES ENVIRONMENT "${_python_env}" TIMEOUT 300)
 
@@ -63,3 +67,11 @@ if (PARAVIEW_EXECUTABLE AND XVFB_RUN_EXECUTABLE)
   set_tests_properties(ParaView.PluginInGUI PROPERTIES TIMEOUT 300 ENVIRONMENT
     "ACCENTPENCIL_SOURCE_DIR=${PROJECT_SOURCE_DIR};ACCENTPENCIL_GUI_MARKER=${_gui_marker};PV_PLUGIN_PATH=$<TARGET_FILE_DIR:AccentPencil>")
 endif ()
+
+# The command line: a drawing, the stages, and the errors a user can make.
+set(_cli "$<TARGET_FILE:accent-pencil>")
+set(_tmp "${CMAKE_BINARY_DIR}/Testing/Temporary")
+add_test(NAME CommandLine.DrawsAndSavesStages
+  COMMAND sh -c "rm -rf '${_tmp}/cli' && mkdir -p '${_tmp}/cli' && '${_cli}' '${PROJECT_SOURCE_DIR}/Data/Photographs/rocket.jpg' -o '${_tmp}/cli/rocket.png' --quiet --save-stages '${_tmp}/cli/stages' && for f in rocket.png stages/saliency.png stages/drawmap.png stages/orientation.png stages/multiresolution.png stages/edges.png stages/strokes.png stages/pencil.png; do test -s '${_tmp}/cli/'$f || { echo missing $f; exit 1; }; done")
+add_test(NAME CommandLine.ClearErrors
+  COMMAND sh -c "'${_cli}' /nonexistent.png -o x.png; test $? -eq 1 || exit 1; '${_cli}' --frobnicate; test $? -eq 2 || exit 1; '${_cli}' '${PROJECT_SOURCE_DIR}/README.md' -o x.png; test $? -eq 1 || exit 1; '${_cli}' '${PROJECT_SOURCE_DIR}/Data/Photographs/camera.png'; test $? -eq 2 || exit 1; '${_cli}' --help | grep -q -- --uniform")

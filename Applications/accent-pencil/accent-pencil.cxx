@@ -10,12 +10,14 @@
 #include "vtkImageReader2.h"
 #include "vtkImageReader2Factory.h"
 #include "vtkImageWriter.h"
+#include "vtkInformation.h"
 #include "vtkJPEGWriter.h"
 #include "vtkNew.h"
 #include "vtkOutputWindow.h"
 #include "vtkPNGWriter.h"
 #include "vtkPointData.h"
 #include "vtkSmartPointer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkTIFFWriter.h"
 #include "vtkUnsignedCharArray.h"
 
@@ -60,7 +62,7 @@ options (defaults in brackets):
   --paper FILE              a paper texture image (tiled) instead of the procedural grain
   --paper-strength P        paper grain strength, 0..1 [0.15]
   --seed S                  seed of the dithering and the paper [1]
-  --fast                    streamline-reuse LIC (faster, approximate)
+  --exact                   per-pixel LIC (about twice as slow; streamline reuse by default)
   --save-stages DIR         also write every intermediate as PNG into DIR
   --quiet                   no progress bar
   -h, --help                this text
@@ -69,7 +71,7 @@ options (defaults in brackets):
 struct Options
 {
   std::string Input, Output, Paper, StagesDir;
-  bool Uniform = false, Fast = false, Quiet = false;
+  bool Uniform = false, Exact = false, Quiet = false;
   std::map<std::string, double> Numbers;
   bool HasFocus = false;
   double Focus[3] = { 0, 0, 0 };
@@ -123,8 +125,8 @@ Options Parse(int argc, char* argv[])
       o.Output = value();
     else if (arg == "--uniform")
       o.Uniform = true;
-    else if (arg == "--fast")
-      o.Fast = true;
+    else if (arg == "--exact")
+      o.Exact = true;
     else if (arg == "--quiet")
       o.Quiet = true;
     else if (arg == "--paper")
@@ -176,6 +178,22 @@ vtkSmartPointer<vtkImageData> Read(const std::string& path)
     Fail(1, "cannot read '" + path + "': not an image format VTK reads");
   }
   reader->SetFileName(path.c_str());
+  // Some readers' CanReadFile is lax (vtkHDRReader takes any file starting with '#'):
+  // check the header's extent before allocating anything.
+  reader->UpdateInformation();
+  int extent[6];
+  reader->GetOutputInformation(0)->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent);
+  double pixels = 1.0;
+  for (int a = 0; a < 3; ++a)
+  {
+    pixels *= extent[2 * a + 1] - extent[2 * a] + 1.0;
+  }
+  if (extent[1] < extent[0] || extent[3] < extent[2] || extent[5] < extent[4] || pixels > 2.0e9)
+  {
+    Fail(1,
+      "cannot read '" + path + "': not an image (" + reader->GetClassName() +
+        " found no valid size in it)");
+  }
   reader->Update();
   vtkImageData* image = reader->GetOutput();
   if (!image || image->GetNumberOfPoints() == 0 || !image->GetPointData()->GetScalars())
@@ -276,7 +294,7 @@ int main(int argc, char* argv[])
   drawing->SetPaperStrength(number("--paper-strength", 0.15));
   drawing->SetSeed(static_cast<int>(number("--seed", 1)));
   drawing->SetLICAlgorithm(
-    o.Fast ? vtkLineIntegralConvolution::STREAMLINE_REUSE : vtkLineIntegralConvolution::PER_PIXEL);
+    o.Exact ? vtkLineIntegralConvolution::PER_PIXEL : vtkLineIntegralConvolution::STREAMLINE_REUSE);
   if (o.HasFocus)
   {
     // Pixels from the top left, as image viewers show them; VTK's rows start at the bottom.

@@ -80,21 +80,44 @@ std::vector<cv::Mat> GaussianPyramid(const cv::Mat& image, int levels)
 
 GaborEnergy ComputeGaborEnergy(const cv::Mat& image, const GaborParameters& p)
 {
+  // One complex kernel even + i odd per orientation, applied in the Fourier domain: one
+  // forward transform of the image serves all four orientations, and each inverse
+  // transform gives the even and odd responses at once (their magnitude is the energy).
+  // filter2D would transform the image again for each of the eight real kernels.
   const int half = static_cast<int>(std::ceil(3.0 * p.Sigma));
-  const cv::Size ksize(2 * half + 1, 2 * half + 1);
+  const int K = 2 * half + 1;
+  const cv::Size ksize(K, K);
+  cv::Mat padded;
+  cv::copyMakeBorder(image, padded, half, half, half, half, cv::BORDER_REFLECT101);
+  const cv::Size dftSize(
+    cv::getOptimalDFTSize(padded.cols + K - 1), cv::getOptimalDFTSize(padded.rows + K - 1));
+  cv::Mat spectrum(dftSize, CV_32F, cv::Scalar(0));
+  padded.copyTo(spectrum(cv::Rect(0, 0, padded.cols, padded.rows)));
+  cv::dft(spectrum, spectrum, cv::DFT_COMPLEX_OUTPUT);
+  // The valid, centred part of the full convolution starts at 2 * half = K - 1.
+  const cv::Rect valid(K - 1, K - 1, image.cols, image.rows);
   GaborEnergy energy;
   for (int o = 0; o < GaborOrientations; ++o)
   {
     const double theta = o * CV_PI / 4.0;
     cv::Mat even =
       cv::getGaborKernel(ksize, p.Sigma, theta, p.Wavelength, p.AspectRatio, 0.0, CV_32F);
-    cv::Mat odd =
+    const cv::Mat odd =
       cv::getGaborKernel(ksize, p.Sigma, theta, p.Wavelength, p.AspectRatio, -CV_PI / 2, CV_32F);
     even -= cv::mean(even)[0]; // zero-mean: no response to uniform regions
-    cv::Mat e, d;
-    cv::filter2D(image, e, CV_32F, even, cv::Point(-1, -1), 0.0, cv::BORDER_REFLECT101);
-    cv::filter2D(image, d, CV_32F, odd, cv::Point(-1, -1), 0.0, cv::BORDER_REFLECT101);
-    cv::magnitude(e, d, energy[o]);
+    // Convolution flips the kernel: the even part is symmetric and the odd part only
+    // changes sign, so the energy equals that of the correlation.
+    cv::Mat kernel(dftSize, CV_32FC2, cv::Scalar(0, 0));
+    cv::Mat parts[2] = { even, odd }, complexKernel;
+    cv::merge(parts, 2, complexKernel);
+    complexKernel.copyTo(kernel(cv::Rect(0, 0, K, K)));
+    cv::dft(kernel, kernel);
+    cv::Mat product, response;
+    cv::mulSpectrums(spectrum, kernel, product, 0);
+    cv::idft(product, response, cv::DFT_SCALE);
+    cv::Mat reIm[2];
+    cv::split(response(valid), reIm);
+    cv::magnitude(reIm[0], reIm[1], energy[o]);
   }
   return energy;
 }

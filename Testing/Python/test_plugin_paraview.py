@@ -45,3 +45,24 @@ for name in ("Saliency", "DrawMap", "ColorConspicuity"):
     if not (lo >= -1e-6 and abs(hi - 1.0) < 1e-5):
         sys.exit(f"FAIL: {name} range {lo} {hi}")
 print("PASS: plugin", plugin, "ran 'Line Integral Convolution', 'Saliency Map', 'Draw Map'")
+
+# The whole drawing by its ParaView name, as a ParaView user runs it: open the photograph
+# (its data known), apply the filter, colour by any stage.
+from paraview.simple import SetActiveSource  # noqa: E402
+
+photo2 = PNGSeriesReader(FileNames=[os.path.join(source, "Data", "Photographs", "coffee.png")])
+photo2.UpdatePipeline()
+SetActiveSource(photo2)
+drawing = AccentuatedPencilDrawing(Input=photo2)  # noqa: F821
+drawing.StrokeLength = 8
+drawing.UpdatePipeline()
+pd = drawing.GetDataInformation().GetPointDataInformation()
+names = {pd.GetArrayInformation(i).GetName() for i in range(pd.GetNumberOfArrays())}
+missing = {"Saliency", "DrawMap", "Orientation", "MultiResolution", "Edges", "Strokes", "Pencil",
+           "PencilRGB"} - names
+if missing:
+    sys.exit(f"FAIL: Accentuated Pencil Drawing lacks {sorted(missing)}")
+lo, hi = pd.GetArrayInformation("Pencil").GetComponentRange(0)
+if not (0.0 <= lo < 0.5 < hi <= 1.0):
+    sys.exit(f"FAIL: Pencil range {lo} {hi}")
+print("PASS: 'Accentuated Pencil Drawing' made", sorted(names))
