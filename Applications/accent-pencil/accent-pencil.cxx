@@ -28,6 +28,7 @@
 #include <cstring>
 #include <functional>
 #include <map>
+#include <stdexcept>
 #include <string>
 #include <sys/stat.h>
 #include <vector>
@@ -163,6 +164,18 @@ Options Parse(int argc, char* argv[])
   return o;
 }
 
+std::string Lower(std::string s)
+{
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+  return s;
+}
+
+bool EndsWith(const std::string& s, const std::string& suffix)
+{
+  return s.size() >= suffix.size() &&
+    s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
 vtkSmartPointer<vtkImageData> Read(const std::string& path)
 {
   struct stat st;
@@ -177,10 +190,36 @@ vtkSmartPointer<vtkImageData> Read(const std::string& path)
   {
     Fail(1, "cannot read '" + path + "': not an image format VTK reads");
   }
+  // Some readers' CanReadFile is lax (vtkHDRReader takes any file starting with '#', and
+  // may then throw): the file's extension must be one the reader claims, and its
+  // header's extent is checked before anything is allocated.
+  const std::string extensions =
+    Lower(reader->GetFileExtensions() ? reader->GetFileExtensions() : "");
+  const std::string lowerPath = Lower(path);
+  const size_t dot = lowerPath.find_last_of('.');
+  const std::string extension = dot == std::string::npos ? "" : lowerPath.substr(dot);
+  bool claimed = false;
+  for (size_t start = 0; start < extensions.size();)
+  {
+    const size_t end = std::min(extensions.find(' ', start), extensions.size());
+    claimed = claimed || extensions.substr(start, end - start) == extension;
+    start = end + 1;
+  }
+  if (!claimed)
+  {
+    Fail(1,
+      "cannot read '" + path + "': not an image format VTK reads (" + reader->GetClassName() +
+        " takes " + extensions + ")");
+  }
   reader->SetFileName(path.c_str());
-  // Some readers' CanReadFile is lax (vtkHDRReader takes any file starting with '#'):
-  // check the header's extent before allocating anything.
-  reader->UpdateInformation();
+  try
+  {
+    reader->UpdateInformation();
+  }
+  catch (const std::exception& e)
+  {
+    Fail(1, "cannot read '" + path + "': " + e.what());
+  }
   int extent[6];
   reader->GetOutputInformation(0)->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent);
   double pixels = 1.0;
@@ -203,18 +242,6 @@ vtkSmartPointer<vtkImageData> Read(const std::string& path)
   auto copy = vtkSmartPointer<vtkImageData>::New();
   copy->ShallowCopy(image);
   return copy;
-}
-
-std::string Lower(std::string s)
-{
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
-  return s;
-}
-
-bool EndsWith(const std::string& s, const std::string& suffix)
-{
-  return s.size() >= suffix.size() &&
-    s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 /// Write `array` of `image` (1 component in [0, 1], or 3 x unsigned char) as a picture.

@@ -409,6 +409,32 @@ struct LICPass
       });
   }
 
+  /// True (and the value) if the texture is one finite constant over [x0, x1) x [y0, y1)
+  /// clipped to the window.
+  static bool ConstantTexture(const Stepper& f, int x0, int x1, int y0, int y1, float& value)
+  {
+    x0 = std::max(x0, 0);
+    y0 = std::max(y0, 0);
+    x1 = std::min(x1, f.W);
+    y1 = std::min(y1, f.H);
+    value = f.TextureAt(x0, y0);
+    if (!std::isfinite(value))
+    {
+      return false;
+    }
+    for (int j = y0; j < y1; ++j)
+    {
+      for (int i = x0; i < x1; ++i)
+      {
+        if (f.TextureAt(i, j) != value)
+        {
+          return false;
+        }
+      }
+    }
+    return true;
+  }
+
   /// StreamlineReuse (FastLIC) over the global tiles that meet `region`.
   static bool Reuse(const Stepper& f, const LICWindow& win, int L, int M, const LICRegion& region,
     float* out, double doneBefore, double share, const LICProgress& progress)
@@ -448,6 +474,24 @@ struct LICPass
                       gy1 = static_cast<float>(y1 + win.OriginY);
           if (tw <= 0 || th <= 0)
           {
+            continue;
+          }
+          // Streamlines serving this tile read the texture only within `margin` (+ the
+          // bilinear neighbour) of it. If it is constant there, so is the LIC: fill the
+          // tile without tracing (blank paper, flat regions). Periodic windows wrap, so
+          // only Stop boundaries take the shortcut.
+          float constant = 0.f;
+          if (Bound == LICBoundary::Stop &&
+            ConstantTexture(f, x0 - static_cast<int>(margin) - 2, x1 + static_cast<int>(margin) + 2,
+              y0 - static_cast<int>(margin) - 2, y1 + static_cast<int>(margin) + 2, constant))
+          {
+            const int rx0 = std::max(x0, region.X0), rx1 = std::min(x1, region.X1);
+            const int ry0 = std::max(y0, region.Y0), ry1 = std::min(y1, region.Y1);
+            for (int j = ry0; j < ry1; ++j)
+            {
+              std::fill(out + static_cast<std::int64_t>(j) * win.Width + rx0,
+                out + static_cast<std::int64_t>(j) * win.Width + std::max(rx0, rx1), constant);
+            }
             continue;
           }
           best.assign(static_cast<size_t>(tw) * th, 0.f);

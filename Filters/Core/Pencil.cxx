@@ -21,33 +21,49 @@ namespace
 cv::Mat ToDoubledAngle(const cv::Mat& field)
 {
   cv::Mat out(field.size(), CV_32FC2);
-  for (int j = 0; j < field.rows; ++j)
-  {
-    const cv::Vec2f* in = field.ptr<cv::Vec2f>(j);
-    cv::Vec2f* o = out.ptr<cv::Vec2f>(j);
-    for (int i = 0; i < field.cols; ++i)
+  cv::parallel_for_(cv::Range(0, field.rows),
+    [&](const cv::Range& rows)
     {
-      const float x = in[i][0], y = in[i][1], len = std::sqrt(x * x + y * y);
-      o[i] = len > 0.f ? cv::Vec2f((x * x - y * y) / len, 2.f * x * y / len) : cv::Vec2f(0, 0);
-    }
-  }
+      for (int j = rows.start; j < rows.end; ++j)
+      {
+        const cv::Vec2f* in = field.ptr<cv::Vec2f>(j);
+        cv::Vec2f* o = out.ptr<cv::Vec2f>(j);
+        for (int i = 0; i < field.cols; ++i)
+        {
+          const float x = in[i][0], y = in[i][1], len = std::sqrt(x * x + y * y);
+          o[i] = len > 0.f ? cv::Vec2f((x * x - y * y) / len, 2.f * x * y / len) : cv::Vec2f(0, 0);
+        }
+      }
+    });
   return out;
 }
 
+/// The inverse: the half angle from cos(2a) = c / r by the half-angle formulas (no
+/// trigonometric calls; the sign of sin(2a) picks the quadrant), the length r.
 cv::Mat FromDoubledAngle(const cv::Mat& doubled)
 {
   cv::Mat out(doubled.size(), CV_32FC2);
-  for (int j = 0; j < doubled.rows; ++j)
-  {
-    const cv::Vec2f* in = doubled.ptr<cv::Vec2f>(j);
-    cv::Vec2f* o = out.ptr<cv::Vec2f>(j);
-    for (int i = 0; i < doubled.cols; ++i)
+  cv::parallel_for_(cv::Range(0, doubled.rows),
+    [&](const cv::Range& rows)
     {
-      const float len = std::sqrt(in[i][0] * in[i][0] + in[i][1] * in[i][1]);
-      const float half = 0.5f * std::atan2(in[i][1], in[i][0]);
-      o[i] = cv::Vec2f(len * std::cos(half), len * std::sin(half));
-    }
-  }
+      for (int j = rows.start; j < rows.end; ++j)
+      {
+        const cv::Vec2f* in = doubled.ptr<cv::Vec2f>(j);
+        cv::Vec2f* o = out.ptr<cv::Vec2f>(j);
+        for (int i = 0; i < doubled.cols; ++i)
+        {
+          const float c = in[i][0], s = in[i][1], r = std::sqrt(c * c + s * s);
+          if (!(r > 0.f))
+          {
+            o[i] = cv::Vec2f(0, 0);
+            continue;
+          }
+          const float cosA = std::sqrt(std::max(0.f, 0.5f * (1.f + c / r)));
+          const float sinA = std::copysign(std::sqrt(std::max(0.f, 0.5f * (1.f - c / r))), s);
+          o[i] = cv::Vec2f(r * cosA, r * sinA);
+        }
+      }
+    });
   return out;
 }
 
@@ -69,23 +85,27 @@ cv::Mat GaborOrientationField(const cv::Mat& grey, const GaborParameters& gabor,
   const GaborEnergy G = ComputeGaborEnergy(grey, gabor);
   const float c = static_cast<float>(std::sqrt(0.5));
   cv::Mat field(grey.size(), CV_32FC2);
-  for (int j = 0; j < grey.rows; ++j)
-  {
-    const float* g0 = G[0].ptr<float>(j);
-    const float* g45 = G[1].ptr<float>(j);
-    const float* g90 = G[2].ptr<float>(j);
-    const float* g135 = G[3].ptr<float>(j);
-    cv::Vec2f* f = field.ptr<cv::Vec2f>(j);
-    for (int i = 0; i < grey.cols; ++i)
+  cv::parallel_for_(cv::Range(0, grey.rows),
+    [&](const cv::Range& rows)
     {
-      const float m = std::min(std::min(g0[i], g45[i]), std::min(g90[i], g135[i]));
-      // The 180-degree rule: next to a strong 135, 0 degrees counts as 180.
-      const float e0 = g135[i] > std::max(g45[i], g90[i]) ? -1.f : 1.f;
-      const float vx = (g0[i] - m) * e0 + (g45[i] - m) * c - (g135[i] - m) * c;
-      const float vy = (g45[i] - m) * c + (g90[i] - m) + (g135[i] - m) * c;
-      f[i] = cv::Vec2f(-vy, vx); // along the stripes, not across
-    }
-  }
+      for (int j = rows.start; j < rows.end; ++j)
+      {
+        const float* g0 = G[0].ptr<float>(j);
+        const float* g45 = G[1].ptr<float>(j);
+        const float* g90 = G[2].ptr<float>(j);
+        const float* g135 = G[3].ptr<float>(j);
+        cv::Vec2f* f = field.ptr<cv::Vec2f>(j);
+        for (int i = 0; i < grey.cols; ++i)
+        {
+          const float m = std::min(std::min(g0[i], g45[i]), std::min(g90[i], g135[i]));
+          // The 180-degree rule: next to a strong 135, 0 degrees counts as 180.
+          const float e0 = g135[i] > std::max(g45[i], g90[i]) ? -1.f : 1.f;
+          const float vx = (g0[i] - m) * e0 + (g45[i] - m) * c - (g135[i] - m) * c;
+          const float vy = (g45[i] - m) * c + (g90[i] - m) + (g135[i] - m) * c;
+          f[i] = cv::Vec2f(-vy, vx); // along the stripes, not across
+        }
+      }
+    });
   if (smoothing > 0.0)
   {
     // Coherence: average neighbouring orientations (doubled angles, so v and -v agree).
@@ -115,9 +135,17 @@ cv::Mat AccentedOrientationField(const cv::Mat& grey, const cv::Mat& drawMap, in
   std::vector<cv::Mat> layers(depth + 1);
   for (int n = 0; n <= depth; ++n)
   {
-    // Layer n is pyramid level depth - n (or the smallest level of a small image).
+    // Layer n is pyramid level depth - n (or the smallest level of a small image),
+    // computed only where the blend uses it (plus what the filters reach).
     const cv::Mat& level = levels[std::min<size_t>(depth - n, levels.size() - 1)];
-    layers[n] = ToDoubledAngle(GaborOrientationField(level, gabor, smoothing));
+    const int reach = static_cast<int>(std::ceil(3.0 * gabor.Sigma + 3.0 * smoothing)) + 2;
+    const cv::Rect support = LayerSupport(drawMap, depth, n, level.size(), reach);
+    layers[n] = cv::Mat(level.size(), CV_32FC2, cv::Scalar(0, 0));
+    if (!support.empty())
+    {
+      ToDoubledAngle(GaborOrientationField(level(support).clone(), gabor, smoothing))
+        .copyTo(layers[n](support));
+    }
   }
   return FromDoubledAngle(BlendLayersByDrawMap(layers, drawMap));
 }
@@ -204,9 +232,14 @@ cv::Mat PencilStrokes(const std::vector<cv::Mat>& pyramid, const cv::Mat& field,
   lic.KernelHalfLength = p.KernelHalfLength;
   lic.Algorithm = p.Algorithm;
   std::vector<cv::Mat> layers(noise.size());
-  for (size_t n = 0; n < noise.size(); ++n)
+  const int depth = static_cast<int>(noise.size()) - 1;
+  for (int n = 0; n <= depth; ++n)
   {
-    layers[n] = ConvolveAlongField(noise[n], ResampleOrientationField(field, noise[n].size()), lic);
+    // Only where the blend uses layer n (the LIC of a region equals that region of the
+    // whole); the rest stays white and carries weight 0.
+    const cv::Rect support = LayerSupport(drawMap, depth, n, noise[n].size(), 2);
+    layers[n] = ConvolveAlongField(
+      noise[n], ResampleOrientationField(field, noise[n].size()), lic, support);
   }
   if (noiseOut)
   {
@@ -240,16 +273,20 @@ cv::Mat PencilComposite(
   return out;
 }
 
-cv::Mat ConvolveAlongField(const cv::Mat& texture, const cv::Mat& field, LICParameters p)
+cv::Mat ConvolveAlongField(
+  const cv::Mat& texture, const cv::Mat& field, LICParameters p, cv::Rect region)
 {
   CV_Assert(
     texture.type() == CV_32FC1 && field.type() == CV_32FC2 && texture.size() == field.size());
   cv::Mat vectors = field.clone(), tex = texture.isContinuous() ? texture : texture.clone();
   p.VectorMode = LICVectorMode::Orientation; // a Gabor field has no sign
   PrepareLICVectors(vectors.ptr<float>(), static_cast<std::int64_t>(vectors.total()), true);
-  cv::Mat out(texture.size(), CV_32F);
+  const cv::Rect all(0, 0, texture.cols, texture.rows);
+  region = region.width < 0 ? all : (region & all);
+  cv::Mat out(texture.size(), CV_32F, cv::Scalar(1.0));
   ComputeLineIntegralConvolution(LICWindow{ texture.cols, texture.rows, 0, 0 },
-    vectors.ptr<float>(), tex.ptr<float>(), p, LICRegion{ 0, texture.cols, 0, texture.rows },
+    vectors.ptr<float>(), tex.ptr<float>(), p,
+    LICRegion{ region.x, region.x + region.width, region.y, region.y + region.height },
     out.ptr<float>());
   return out;
 }

@@ -133,8 +133,10 @@ cv::Mat ProceduralPaper(const cv::Size& size, std::uint64_t seed);
 cv::Mat PencilComposite(
   const cv::Mat& edges, const cv::Mat& strokes, const cv::Mat& paper, double paperStrength);
 
-/// LIC of a grey image along an orientation field of the same size (the one LIC kernel).
-cv::Mat ConvolveAlongField(const cv::Mat& texture, const cv::Mat& field, LICParameters p);
+/// LIC of a grey image along an orientation field of the same size (the one LIC kernel),
+/// in orientation mode; only `region` is computed (default: all), the rest is 1 (paper).
+cv::Mat ConvolveAlongField(const cv::Mat& texture, const cv::Mat& field, LICParameters p,
+  cv::Rect region = cv::Rect(0, 0, -1, -1));
 
 } // namespace core
 } // namespace accentpencil

@@ -68,5 +68,40 @@ cv::Mat BlendLayersByDrawMap(const std::vector<cv::Mat>& layers, const cv::Mat& 
   return out;
 }
 
+cv::Rect LayerSupport(const cv::Mat& drawMap, int depth, int n, const cv::Size& layerSize, int margin)
+{
+  if (depth <= 0)
+  {
+    return cv::Rect(cv::Point(0, 0), layerSize);
+  }
+  // The same clamping as BlendLayersByDrawMap: layer lo = min(floor(r), N - 1) with
+  // weight 1 - a, layer lo + 1 with weight a.
+  cv::Mat r;
+  drawMap.convertTo(r, CV_32F, depth);
+  cv::Mat used = (r > static_cast<float>(n - 1)) & (r < static_cast<float>(n + 1));
+  if (n == 0)
+  {
+    used |= r <= 0.f;
+  }
+  if (n == depth)
+  {
+    used |= r >= static_cast<float>(depth);
+  }
+  std::vector<cv::Point> points;
+  cv::findNonZero(used, points);
+  if (points.empty())
+  {
+    return cv::Rect();
+  }
+  const cv::Rect box = cv::boundingRect(points);
+  const double sx = static_cast<double>(layerSize.width) / drawMap.cols;
+  const double sy = static_cast<double>(layerSize.height) / drawMap.rows;
+  const int x0 = static_cast<int>(std::floor(box.x * sx)) - margin;
+  const int y0 = static_cast<int>(std::floor(box.y * sy)) - margin;
+  const int x1 = static_cast<int>(std::ceil((box.x + box.width) * sx)) + margin;
+  const int y1 = static_cast<int>(std::ceil((box.y + box.height) * sy)) + margin;
+  return cv::Rect(cv::Point(x0, y0), cv::Point(x1, y1)) & cv::Rect(cv::Point(0, 0), layerSize);
+}
+
 } // namespace core
 } // namespace accentpencil

@@ -34,6 +34,14 @@ cv::Mat Upsample(const cv::Mat& image, const cv::Size& size);
  */
 cv::Mat BlendLayersByDrawMap(const std::vector<cv::Mat>& layers, const cv::Mat& drawMap);
 
+/**
+ * Where layer n (0 .. depth) takes part in the blend: the bounding box, in layer-n pixels
+ * of a layer of size `layerSize`, of the pixels whose r = DM N lies in (n - 1, n + 1),
+ * grown by `margin` layer pixels and clipped; an empty Rect if the layer is not used.
+ * Computing a layer only there gives the same blend: its weight is 0 everywhere else.
+ */
+cv::Rect LayerSupport(const cv::Mat& drawMap, int depth, int n, const cv::Size& layerSize, int margin);
+
 } // namespace core
 } // namespace accentpencil
 

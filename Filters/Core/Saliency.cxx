@@ -80,26 +80,26 @@ std::vector<cv::Mat> GaussianPyramid(const cv::Mat& image, int levels)
 
 GaborEnergy ComputeGaborEnergy(const cv::Mat& image, const GaborParameters& p)
 {
-  // One complex kernel even + i odd per orientation, applied in the Fourier domain: one
-  // forward transform of the image serves all four orientations, and each inverse
-  // transform gives the even and odd responses at once (their magnitude is the energy).
-  // filter2D would transform the image again for each of the eight real kernels.
+  // One complex kernel even + i odd per orientation, applied in the Fourier domain, tile
+  // by tile (overlap-save): each tile's one forward transform serves the four
+  // orientations, each inverse transform gives the even and odd responses at once (their
+  // magnitude is the energy), the kernel spectra are made once for the tile size, and
+  // tiles run in parallel in cache-sized buffers. filter2D would transform the whole
+  // image again for each of the eight real kernels.
   const int half = static_cast<int>(std::ceil(3.0 * p.Sigma));
   const int K = 2 * half + 1;
-  const cv::Size ksize(K, K);
   cv::Mat padded;
   cv::copyMakeBorder(image, padded, half, half, half, half, cv::BORDER_REFLECT101);
+  // A tile of S output pixels needs S + 2 half input pixels, and a transform of at least
+  // S + 2 half + K - 1 so the circular convolution does not wrap into it.
+  const int Sx = std::min(image.cols, 192), Sy = std::min(image.rows, 192);
   const cv::Size dftSize(
-    cv::getOptimalDFTSize(padded.cols + K - 1), cv::getOptimalDFTSize(padded.rows + K - 1));
-  cv::Mat spectrum(dftSize, CV_32F, cv::Scalar(0));
-  padded.copyTo(spectrum(cv::Rect(0, 0, padded.cols, padded.rows)));
-  cv::dft(spectrum, spectrum, cv::DFT_COMPLEX_OUTPUT);
-  // The valid, centred part of the full convolution starts at 2 * half = K - 1.
-  const cv::Rect valid(K - 1, K - 1, image.cols, image.rows);
-  GaborEnergy energy;
+    cv::getOptimalDFTSize(Sx + 4 * half), cv::getOptimalDFTSize(Sy + 4 * half));
+  std::array<cv::Mat, GaborOrientations> kernels;
   for (int o = 0; o < GaborOrientations; ++o)
   {
     const double theta = o * CV_PI / 4.0;
+    const cv::Size ksize(K, K);
     cv::Mat even =
       cv::getGaborKernel(ksize, p.Sigma, theta, p.Wavelength, p.AspectRatio, 0.0, CV_32F);
     const cv::Mat odd =
@@ -107,18 +107,40 @@ GaborEnergy ComputeGaborEnergy(const cv::Mat& image, const GaborParameters& p)
     even -= cv::mean(even)[0]; // zero-mean: no response to uniform regions
     // Convolution flips the kernel: the even part is symmetric and the odd part only
     // changes sign, so the energy equals that of the correlation.
-    cv::Mat kernel(dftSize, CV_32FC2, cv::Scalar(0, 0));
     cv::Mat parts[2] = { even, odd }, complexKernel;
     cv::merge(parts, 2, complexKernel);
-    complexKernel.copyTo(kernel(cv::Rect(0, 0, K, K)));
-    cv::dft(kernel, kernel);
-    cv::Mat product, response;
-    cv::mulSpectrums(spectrum, kernel, product, 0);
-    cv::idft(product, response, cv::DFT_SCALE);
-    cv::Mat reIm[2];
-    cv::split(response(valid), reIm);
-    cv::magnitude(reIm[0], reIm[1], energy[o]);
+    kernels[o] = cv::Mat(dftSize, CV_32FC2, cv::Scalar(0, 0));
+    complexKernel.copyTo(kernels[o](cv::Rect(0, 0, K, K)));
+    cv::dft(kernels[o], kernels[o]);
   }
+  GaborEnergy energy;
+  for (cv::Mat& e : energy)
+  {
+    e.create(image.size(), CV_32F);
+  }
+  const int tilesX = (image.cols + Sx - 1) / Sx, tilesY = (image.rows + Sy - 1) / Sy;
+  cv::parallel_for_(cv::Range(0, tilesX * tilesY),
+    [&](const cv::Range& range)
+    {
+      cv::Mat buffer(dftSize, CV_32F), spectrum, product, response, reIm[2];
+      for (int t = range.start; t < range.end; ++t)
+      {
+        const int x0 = (t % tilesX) * Sx, y0 = (t / tilesX) * Sy;
+        const int w = std::min(Sx, image.cols - x0), h = std::min(Sy, image.rows - y0);
+        buffer.setTo(0);
+        padded(cv::Rect(x0, y0, w + 2 * half, h + 2 * half))
+          .copyTo(buffer(cv::Rect(0, 0, w + 2 * half, h + 2 * half)));
+        cv::dft(buffer, spectrum, cv::DFT_COMPLEX_OUTPUT);
+        for (int o = 0; o < GaborOrientations; ++o)
+        {
+          cv::mulSpectrums(spectrum, kernels[o], product, 0);
+          cv::idft(product, response, cv::DFT_SCALE);
+          // The valid, centred part of the full convolution starts at 2 half = K - 1.
+          cv::split(response(cv::Rect(K - 1, K - 1, w, h)), reIm);
+          cv::magnitude(reIm[0], reIm[1], energy[o](cv::Rect(x0, y0, w, h)));
+        }
+      }
+    });
   return energy;
 }
 
