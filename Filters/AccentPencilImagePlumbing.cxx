@@ -185,6 +185,23 @@ cv::Mat ArrayToImage(
   return image;
 }
 
+cv::Mat ImageOf(vtkDataArray* array, vtkImageData* image, vtkIdType& nonFinite, std::string& error)
+{
+  int w = 0, h = 0;
+  ImageSize(image, w, h);
+  return ArrayToImage(array, w, h, nonFinite, error);
+}
+
+ImagePlane PlaneOf(vtkImageData* image)
+{
+  int extent[6];
+  image->GetExtent(extent);
+  ImagePlane plane;
+  std::string error;
+  FindImagePlane(extent, plane, error);
+  return plane;
+}
+
 cv::Mat ArrayToMap(vtkDataArray* array, int width, int height, int component)
 {
   std::vector<float> values;

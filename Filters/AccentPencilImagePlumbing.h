@@ -87,6 +87,12 @@ vtkSmartPointer<vtkFloatArray> CropToFloatArray(
 cv::Mat ArrayToImage(
   vtkDataArray* array, int width, int height, vtkIdType& nonFinite, std::string& error);
 
+/// ArrayToImage over `image`'s own plane size (see ArrayToImage).
+cv::Mat ImageOf(vtkDataArray* array, vtkImageData* image, vtkIdType& nonFinite, std::string& error);
+
+/// The plane of an image's extent (XY for a 3D volume, which BeginImageRequest rejects).
+ImagePlane PlaneOf(vtkImageData* image);
+
 /// Any array as a CV_32FC1 W x H map of its component `component` (non-finite -> 0).
 cv::Mat ArrayToMap(vtkDataArray* array, int width, int height, int component = 0);
 

@@ -32,48 +32,19 @@ vtkDrawMap::~vtkDrawMap()
 }
 
 //------------------------------------------------------------------------------
-int vtkDrawMap::RequestInformation(
-  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+bool vtkDrawMap::ExecuteStage(vtkInformationVector** inputVector, vtkImageData* input,
+  vtkImageData* output, const int inExt[6], const int outExt[6])
 {
-  vtkDataObject::SetPointDataActiveScalarInfo(outputVector->GetInformationObject(0), VTK_FLOAT, 1);
-  return 1;
-}
-
-//------------------------------------------------------------------------------
-int vtkDrawMap::RequestUpdateExtent(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
-{
-  plumbing::RequestWholeExtent(inputVector[0]); // the blur spans half the image
-  return 1;
-}
-
-//------------------------------------------------------------------------------
-int vtkDrawMap::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
-{
-  plumbing::ImageRequest request;
-  std::string error;
-  const int begun = plumbing::BeginImageRequest(inputVector, outputVector, request, error);
-  if (begun <= 0)
+  vtkDataArray* saliencyArray =
+    this->GetStageArray(0, inputVector, input, "Saliency", "saliency", 1);
+  if (!saliencyArray)
   {
-    if (begun < 0)
-    {
-      vtkErrorMacro("Cannot compute a Draw Map: " << error << ".");
-    }
-    return begun == 0 ? 1 : 0;
+    return false;
   }
-  int association = -1;
-  vtkDataArray* saliencyArray = plumbing::FallBackToDefaultArray(
-    this->GetInputArrayToProcess(0, inputVector, association), this->GetInputArrayInformation(0),
-    request.Input, vtkDataSetAttributes::SCALARS, "Saliency", association);
-  if (!plumbing::CheckInputArray(saliencyArray, association, "saliency", { 1 }, error))
-  {
-    vtkErrorMacro("Cannot compute a Draw Map: " << error
-                                                << " (run a Saliency Map first, or choose the "
-                                                   "array).");
-    return 0;
-  }
-  cv::Mat saliency = plumbing::ArrayToMap(saliencyArray, request.Width, request.Height);
+  int width = 0, height = 0;
+  plumbing::ImageSize(input, width, height);
+  const plumbing::ImagePlane plane = plumbing::PlaneOf(input);
+  cv::Mat saliency = plumbing::ArrayToMap(saliencyArray, width, height);
 
   if (this->FocusMode != NO_FOCUS)
   {
@@ -81,24 +52,24 @@ int vtkDrawMap::RequestData(
     if (this->FocusRadius > 0.0)
     {
       // The focus point and radius in index units of the plane.
-      const double* origin = request.Input->GetOrigin();
-      const double* spacing = request.Input->GetSpacing();
-      const int a = request.Plane.Axes[0], b = request.Plane.Axes[1];
-      const double cx = (this->FocusPoint[a] - origin[a]) / spacing[a] - request.InputExtent[2 * a];
-      const double cy = (this->FocusPoint[b] - origin[b]) / spacing[b] - request.InputExtent[2 * b];
+      const double* origin = input->GetOrigin();
+      const double* spacing = input->GetSpacing();
+      const int a = plane.Axes[0], b = plane.Axes[1];
+      const double cx = (this->FocusPoint[a] - origin[a]) / spacing[a] - inExt[2 * a];
+      const double cy = (this->FocusPoint[b] - origin[b]) / spacing[b] - inExt[2 * b];
       const double r = this->FocusRadius / std::sqrt(std::abs(spacing[a] * spacing[b]));
       focus = core::FocusSpot(saliency.size(), cx, cy, r);
     }
     if (this->FocusMaskArrayName && *this->FocusMaskArrayName)
     {
-      vtkDataArray* mask = request.Input->GetPointData()->GetArray(this->FocusMaskArrayName);
+      vtkDataArray* mask = input->GetPointData()->GetArray(this->FocusMaskArrayName);
       if (!mask)
       {
         vtkErrorMacro("Cannot compute a Draw Map: no point array '" << this->FocusMaskArrayName
                                                                     << "' for the focus mask.");
-        return 0;
+        return false;
       }
-      cv::Mat m = plumbing::ArrayToMap(mask, request.Width, request.Height);
+      cv::Mat m = plumbing::ArrayToMap(mask, width, height);
       cv::min(cv::max(m, 0.0), 1.0, m);
       focus = focus.empty() ? m : cv::max(focus, m);
     }
@@ -121,11 +92,12 @@ int vtkDrawMap::RequestData(
   p.Exponent = this->Exponent;
   p.SigmaFraction = this->SigmaFraction;
   const char* name = this->OutputArrayName ? this->OutputArrayName : "DrawMap";
-  plumbing::AddMapToOutput(request, name,
+  plumbing::AddMap(output, name,
     this->Uniform ? cv::Mat(saliency.size(), CV_32F, cv::Scalar(1.0))
-                  : core::ComputeDrawMap(saliency, p));
-  request.Output->GetPointData()->SetActiveScalars(name);
-  return 1;
+                  : core::ComputeDrawMap(saliency, p),
+    inExt, outExt);
+  output->GetPointData()->SetActiveScalars(name);
+  return true;
 }
 
 //------------------------------------------------------------------------------

@@ -26,13 +26,13 @@
 #define vtkDrawMap_h
 
 #include "AccentPencilFiltersModule.h" // for export macro
-#include "vtkImageAlgorithm.h"
+#include "vtkPencilStageAlgorithm.h"
 
-class ACCENTPENCILFILTERS_EXPORT vtkDrawMap : public vtkImageAlgorithm
+class ACCENTPENCILFILTERS_EXPORT vtkDrawMap : public vtkPencilStageAlgorithm
 {
 public:
   static vtkDrawMap* New();
-  vtkTypeMacro(vtkDrawMap, vtkImageAlgorithm);
+  vtkTypeMacro(vtkDrawMap, vtkPencilStageAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   enum FocusModes
@@ -103,9 +103,9 @@ protected:
   vtkDrawMap();
   ~vtkDrawMap() override;
 
-  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
-  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  bool ExecuteStage(
+    vtkInformationVector**, vtkImageData*, vtkImageData*, const int[6], const int[6]) override;
+  const char* GetStageName() override { return "a Draw Map"; }
 
   double Exponent = 0.5;
   double SigmaFraction = 1.0 / 12.0;

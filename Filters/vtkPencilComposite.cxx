@@ -53,11 +53,10 @@ bool vtkPencilComposite::ExecuteStage(vtkInformationVector** inputVector, vtkIma
   if (vtkImageData* texture = vtkImageData::GetData(inputVector[1]))
   {
     vtkDataArray* scalars = texture->GetPointData()->GetScalars();
-    int tw = 0, th = 0;
-    plumbing::ImageSize(texture, tw, th);
     vtkIdType nonFinite = 0;
     std::string error;
-    cv::Mat tile = scalars ? plumbing::ArrayToImage(scalars, tw, th, nonFinite, error) : cv::Mat();
+    cv::Mat tile = scalars ? plumbing::ImageOf(scalars, texture, nonFinite, error) : cv::Mat();
+    const int tw = tile.cols, th = tile.rows;
     if (tile.empty())
     {
       vtkErrorMacro("Cannot use the paper texture (port 1): "

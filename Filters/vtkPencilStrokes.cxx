@@ -40,7 +40,7 @@ bool vtkPencilStrokes::ExecuteStage(vtkInformationVector** inputVector, vtkImage
   plumbing::ImageSize(input, w, h);
   vtkIdType nonFinite = 0;
   std::string error;
-  const cv::Mat image = plumbing::ArrayToImage(pixels, w, h, nonFinite, error);
+  const cv::Mat image = plumbing::ImageOf(pixels, input, nonFinite, error);
   if (image.empty())
   {
     vtkErrorMacro("Cannot compute " << this->GetStageName() << ": " << error << ".");

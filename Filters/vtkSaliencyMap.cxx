@@ -35,52 +35,21 @@ vtkSaliencyMap::~vtkSaliencyMap()
 }
 
 //------------------------------------------------------------------------------
-int vtkSaliencyMap::RequestInformation(
-  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+bool vtkSaliencyMap::ExecuteStage(vtkInformationVector** inputVector, vtkImageData* input,
+  vtkImageData* output, const int inExt[6], const int outExt[6])
 {
-  vtkDataObject::SetPointDataActiveScalarInfo(outputVector->GetInformationObject(0), VTK_FLOAT, 1);
-  return 1;
-}
-
-//------------------------------------------------------------------------------
-int vtkSaliencyMap::RequestUpdateExtent(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
-{
-  plumbing::RequestWholeExtent(inputVector[0]); // N(.) is a global operator
-  return 1;
-}
-
-//------------------------------------------------------------------------------
-int vtkSaliencyMap::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
-{
-  plumbing::ImageRequest request;
-  std::string error;
-  const int begun = plumbing::BeginImageRequest(inputVector, outputVector, request, error);
-  if (begun <= 0)
+  vtkDataArray* pixels = this->GetStageArray(0, inputVector, input, nullptr, "image", 1, 2, 3, 4);
+  if (!pixels)
   {
-    if (begun < 0)
-    {
-      vtkErrorMacro("Cannot compute a saliency map: " << error << ".");
-    }
-    return begun == 0 ? 1 : 0;
-  }
-  int association = -1;
-  vtkDataArray* pixels = plumbing::FallBackToDefaultArray(
-    this->GetInputArrayToProcess(0, inputVector, association), this->GetInputArrayInformation(0),
-    request.Input, vtkDataSetAttributes::SCALARS, nullptr, association);
-  if (!plumbing::CheckInputArray(pixels, association, "image", { 1, 2, 3, 4 }, error))
-  {
-    vtkErrorMacro("Cannot compute a saliency map: " << error << ".");
-    return 0;
+    return false;
   }
   vtkIdType nonFinite = 0;
-  const cv::Mat image =
-    plumbing::ArrayToImage(pixels, request.Width, request.Height, nonFinite, error);
+  std::string error;
+  const cv::Mat image = plumbing::ImageOf(pixels, input, nonFinite, error);
   if (image.empty())
   {
     vtkErrorMacro("Cannot compute a saliency map: " << error << ".");
-    return 0;
+    return false;
   }
   if (nonFinite > 0)
   {
@@ -100,7 +69,6 @@ int vtkSaliencyMap::RequestData(
   p.Gabor.Wavelength = this->GaborWavelength;
   p.Gabor.Sigma = this->GaborSigma;
   p.Gabor.AspectRatio = this->GaborAspectRatio;
-  this->UpdateProgress(0.1);
   const core::SaliencyResult result = core::ComputeSaliency(image, p, this->ConspicuityMaps != 0);
   for (const std::string& warning : result.Warnings)
   {
@@ -108,21 +76,20 @@ int vtkSaliencyMap::RequestData(
   }
 
   const char* name = this->OutputArrayName ? this->OutputArrayName : "Saliency";
-  plumbing::AddMapToOutput(request, name, result.Saliency);
-  request.Output->GetPointData()->SetActiveScalars(name);
+  plumbing::AddMap(output, name, result.Saliency, inExt, outExt);
+  output->GetPointData()->SetActiveScalars(name);
   if (this->ConspicuityMaps)
   {
-    plumbing::AddMapToOutput(request, "IntensityConspicuity", result.Intensity);
-    plumbing::AddMapToOutput(request, "ColorConspicuity", result.Color);
-    plumbing::AddMapToOutput(request, "OrientationConspicuity", result.Orientation);
+    plumbing::AddMap(output, "IntensityConspicuity", result.Intensity, inExt, outExt);
+    plumbing::AddMap(output, "ColorConspicuity", result.Color, inExt, outExt);
+    plumbing::AddMap(output, "OrientationConspicuity", result.Orientation, inExt, outExt);
   }
   vtkNew<vtkStringArray> channels;
   channels->SetName("SaliencyChannels");
   channels->InsertNextValue(
     result.UsedColor ? "intensity color orientation" : "intensity orientation");
-  request.Output->GetFieldData()->AddArray(channels);
-  this->UpdateProgress(1.0);
-  return 1;
+  output->GetFieldData()->AddArray(channels);
+  return true;
 }
 
 //------------------------------------------------------------------------------

@@ -28,13 +28,13 @@
 #define vtkSaliencyMap_h
 
 #include "AccentPencilFiltersModule.h" // for export macro
-#include "vtkImageAlgorithm.h"
+#include "vtkPencilStageAlgorithm.h"
 
-class ACCENTPENCILFILTERS_EXPORT vtkSaliencyMap : public vtkImageAlgorithm
+class ACCENTPENCILFILTERS_EXPORT vtkSaliencyMap : public vtkPencilStageAlgorithm
 {
 public:
   static vtkSaliencyMap* New();
-  vtkTypeMacro(vtkSaliencyMap, vtkImageAlgorithm);
+  vtkTypeMacro(vtkSaliencyMap, vtkPencilStageAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -103,9 +103,9 @@ protected:
   vtkSaliencyMap();
   ~vtkSaliencyMap() override;
 
-  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
-  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  bool ExecuteStage(
+    vtkInformationVector**, vtkImageData*, vtkImageData*, const int[6], const int[6]) override;
+  const char* GetStageName() override { return "a saliency map"; }
 
   int PyramidLevels = 9;
   int CenterMin = 2;
