@@ -23,10 +23,12 @@
 
 #include <algorithm>
 #include <cctype>
+#include <climits>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <functional>
+#include <malloc.h>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -286,6 +288,11 @@ void Write(vtkImageData* image, const char* array, const std::string& path)
 
 int main(int argc, char* argv[])
 {
+  // A drawing allocates and frees many image-sized buffers; glibc hands blocks this big
+  // back to the kernel at once, so each new one page-faults and is zeroed again (a fifth
+  // of the time of a 16-megapixel drawing). This tool runs one job and exits: keep them.
+  mallopt(M_MMAP_MAX, 0);
+  mallopt(M_TRIM_THRESHOLD, INT_MAX);
   const Options o = Parse(argc, argv);
   auto photo = Read(o.Input);
   int dims[3];

@@ -233,13 +233,20 @@ cv::Mat PencilStrokes(const std::vector<cv::Mat>& pyramid, const cv::Mat& field,
   lic.Algorithm = p.Algorithm;
   std::vector<cv::Mat> layers(noise.size());
   const int depth = static_cast<int>(noise.size()) - 1;
+  const cv::Mat doubled = ToDoubledAngle(field); // once, for every layer's resampling
   for (int n = 0; n <= depth; ++n)
   {
     // Only where the blend uses layer n (the LIC of a region equals that region of the
     // whole); the rest stays white and carries weight 0.
     const cv::Rect support = LayerSupport(drawMap, depth, n, noise[n].size(), 2);
-    layers[n] = ConvolveAlongField(
-      noise[n], ResampleOrientationField(field, noise[n].size()), lic, support);
+    cv::Mat layerField = field;
+    if (noise[n].size() != field.size())
+    {
+      cv::Mat resized;
+      cv::resize(doubled, resized, noise[n].size(), 0, 0, cv::INTER_AREA);
+      layerField = FromDoubledAngle(resized);
+    }
+    layers[n] = ConvolveAlongField(noise[n], layerField, lic, support);
   }
   if (noiseOut)
   {

@@ -68,7 +68,8 @@ cv::Mat BlendLayersByDrawMap(const std::vector<cv::Mat>& layers, const cv::Mat& 
   return out;
 }
 
-cv::Rect LayerSupport(const cv::Mat& drawMap, int depth, int n, const cv::Size& layerSize, int margin)
+cv::Rect LayerSupport(
+  const cv::Mat& drawMap, int depth, int n, const cv::Size& layerSize, int margin)
 {
   if (depth <= 0)
   {
@@ -87,13 +88,28 @@ cv::Rect LayerSupport(const cv::Mat& drawMap, int depth, int n, const cv::Size& 
   {
     used |= r >= static_cast<float>(depth);
   }
-  std::vector<cv::Point> points;
-  cv::findNonZero(used, points);
-  if (points.empty())
+  // The bounding box from the row and column projections of the mask (a list of the
+  // nonzero points of a 16-megapixel map would cost more than the box is worth).
+  cv::Mat anyInRow, anyInColumn;
+  cv::reduce(used, anyInRow, 1, cv::REDUCE_MAX);
+  cv::reduce(used, anyInColumn, 0, cv::REDUCE_MAX);
+  auto span = [](const cv::Mat& v, int& first, int& last)
+  {
+    const int n = static_cast<int>(v.total());
+    first = 0;
+    last = n - 1;
+    while (first < n && !v.ptr<unsigned char>()[first])
+      ++first;
+    while (last >= first && !v.ptr<unsigned char>()[last])
+      --last;
+    return first <= last;
+  };
+  int r0, r1, c0, c1;
+  if (!span(anyInRow, r0, r1) || !span(anyInColumn, c0, c1))
   {
     return cv::Rect();
   }
-  const cv::Rect box = cv::boundingRect(points);
+  const cv::Rect box(c0, r0, c1 - c0 + 1, r1 - r0 + 1);
   const double sx = static_cast<double>(layerSize.width) / drawMap.cols;
   const double sy = static_cast<double>(layerSize.height) / drawMap.rows;
   const int x0 = static_cast<int>(std::floor(box.x * sx)) - margin;
