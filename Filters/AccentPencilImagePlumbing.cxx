@@ -332,12 +332,6 @@ void AddMap(vtkImageData* output, const char* name, const cv::Mat& map, const in
     CropToFloatArray(name, map.ptr<float>(), inputExtent, outputExtent));
 }
 
-void AddMapToOutput(const ImageRequest& request, const char* name, const cv::Mat& map)
-{
-  CV_Assert(map.cols == request.Width && map.rows == request.Height);
-  AddMap(request.Output, name, map, request.InputExtent, request.OutputExtent);
-}
-
 cv::Mat ArrayToField(vtkDataArray* array, vtkImageData* image)
 {
   ImagePlane plane;

@@ -140,9 +140,6 @@ bool CheckInputArray(vtkDataArray* array, int association, const char* role,
 vtkDataArray* FallBackToDefaultArray(vtkDataArray* found, vtkInformation* arrayInfo,
   vtkImageData* input, int attribute, const char* fallbackName, int& association);
 
-/// Add `map` (W x H CV_32F, laid out on the input extent) as float array `name`,
-/// cropped to the output extent.
-void AddMapToOutput(const ImageRequest& request, const char* name, const cv::Mat& map);
 
 /// Add a W x H CV_32F map laid out on `inputExtent` to `output` as float array `name`,
 /// cropped to `outputExtent`.
