@@ -12,6 +12,7 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -190,6 +191,19 @@ cv::Mat ImageOf(vtkDataArray* array, vtkImageData* image, vtkIdType& nonFinite, 
   int w = 0, h = 0;
   ImageSize(image, w, h);
   return ArrayToImage(array, w, h, nonFinite, error);
+}
+
+cv::Mat GreyOf(vtkDataArray* array, vtkImageData* image, std::string& error)
+{
+  vtkIdType nonFinite = 0;
+  const cv::Mat pixels = ImageOf(array, image, nonFinite, error);
+  if (pixels.empty() || pixels.channels() == 1)
+  {
+    return pixels;
+  }
+  cv::Mat grey;
+  cv::cvtColor(pixels, grey, cv::COLOR_RGB2GRAY);
+  return grey;
 }
 
 ImagePlane PlaneOf(vtkImageData* image)

@@ -90,6 +90,10 @@ cv::Mat ArrayToImage(
 /// ArrayToImage over `image`'s own plane size (see ArrayToImage).
 cv::Mat ImageOf(vtkDataArray* array, vtkImageData* image, vtkIdType& nonFinite, std::string& error);
 
+/// The luminance of an image array over `image`'s plane (CV_32FC1; empty, with `error`,
+/// for a component count that is not an image's). Non-finite values become 0.
+cv::Mat GreyOf(vtkDataArray* array, vtkImageData* image, std::string& error);
+
 /// The plane of an image's extent (XY for a 3D volume, which BeginImageRequest rejects).
 ImagePlane PlaneOf(vtkImageData* image);
 
@@ -139,7 +143,6 @@ bool CheckInputArray(vtkDataArray* array, int association, const char* role,
  */
 vtkDataArray* FallBackToDefaultArray(vtkDataArray* found, vtkInformation* arrayInfo,
   vtkImageData* input, int attribute, const char* fallbackName, int& association);
-
 
 /// Add a W x H CV_32F map laid out on `inputExtent` to `output` as float array `name`,
 /// cropped to `outputExtent`.

@@ -39,10 +39,9 @@ bool vtkGaborOrientationField::ExecuteStage(vtkInformationVector** inputVector, 
   }
   int w = 0, h = 0;
   plumbing::ImageSize(input, w, h);
-  vtkIdType nonFinite = 0;
   std::string error;
-  const cv::Mat image = plumbing::ImageOf(pixels, input, nonFinite, error);
-  if (image.empty())
+  const cv::Mat grey = plumbing::GreyOf(pixels, input, error);
+  if (grey.empty())
   {
     vtkErrorMacro("Cannot compute " << this->GetStageName() << ": " << error << ".");
     return false;
@@ -52,7 +51,7 @@ bool vtkGaborOrientationField::ExecuteStage(vtkInformationVector** inputVector, 
   gabor.Sigma = this->GaborSigma;
   gabor.AspectRatio = this->GaborAspectRatio;
   const cv::Mat field = core::AccentedOrientationField(
-    core::Grey(image), plumbing::ArrayToMap(drawMap, w, h), this->Depth, gabor, this->Smoothing);
+    grey, plumbing::ArrayToMap(drawMap, w, h), this->Depth, gabor, this->Smoothing);
   const char* name = this->OutputArrayName ? this->OutputArrayName : "Orientation";
   plumbing::AddField(output, name, field, input, outExt);
   output->GetPointData()->SetActiveVectors(name);

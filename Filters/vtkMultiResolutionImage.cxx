@@ -35,10 +35,9 @@ bool vtkMultiResolutionImage::ExecuteStage(vtkInformationVector** inputVector, v
   }
   int w = 0, h = 0;
   plumbing::ImageSize(input, w, h);
-  vtkIdType nonFinite = 0;
   std::string error;
-  const cv::Mat image = plumbing::ImageOf(pixels, input, nonFinite, error);
-  if (image.empty())
+  const cv::Mat grey = plumbing::GreyOf(pixels, input, error);
+  if (grey.empty())
   {
     vtkErrorMacro("Cannot compute " << this->GetStageName() << ": " << error << ".");
     return false;
@@ -48,7 +47,7 @@ bool vtkMultiResolutionImage::ExecuteStage(vtkInformationVector** inputVector, v
   p.ContrastTop = this->ContrastTop;
   p.ContrastBottom = this->ContrastBottom;
   const cv::Mat mi = core::MultiResolutionImage(
-    core::MultiContrastPyramid(core::Grey(image), p), plumbing::ArrayToMap(drawMap, w, h));
+    core::MultiContrastPyramid(grey, p), plumbing::ArrayToMap(drawMap, w, h));
   plumbing::AddMap(output, "MultiResolution", mi, inExt, outExt);
   output->GetPointData()->SetActiveScalars("MultiResolution");
   return true;

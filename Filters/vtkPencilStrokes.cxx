@@ -38,10 +38,9 @@ bool vtkPencilStrokes::ExecuteStage(vtkInformationVector** inputVector, vtkImage
   }
   int w = 0, h = 0;
   plumbing::ImageSize(input, w, h);
-  vtkIdType nonFinite = 0;
   std::string error;
-  const cv::Mat image = plumbing::ImageOf(pixels, input, nonFinite, error);
-  if (image.empty())
+  const cv::Mat grey = plumbing::GreyOf(pixels, input, error);
+  if (grey.empty())
   {
     vtkErrorMacro("Cannot compute " << this->GetStageName() << ": " << error << ".");
     return false;
@@ -55,7 +54,7 @@ bool vtkPencilStrokes::ExecuteStage(vtkInformationVector** inputVector, vtkImage
   sp.KernelHalfLength = this->KernelHalfLength;
   sp.Seed = static_cast<std::uint64_t>(this->Seed);
   sp.Algorithm = static_cast<core::LICAlgorithm>(this->Algorithm);
-  const cv::Mat strokes = core::PencilStrokes(core::MultiContrastPyramid(core::Grey(image), mp),
+  const cv::Mat strokes = core::PencilStrokes(core::MultiContrastPyramid(grey, mp),
     plumbing::ArrayToField(field, input), plumbing::ArrayToMap(drawMap, w, h), sp);
   plumbing::AddMap(output, "Strokes", strokes, inExt, outExt);
   output->GetPointData()->SetActiveScalars("Strokes");

@@ -6,6 +6,8 @@
 #include "vtkExecutive.h"
 #include "vtkImageClip.h"
 #include "vtkImageData.h"
+#include "vtkImageReader2.h"
+#include "vtkImageReader2Factory.h"
 #include "vtkNew.h"
 #include "vtkPNGReader.h"
 #include "vtkPNGWriter.h"
@@ -78,6 +80,23 @@ std::string SourceDirectory()
 std::string TemporaryDirectory()
 {
   return ACCENTPENCIL_BINARY_DIR "/Testing/Temporary";
+}
+
+vtkSmartPointer<vtkImageData> ReadPhotograph(const std::string& name)
+{
+  const std::string path = SourceDirectory() + "/Data/Photographs/" + name;
+  vtkNew<vtkImageReader2Factory> factory;
+  vtkSmartPointer<vtkImageReader2> reader;
+  reader.TakeReference(factory->CreateImageReader2(path.c_str()));
+  if (!reader)
+  {
+    return nullptr;
+  }
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->DeepCopy(reader->GetOutput());
+  return image;
 }
 
 bool CompareWithBaseline(const std::string& name, vtkImageData* image, const char* arrayName,

@@ -32,6 +32,9 @@ namespace testing
 std::string SourceDirectory();
 std::string TemporaryDirectory();
 
+/// A bundled photograph (Data/Photographs/<name>), read by VTK's reader factory.
+vtkSmartPointer<vtkImageData> ReadPhotograph(const std::string& name);
+
 /// Compare array `arrayName` of `image` (values in [0, 1]) with baseline `name`.
 bool CompareWithBaseline(const std::string& name, vtkImageData* image, const char* arrayName,
   int pixelTolerance = 2, double maxBadFraction = 0.001);

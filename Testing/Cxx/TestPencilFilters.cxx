@@ -31,19 +31,6 @@ namespace t = accentpencil::testing;
 namespace
 {
 
-vtkSmartPointer<vtkImageData> ReadPhotograph(const std::string& name)
-{
-  const std::string path = t::SourceDirectory() + "/Data/Photographs/" + name;
-  vtkNew<vtkImageReader2Factory> factory;
-  vtkSmartPointer<vtkImageReader2> reader;
-  reader.TakeReference(factory->CreateImageReader2(path.c_str()));
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->DeepCopy(reader->GetOutput());
-  return image;
-}
-
 vtkSmartPointer<vtkImageData> Draw(vtkImageData* photo, bool uniform, int seed = 1)
 {
   vtkNew<vtkAccentedPencilDrawing> drawing;
@@ -97,7 +84,7 @@ Accentuation Measure(vtkImageData* drawing, vtkDataArray* drawMap)
 
 TEST(AccentedPencilDrawing, EveryStageMatchesItsBaseline)
 {
-  auto photo = ReadPhotograph("chelsea.png");
+  auto photo = t::ReadPhotograph("chelsea.png");
   auto drawing = Draw(photo, false);
   for (const char* name : { "Saliency", "DrawMap", "Orientation", "MultiResolution", "Edges",
          "Strokes", "Pencil", "PencilRGB" })
@@ -130,7 +117,7 @@ TEST(AccentedPencilDrawing, TheFocusGetsMoreInkAndMoreEdgesThanInTheUniformDrawi
   for (const char* name :
     { "chelsea.png", "astronaut.png", "coffee.png", "rocket.jpg", "camera.png" })
   {
-    auto photo = ReadPhotograph(name);
+    auto photo = t::ReadPhotograph(name);
     auto accented = Draw(photo, false);
     auto uniform = Draw(photo, true);
     vtkDataArray* dm = accented->GetPointData()->GetArray("DrawMap");
@@ -144,7 +131,7 @@ TEST(AccentedPencilDrawing, TheFocusGetsMoreInkAndMoreEdgesThanInTheUniformDrawi
 
 TEST(AccentedPencilDrawing, SameSeedSameDrawingOtherSeedOther)
 {
-  auto photo = ReadPhotograph("coffee.png");
+  auto photo = t::ReadPhotograph("coffee.png");
   auto a = Draw(photo, false, 5), b = Draw(photo, false, 5), c = Draw(photo, false, 6);
   vtkDataArray* pa = a->GetPointData()->GetArray("Pencil");
   vtkDataArray* pb = b->GetPointData()->GetArray("Pencil");
@@ -161,14 +148,14 @@ TEST(AccentedPencilDrawing, SameSeedSameDrawingOtherSeedOther)
 
 TEST(AccentedPencilDrawing, PiecesEqualTheWhole)
 {
-  auto photo = ReadPhotograph("chelsea.png");
+  auto photo = t::ReadPhotograph("chelsea.png");
   vtkNew<vtkAccentedPencilDrawing> drawing;
   t::ExpectPiecesEqualWhole(photo, drawing, "Pencil", "PNGImage");
 }
 
 TEST(PencilStages, BadInputGivesAClearErrorNotACrash)
 {
-  auto photo = ReadPhotograph("chelsea.png");
+  auto photo = t::ReadPhotograph("chelsea.png");
   // Each stage on the bare photograph: the arrays of earlier stages are missing.
   struct Case
   {

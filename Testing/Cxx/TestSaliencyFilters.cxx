@@ -26,17 +26,6 @@ namespace t = accentpencil::testing;
 namespace
 {
 
-vtkSmartPointer<vtkImageData> ReadPhotograph(const char* name)
-{
-  vtkNew<vtkPNGReader> reader;
-  const std::string path = t::SourceDirectory() + "/Data/Photographs/" + name;
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->DeepCopy(reader->GetOutput());
-  return image;
-}
-
 /// The index of the maximum of `array` as (i, j).
 std::pair<int, int> ArgMax(vtkImageData* image, const char* array)
 {
@@ -79,7 +68,7 @@ vtkSmartPointer<vtkImageData> Photograph(int w, int h, int components)
 
 TEST(SaliencyMap, PhotographMatchesItsBaselines)
 {
-  auto photo = ReadPhotograph("chelsea.png");
+  auto photo = t::ReadPhotograph("chelsea.png");
   vtkNew<vtkSaliencyMap> saliency;
   saliency->SetInputData(photo);
   saliency->ConspicuityMapsOn();
@@ -108,7 +97,7 @@ TEST(SaliencyMap, PhotographMatchesItsBaselines)
 
 TEST(SaliencyMap, GreyPhotographSkipsColourAndSaysSo)
 {
-  auto photo = ReadPhotograph("camera.png");
+  auto photo = t::ReadPhotograph("camera.png");
   ASSERT_EQ(photo->GetPointData()->GetScalars()->GetNumberOfComponents(), 1);
   vtkNew<vtkSaliencyMap> saliency;
   saliency->SetInputData(photo);
