@@ -4,10 +4,12 @@
 #include "vtkArrayDispatch.h"
 #include "vtkCellData.h"
 #include "vtkDataArrayRange.h"
+#include "vtkExtentTranslator.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
@@ -228,14 +230,53 @@ cv::Mat ArrayToMap(vtkDataArray* array, int width, int height, int component)
   return map;
 }
 
-void RequestWholeExtent(vtkInformationVector* portInputs)
+void RequestedOutputExtent(vtkInformation* outInfo, const int whole[6], int extent[6])
+{
+  outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent);
+  const int pieces = outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
+    ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
+    : 1;
+  if (pieces > 1 && std::equal(extent, extent + 6, whole))
+  {
+    const int piece = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER());
+    vtkNew<vtkExtentTranslator> translator;
+    int w[6];
+    std::copy(whole, whole + 6, w);
+    if (!translator->PieceToExtentThreadSafe(
+          piece, pieces, 0, w, extent, vtkExtentTranslator::BLOCK_MODE, 0))
+    {
+      extent[0] = extent[2] = extent[4] = 0; // this piece is empty
+      extent[1] = extent[3] = extent[5] = -1;
+    }
+  }
+}
+
+void RequestInputExtent(vtkInformationVector* portInputs, const int extent[6])
 {
   for (int c = 0; c < portInputs->GetNumberOfInformationObjects(); ++c)
   {
     vtkInformation* info = portInputs->GetInformationObject(c);
-    int whole[6];
+    int whole[6], ext[6];
     info->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
-    info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), whole, 6);
+    for (int a = 0; a < 3; ++a)
+    {
+      ext[2 * a] = std::max(extent[2 * a], whole[2 * a]);
+      ext[2 * a + 1] = std::min(extent[2 * a + 1], whole[2 * a + 1]);
+    }
+    info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), ext, 6);
+    info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), 0);
+    info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), 1);
+  }
+}
+
+void RequestWholeExtent(vtkInformationVector* portInputs)
+{
+  for (int c = 0; c < portInputs->GetNumberOfInformationObjects(); ++c)
+  {
+    int whole[6];
+    portInputs->GetInformationObject(c)->Get(
+      vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+    RequestInputExtent(portInputs, whole);
   }
 }
 
@@ -249,8 +290,10 @@ int BeginImageRequest(vtkInformationVector** inputVector, vtkInformationVector* 
     error = "input and output must be vtkImageData";
     return -1;
   }
-  outputVector->GetInformationObject(0)->Get(
-    vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), request.OutputExtent);
+  int whole[6];
+  inputVector[0]->GetInformationObject(0)->Get(
+    vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+  RequestedOutputExtent(outputVector->GetInformationObject(0), whole, request.OutputExtent);
   request.Input->GetExtent(request.InputExtent);
   request.Output->SetExtent(request.OutputExtent);
   if (request.Input->GetNumberOfPoints() == 0 || request.Output->GetNumberOfPoints() == 0)
@@ -268,9 +311,6 @@ int BeginImageRequest(vtkInformationVector** inputVector, vtkInformationVector* 
     }
   }
   PassImageData(request.Input, request.Output);
-  int whole[6];
-  inputVector[0]->GetInformationObject(0)->Get(
-    vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
   if (!FindImagePlane(whole, request.Plane, error))
   {
     return -1;

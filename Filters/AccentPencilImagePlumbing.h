@@ -101,6 +101,21 @@ ImagePlane PlaneOf(vtkImageData* image);
 cv::Mat ArrayToMap(vtkDataArray* array, int width, int height, int component = 0);
 
 /**
+ * The output extent a request asks for. A piece request (UpdatePiece, or ParaView under
+ * MPI) arrives as UPDATE_PIECE_NUMBER / UPDATE_NUMBER_OF_PIECES with the whole extent as
+ * UPDATE_EXTENT; it is translated here into that piece's block of the whole extent (the
+ * split vtkExtentTranslator gives readers), so every filter computes only its piece.
+ */
+void RequestedOutputExtent(vtkInformation* outInfo, const int whole[6], int extent[6]);
+
+/**
+ * Ask `portInputs` for `extent` (per connection: clamped to its whole extent) as one
+ * piece: upstream readers then deliver the padded extent itself rather than their own
+ * split of the image.
+ */
+void RequestInputExtent(vtkInformationVector* portInputs, const int extent[6]);
+
+/**
  * For filters that need the whole image (global normalisation, large blurs): ask
  * every connection of input port `port` for its whole extent.
  */

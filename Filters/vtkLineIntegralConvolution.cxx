@@ -87,7 +87,7 @@ int vtkLineIntegralConvolution::RequestUpdateExtent(
   vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
   int whole[6], ext[6];
   inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
-  outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), ext);
+  plumbing::RequestedOutputExtent(outInfo, whole, ext);
 
   plumbing::ImagePlane plane;
   std::string error;
@@ -116,11 +116,8 @@ int vtkLineIntegralConvolution::RequestUpdateExtent(
     }
   }
   // Otherwise (a 3D volume, an empty request) pass the request on; RequestData reports.
-  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), ext, 6);
-  if (vtkInformation* texInfo = inputVector[1]->GetInformationObject(0))
-  {
-    texInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), ext, 6);
-  }
+  plumbing::RequestInputExtent(inputVector[0], ext);
+  plumbing::RequestInputExtent(inputVector[1], ext);
   return 1;
 }
 

@@ -75,3 +75,12 @@ add_test(NAME CommandLine.DrawsAndSavesStages
   COMMAND sh -c "rm -rf '${_tmp}/cli' && mkdir -p '${_tmp}/cli' && '${_cli}' '${PROJECT_SOURCE_DIR}/Data/Photographs/rocket.jpg' -o '${_tmp}/cli/rocket.png' --quiet --save-stages '${_tmp}/cli/stages' && for f in rocket.png stages/saliency.png stages/drawmap.png stages/orientation.png stages/multiresolution.png stages/edges.png stages/strokes.png stages/pencil.png; do test -s '${_tmp}/cli/'$f || { echo missing $f; exit 1; }; done")
 add_test(NAME CommandLine.ClearErrors
   COMMAND sh -c "'${_cli}' /nonexistent.png -o x.png; test $? -eq 1 || exit 1; '${_cli}' --frobnicate; test $? -eq 2 || exit 1; '${_cli}' '${PROJECT_SOURCE_DIR}/README.md' -o x.png; test $? -eq 1 || exit 1; '${_cli}' '${PROJECT_SOURCE_DIR}/Data/Photographs/camera.png'; test $? -eq 2 || exit 1; '${_cli}' --help | grep -q -- --uniform")
+
+# Pieces under MPI: 2 pvbatch ranks each ask for their own piece, as ParaView does.
+find_program(MPIEXEC_EXECUTABLE NAMES mpiexec mpirun)
+if (MPIEXEC_EXECUTABLE)
+  add_test(NAME ParaView.PiecesUnderMPI
+    COMMAND "${MPIEXEC_EXECUTABLE}" --allow-run-as-root --oversubscribe -n 2
+            "${PVBATCH_EXECUTABLE}" --symmetric "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_mpi_pieces.py")
+  set_tests_properties(ParaView.PiecesUnderMPI PROPERTIES TIMEOUT 300 ENVIRONMENT "${_python_env}")
+endif ()
