@@ -251,21 +251,29 @@ void RequestedOutputExtent(vtkInformation* outInfo, const int whole[6], int exte
   }
 }
 
+namespace
+{
+/// Ask one input for `extent`, clamped to its whole extent, as a single piece.
+void RequestFromInput(vtkInformation* info, const int extent[6])
+{
+  int whole[6], ext[6];
+  info->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+  for (int a = 0; a < 3; ++a)
+  {
+    ext[2 * a] = std::max(extent[2 * a], whole[2 * a]);
+    ext[2 * a + 1] = std::min(extent[2 * a + 1], whole[2 * a + 1]);
+  }
+  info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), ext, 6);
+  info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), 0);
+  info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), 1);
+}
+} // namespace
+
 void RequestInputExtent(vtkInformationVector* portInputs, const int extent[6])
 {
   for (int c = 0; c < portInputs->GetNumberOfInformationObjects(); ++c)
   {
-    vtkInformation* info = portInputs->GetInformationObject(c);
-    int whole[6], ext[6];
-    info->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
-    for (int a = 0; a < 3; ++a)
-    {
-      ext[2 * a] = std::max(extent[2 * a], whole[2 * a]);
-      ext[2 * a + 1] = std::min(extent[2 * a + 1], whole[2 * a + 1]);
-    }
-    info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), ext, 6);
-    info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), 0);
-    info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), 1);
+    RequestFromInput(portInputs->GetInformationObject(c), extent);
   }
 }
 
@@ -273,10 +281,10 @@ void RequestWholeExtent(vtkInformationVector* portInputs)
 {
   for (int c = 0; c < portInputs->GetNumberOfInformationObjects(); ++c)
   {
+    vtkInformation* info = portInputs->GetInformationObject(c);
     int whole[6];
-    portInputs->GetInformationObject(c)->Get(
-      vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
-    RequestInputExtent(portInputs, whole);
+    info->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+    RequestFromInput(info, whole);
   }
 }
 
