@@ -14,3 +14,17 @@ target_include_directories(AccentPencilCore
   PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")
 target_link_libraries(AccentPencilCore PUBLIC ${OpenCV_LIBS})
 target_compile_features(AccentPencilCore PUBLIC cxx_std_17)
+
+# The LIC tracer's AVX2 twin: only this file is built for AVX2, and the library picks it
+# at run time, so the build still runs on any x86-64. Both tracers must round the same:
+# no FMA contraction in either.
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-mavx2 ACCENTPENCIL_COMPILER_HAS_AVX2)
+set_source_files_properties(LineIntegralConvolution.cxx PROPERTIES COMPILE_OPTIONS
+  "$<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>")
+if (ACCENTPENCIL_COMPILER_HAS_AVX2 AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
+  target_sources(AccentPencilCore PRIVATE LineIntegralConvolutionAVX2.cxx)
+  set_source_files_properties(LineIntegralConvolutionAVX2.cxx PROPERTIES COMPILE_OPTIONS
+    "-mavx2;-ffp-contract=off")
+  target_compile_definitions(AccentPencilCore PRIVATE ACCENTPENCIL_HAVE_AVX2_TRACER)
+endif ()

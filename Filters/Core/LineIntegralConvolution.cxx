@@ -1,13 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "LineIntegralConvolution.h"
+#include "LineIntegralConvolutionTracer.h"
 
 #include <opencv2/core.hpp>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
-
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 
@@ -15,40 +13,22 @@ namespace accentpencil
 {
 namespace core
 {
+namespace detail
+{
+bool LICHasAVX2()
+{
+#if defined(ACCENTPENCIL_HAVE_AVX2_TRACER)
+  static const bool has = __builtin_cpu_supports("avx2");
+  return has;
+#else
+  return false;
+#endif
+}
+} // namespace detail
+
 namespace
 {
-
-inline int FloorDiv(int a, int b)
-{
-  return a >= 0 ? a / b : -((-a + b - 1) / b);
-}
-
-inline int Wrap(int i, int n)
-{
-  const int r = i % n;
-  return r < 0 ? r + n : r;
-}
-
-inline float WrapCoordinate(float x, int n)
-{
-  x = std::fmod(x, static_cast<float>(n));
-  return x < 0.f ? x + static_cast<float>(n) : x;
-}
-
-/// floor() for finite floats that fit an int. Without SSE4.1 std::floor is a long
-/// software sequence, and it sits in the innermost loop.
-inline int FastFloor(float x)
-{
-  const int i = static_cast<int>(x);
-  return x < static_cast<float>(i) ? i - 1 : i;
-}
-
-/// A bilinear lookup: the padded index of the lower-left corner and the fractions.
-struct Cell
-{
-  std::int64_t Id;
-  float Fx, Fy;
-};
+using namespace detail;
 
 /**
  * Copy a W x H window of `components`-vectors into a (W + 1) x (H + 1) buffer whose
@@ -76,249 +56,24 @@ void PadWindow(
     });
 }
 
-/// Bilinear sampling of the window, and one integration step along the field.
-/// Templated on what changes the inner loop, so the hot path has no mode branches.
-template <LICVectorMode Mode, LICBoundary Bound>
-struct FieldStepper
-{
-  FieldStepper(
-    int w, int h, const float* v, const float* t, float step, bool normalize, int ox, int oy)
-    : W(w)
-    , H(h)
-    , S(w + 1)
-    , V(v)
-    , T(t)
-    , Step(step)
-    , Normalize(normalize)
-    , OX(ox)
-    , OY(oy)
-    , XMin(static_cast<float>(ox))
-    , YMin(static_cast<float>(oy))
-    , XMax(static_cast<float>(ox + w - 1))
-    , YMax(static_cast<float>(oy + h - 1))
-    , IMax(std::max(w - 2, 0))
-    , JMax(std::max(h - 2, 0))
-  {
-  }
-
-  int W, H;
-  std::int64_t S; ///< row stride of the padded buffers (see PadWindow)
-  const float* V; ///< padded vectors, interleaved
-  const float* T; ///< padded texture
-  float Step;
-  bool Normalize;
-  /// Global index of window pixel (0, 0). Positions are kept in global coordinates so
-  /// that every piece of an image does exactly the same float arithmetic as the whole.
-  int OX, OY;
-  float XMin, YMin, XMax, YMax; ///< the window in global coordinates
-  int IMax, JMax;               ///< the last lower-left corner of a bilinear cell
-
-  /// True if (x, y) may be sampled: inside the window (Stop), always (Periodic).
-  /// Comparisons with NaN are false, so NaN positions are outside.
-  inline bool Inside(float x, float y) const
-  {
-    return Bound == LICBoundary::Periodic || (x >= XMin && y >= YMin && x <= XMax && y <= YMax);
-  }
-
-  /// The bilinear cell of (x, y), which must be Inside.
-  inline Cell Locate(float x, float y) const
-  {
-    Cell c;
-    if (Bound == LICBoundary::Periodic)
-    {
-      x = WrapCoordinate(x - OX, W); // the window is the whole domain here
-      y = WrapCoordinate(y - OY, H);
-      const int i0 = std::min(static_cast<int>(x), W - 1);
-      const int j0 = std::min(static_cast<int>(y), H - 1);
-      c.Fx = x - i0;
-      c.Fy = y - j0;
-      c.Id = j0 * S + i0;
-      return c;
-    }
-    const int i0 = std::min(FastFloor(x) - OX, IMax);
-    const int j0 = std::min(FastFloor(y) - OY, JMax);
-    c.Fx = x - static_cast<float>(i0 + OX);
-    c.Fy = y - static_cast<float>(j0 + OY);
-    c.Id = j0 * S + i0;
-    return c;
-  }
-
-  inline float Texture(const Cell& c) const
-  {
-    const float* r0 = T + c.Id;
-    const float* r1 = r0 + S;
-    const float a = r0[0] + c.Fx * (r0[1] - r0[0]);
-    const float b = r1[0] + c.Fx * (r1[1] - r1[0]);
-    return a + c.Fy * (b - a);
-  }
-
-  /// The texture at window pixel (i, j).
-  inline float TextureAt(int i, int j) const { return T[j * S + i]; }
-
-  /// The step vector in cell `c`: `sign` orients a velocity field (+1 forward, -1
-  /// backward); an orientation field is flipped to agree with (rx, ry) instead.
-  /// False at a zero vector.
-  inline bool Direction(const Cell& c, float sign, float rx, float ry, float& dx, float& dy) const
-  {
-    // Rows of the cell: (x00 y00 x10 y10) and (x01 y01 x11 y11), interpolated
-    // vertically, then horizontally.
-    float vx, vy;
-#if defined(__SSE2__)
-    __m128 lo = _mm_loadu_ps(V + 2 * c.Id);
-    __m128 hi = _mm_loadu_ps(V + 2 * (c.Id + S));
-    if (Mode == LICVectorMode::Orientation)
-    {
-      // A line field has no sign: align every corner with the reference direction
-      // before interpolating, or opposite corners would cancel.
-      const __m128 r = _mm_setr_ps(rx, ry, rx, ry);
-      const __m128 signBit = _mm_set1_ps(-0.f);
-      auto align = [&](__m128 row)
-      {
-        const __m128 p = _mm_mul_ps(row, r);
-        const __m128 dot = _mm_add_ps(p, _mm_shuffle_ps(p, p, _MM_SHUFFLE(2, 3, 0, 1)));
-        return _mm_xor_ps(row, _mm_and_ps(_mm_cmplt_ps(dot, _mm_setzero_ps()), signBit));
-      };
-      lo = align(lo);
-      hi = align(hi);
-    }
-    const __m128 col = _mm_add_ps(lo, _mm_mul_ps(_mm_set1_ps(c.Fy), _mm_sub_ps(hi, lo)));
-    const __m128 right = _mm_movehl_ps(col, col);
-    const __m128 v = _mm_add_ps(col, _mm_mul_ps(_mm_set1_ps(c.Fx), _mm_sub_ps(right, col)));
-    vx = _mm_cvtss_f32(v);
-    vy = _mm_cvtss_f32(_mm_shuffle_ps(v, v, _MM_SHUFFLE(1, 1, 1, 1)));
-#else
-    float lo[4], hi[4];
-    std::copy(V + 2 * c.Id, V + 2 * c.Id + 4, lo);
-    std::copy(V + 2 * (c.Id + S), V + 2 * (c.Id + S) + 4, hi);
-    if (Mode == LICVectorMode::Orientation)
-    {
-      for (float* row : { lo, hi })
-      {
-        for (int k = 0; k < 4; k += 2)
-        {
-          if (row[k] * rx + row[k + 1] * ry < 0.f)
-          {
-            row[k] = -row[k];
-            row[k + 1] = -row[k + 1];
-          }
-        }
-      }
-    }
-    float col[4];
-    for (int k = 0; k < 4; ++k)
-    {
-      col[k] = lo[k] + c.Fy * (hi[k] - lo[k]);
-    }
-    vx = col[0] + c.Fx * (col[2] - col[0]);
-    vy = col[1] + c.Fx * (col[3] - col[1]);
-#endif
-    if (Mode == LICVectorMode::Velocity)
-    {
-      vx *= sign;
-      vy *= sign;
-    }
-    const float len2 = vx * vx + vy * vy;
-    if (!(len2 > 1e-20f))
-    {
-      return false;
-    }
-    float scale = Step;
-    if (this->Normalize || len2 > 1.f)
-    {
-      scale /= std::sqrt(len2);
-    }
-    dx = vx * scale;
-    dy = vy * scale;
-    return true;
-  }
-
-  /// The step vector at (x, y); false outside the domain or at a zero vector.
-  inline bool DirectionAt(
-    float x, float y, float sign, float rx, float ry, float& dx, float& dy) const
-  {
-    return Inside(x, y) && Direction(Locate(x, y), sign, rx, ry, dx, dy);
-  }
-
-  /// Advance (x, y), whose cell is `cell`, by one step; (rx, ry) is the last step's
-  /// direction. On success `cell` is the new position's, ready for its texture sample
-  /// and the next step, so each position is located once.
-  template <LICIntegrator Integrator>
-  inline bool Advance(float& x, float& y, Cell& cell, float sign, float& rx, float& ry) const
-  {
-    float k1x, k1y;
-    if (!Direction(cell, sign, rx, ry, k1x, k1y))
-    {
-      return false;
-    }
-    float dx = k1x, dy = k1y;
-    if (Integrator == LICIntegrator::RungeKutta2)
-    {
-      if (!DirectionAt(x + 0.5f * k1x, y + 0.5f * k1y, sign, k1x, k1y, dx, dy))
-      {
-        return false;
-      }
-    }
-    else if (Integrator == LICIntegrator::RungeKutta4)
-    {
-      float k2x, k2y, k3x, k3y, k4x, k4y;
-      if (!DirectionAt(x + 0.5f * k1x, y + 0.5f * k1y, sign, k1x, k1y, k2x, k2y) ||
-        !DirectionAt(x + 0.5f * k2x, y + 0.5f * k2y, sign, k2x, k2y, k3x, k3y) ||
-        !DirectionAt(x + k3x, y + k3y, sign, k3x, k3y, k4x, k4y))
-      {
-        return false;
-      }
-      dx = (k1x + 2.f * (k2x + k3x) + k4x) / 6.f;
-      dy = (k1y + 2.f * (k2y + k3y) + k4y) / 6.f;
-    }
-    const float nx = x + dx, ny = y + dy;
-    if (!Inside(nx, ny))
-    {
-      return false;
-    }
-    x = nx;
-    y = ny;
-    rx = dx;
-    ry = dy;
-    cell = Locate(nx, ny);
-    return true;
-  }
-
-  /// The first direction at a pixel centre, or false for a zero vector. An
-  /// orientation is made canonical (x > 0, or x == 0 and y > 0) so the result does
-  /// not depend on the sign stored at the seed.
-  inline bool Seed(int i, int j, float& rx, float& ry) const
-  {
-    const float* c = V + 2 * (j * S + i);
-    rx = c[0];
-    ry = c[1];
-    if (!(rx * rx + ry * ry > 1e-20f))
-    {
-      return false;
-    }
-    if (Mode == LICVectorMode::Orientation && (rx < 0.f || (rx == 0.f && ry < 0.f)))
-    {
-      rx = -rx;
-      ry = -ry;
-    }
-    return true;
-  }
-};
-
-/// Runs body(begin, end) over [0, count) in blocks, calling progress in between.
+/// Runs body(begin, end) over [0, count) in `blocks` blocks, calling progress in
+/// between; each block is split in `stripes` parallel ranges (<= 0: one per item).
 template <typename Body>
-bool ForBlocks(
-  int count, double doneBefore, double share, const LICProgress& progress, const Body& body)
+bool ForBlocks(int count, int blocks, int stripes, double doneBefore, double share,
+  const LICProgress& progress, const Body& body)
 {
   if (count <= 0)
   {
     return true;
   }
-  const int blocks = std::min(count, 16);
+  blocks = std::max(1, std::min(count, blocks));
   for (int b = 0; b < blocks; ++b)
   {
     const int begin = static_cast<int>(static_cast<std::int64_t>(count) * b / blocks);
     const int end = static_cast<int>(static_cast<std::int64_t>(count) * (b + 1) / blocks);
-    cv::parallel_for_(cv::Range(begin, end), [&](const cv::Range& r) { body(r.start, r.end); });
+    cv::parallel_for_(
+      cv::Range(begin, end), [&](const cv::Range& r) { body(r.start, r.end); },
+      stripes > 0 ? static_cast<double>(stripes) : -1.0);
     if (progress && !progress(doneBefore + share * (b + 1) / blocks))
     {
       return false;
@@ -327,80 +82,115 @@ bool ForBlocks(
   return true;
 }
 
+/// The caller's side of a LICTraceBatch: its ring buffers, and the tracer it runs.
+template <LICVectorMode Mode, LICBoundary Bound, LICIntegrator Integrator>
+struct BatchTracer
+{
+  BatchTracer(int maxSteps, bool simd)
+    : Samples(static_cast<size_t>(std::max(maxSteps, 1)) * LICTraceBatch::Lanes * 3)
+    , SIMD(simd)
+  {
+    Batch.MaxSteps = maxSteps;
+    Batch.PX = Samples.data();
+    Batch.PY = Batch.PX + Samples.size() / 3;
+    Batch.Tex = Batch.PY + Samples.size() / 3;
+    const float inf = std::numeric_limits<float>::infinity();
+    for (int l = 0; l < LICTraceBatch::Lanes; ++l)
+    {
+      Batch.BoxX0[l] = Batch.BoxY0[l] = -inf;
+      Batch.BoxX1[l] = Batch.BoxY1[l] = inf;
+      Start(l, 0.f, 0.f, 1.f, 0.f, 0.f, false);
+    }
+  }
+
+  /// Lane `lane` starts at global position (x, y) going `sign` along (sx, sy); a lane
+  /// that is not `alive` ends at once, as a real stop.
+  void Start(int lane, float x, float y, float sign, float sx, float sy, bool alive)
+  {
+    Batch.X[lane] = x;
+    Batch.Y[lane] = y;
+    Batch.RX[lane] = sign * sx;
+    Batch.RY[lane] = sign * sy;
+    Batch.Sign[lane] = sign;
+    Batch.Alive[lane] = alive ? 1 : 0;
+    Batch.Steps[lane] = 0;
+    Batch.Stopped[lane] = alive ? 0 : 1;
+    Batch.First[lane] = Batch.Row;
+  }
+
+  void Trace(const FieldStepper<Mode, Bound>& f)
+  {
+#if defined(ACCENTPENCIL_HAVE_AVX2_TRACER)
+    if constexpr (Bound == LICBoundary::Stop)
+    {
+      if (SIMD)
+      {
+        TraceLICBatchAVX2<Mode, Integrator>(f, Batch);
+        return;
+      }
+    }
+#endif
+    TraceLICBatchPortable<Mode, Bound, Integrator>(f, Batch);
+  }
+
+  std::vector<float> Samples;
+  LICTraceBatch Batch;
+  bool SIMD;
+};
+
 template <LICVectorMode Mode, LICBoundary Bound, LICIntegrator Integrator>
 struct LICPass
 {
   using Stepper = FieldStepper<Mode, Bound>;
-
-  /// Pixels traced together. One streamline is a chain of dependent lookups (latency
-  /// bound); interleaving independent ones lets the CPU overlap them.
-  static constexpr int Lanes = 8;
+  using Tracer = BatchTracer<Mode, Bound, Integrator>;
+  static constexpr int Lanes = LICTraceBatch::Lanes;
+  /// Pixels per batch: each traces a forward (lane l) and a backward (lane l + Half) half.
+  static constexpr int Half = Lanes / 2;
 
   /// PerPixel: every pixel of `region` integrates its own streamline.
   static bool PerPixel(const Stepper& f, const std::vector<float>& w, const LICRegion& region,
-    float* out, double doneBefore, double share, const LICProgress& progress)
+    bool simd, float* out, double doneBefore, double share, const LICProgress& progress)
   {
     const int L = static_cast<int>(w.size()) - 1;
-    return ForBlocks(region.Y1 - region.Y0, doneBefore, share, progress,
+    return ForBlocks(region.Y1 - region.Y0, 16, 0, doneBefore, share, progress,
       [&](int begin, int end)
       {
+        Tracer tracer(L, simd);
         for (int j = region.Y0 + begin; j < region.Y0 + end; ++j)
         {
-          for (int i0 = region.X0; i0 < region.X1; i0 += Lanes)
+          for (int i0 = region.X0; i0 < region.X1; i0 += Half)
           {
-            const int n = std::min(Lanes, region.X1 - i0);
-            float sum[Lanes], wsum[Lanes], sx[Lanes], sy[Lanes];
-            bool seeded[Lanes];
-            for (int l = 0; l < n; ++l)
+            const int n = std::min(Half, region.X1 - i0);
+            float sum[Half], wsum[Half];
+            for (int l = 0; l < Half; ++l)
             {
-              const float tc = f.TextureAt(i0 + l, j);
+              float sx = 0.f, sy = 0.f;
+              const bool seeded = l < n && f.Seed(i0 + l, j, sx, sy);
+              const int i = l < n ? i0 + l : i0;
+              const float x = static_cast<float>(f.OX + i), y = static_cast<float>(f.OY + j);
+              tracer.Start(l, x, y, 1.f, sx, sy, seeded);
+              tracer.Start(l + Half, x, y, -1.f, sx, sy, seeded);
+              const float tc = f.TextureAt(i, j);
               const bool ok = std::isfinite(tc);
               sum[l] = ok ? w[0] * tc : 0.f;
               wsum[l] = ok ? w[0] : 0.f;
-              seeded[l] = f.Seed(i0 + l, j, sx[l], sy[l]);
             }
-            for (int sign = 1; sign >= -1; sign -= 2)
-            {
-              float x[Lanes], y[Lanes], rx[Lanes], ry[Lanes];
-              Cell cell[Lanes];
-              bool alive[Lanes];
-              int live = 0;
-              for (int l = 0; l < n; ++l)
-              {
-                x[l] = static_cast<float>(f.OX + i0 + l);
-                y[l] = static_cast<float>(f.OY + j);
-                cell[l] = f.Locate(x[l], y[l]);
-                rx[l] = sign * sx[l];
-                ry[l] = sign * sy[l];
-                alive[l] = seeded[l];
-                live += alive[l] ? 1 : 0;
-              }
-              for (int k = 1; k <= L && live > 0; ++k)
-              {
-                for (int l = 0; l < n; ++l)
-                {
-                  if (!alive[l])
-                  {
-                    continue;
-                  }
-                  if (!f.template Advance<Integrator>(
-                        x[l], y[l], cell[l], static_cast<float>(sign), rx[l], ry[l]))
-                  {
-                    alive[l] = false;
-                    --live;
-                    continue;
-                  }
-                  const float t = f.Texture(cell[l]);
-                  if (std::isfinite(t))
-                  {
-                    sum[l] += w[k] * t;
-                    wsum[l] += w[k];
-                  }
-                }
-              }
-            }
+            tracer.Trace(f);
             for (int l = 0; l < n; ++l)
             {
+              for (const int lane : { l, l + Half })
+              {
+                tracer.Batch.ForEachSample(lane,
+                  [&](int k, int r)
+                  {
+                    const float t = tracer.Batch.Tex[r];
+                    if (std::isfinite(t))
+                    {
+                      sum[l] += w[k] * t;
+                      wsum[l] += w[k];
+                    }
+                  });
+              }
               out[static_cast<std::int64_t>(j) * f.W + i0 + l] =
                 wsum[l] > 0.f ? sum[l] / wsum[l] : 0.f;
             }
@@ -435,10 +225,35 @@ struct LICPass
     return true;
   }
 
-  /// StreamlineReuse (FastLIC) over the global tiles that meet `region`.
-  static bool Reuse(const Stepper& f, const LICWindow& win, int L, int M, const LICRegion& region,
-    float* out, double doneBefore, double share, const LICProgress& progress)
+  /// One tile of StreamlineReuse in progress: its pixels (window coordinates, clipped to
+  /// the window), per pixel the value of the streamline sample nearest its centre so far,
+  /// and the streamline of its current seed. Keeping the nearest sample (rather than
+  /// averaging every hit) keeps the variance of a noise LIC uniform, so tile seams and
+  /// seed rows do not show.
+  struct ReuseTile
   {
+    bool Active = false;
+    int X0 = 0, X1 = 0, Y0 = 0, Y1 = 0, TW = 0;
+    int Cursor = 0; ///< next tile pixel (row-major) that may still need a seed
+    int SeedI = 0, SeedJ = 0;
+    float SX = 0.f, SY = 0.f; ///< the seed's direction
+    int HalvesLeft = 0;       ///< halves of the streamline still being traced
+    int Reach[2] = { 0, 0 };  ///< samples traced forward, backward
+    bool Stopped[2] = { true, true };
+    std::vector<float> PX, PY, Tex; ///< the streamline, the seed at index L + M
+    std::vector<float> Best, BestDistance;
+  };
+
+  /// StreamlineReuse (FastLIC) over the global tiles that meet `region`. Within a tile
+  /// this is the sequential algorithm (seed at the first pixel no streamline came near
+  /// yet, trace, serve, repeat), so the result does not depend on how many tiles are in
+  /// flight, on the thread count or on the piece. Each worker keeps Slots tiles in flight
+  /// and feeds the halves of their streamlines to the lanes of one batch tracer as lanes
+  /// free up.
+  static bool Reuse(const Stepper& f, const LICWindow& win, int L, int M, const LICRegion& region,
+    bool simd, float* out, double doneBefore, double share, const LICProgress& progress)
+  {
+    constexpr int Slots = 12;
     const int T = LICReuseTileSize;
     const int tx0 = FloorDiv(win.OriginX + region.X0, T);
     const int tx1 = FloorDiv(win.OriginX + region.X1 - 1, T) + 1;
@@ -448,166 +263,252 @@ struct LICPass
     const int ntiles = ntx * (ty1 - ty0);
     const int maxSamples = L + M;
     const float margin = static_cast<float>(L * f.Step + 1.0);
-    return ForBlocks(ntiles, doneBefore, share, progress,
-      [&](int begin, int end)
+    // Tiles cost very different amounts (flat paper costs nothing), so the workers pull
+    // them from a shared counter; blocks of tiles only pace the progress reports.
+    const int workers = std::max(1, cv::getNumThreads());
+    const int blocks = std::min(16, std::max(1, ntiles / (workers * Slots * 4)));
+    std::atomic<int> nextTile{ 0 };
+    int end = 0;
+    auto writeTile = [&](const ReuseTile& tile)
+    {
+      const int rx0 = std::max(tile.X0, region.X0), rx1 = std::min(tile.X1, region.X1);
+      const int ry0 = std::max(tile.Y0, region.Y0), ry1 = std::min(tile.Y1, region.Y1);
+      for (int j = ry0; j < ry1; ++j)
       {
-        const int n = 2 * maxSamples + 1;
-        std::vector<float> px(n), py(n), tex(n);
-        std::vector<double> prefix(n + 1);
-        std::vector<int> count(n + 1);
-        // Per tile pixel: the value of the streamline sample nearest its centre so far.
-        // Keeping the nearest (rather than averaging every hit) keeps the variance of
-        // a noise LIC uniform, so tile seams and seed rows do not show.
-        std::vector<float> best;
-        std::vector<float> bestDistance;
-        for (int t = begin; t < end; ++t)
+        for (int i = rx0; i < rx1; ++i)
         {
-          // The tile in window coordinates, clipped to the window.
-          const int gx = (tx0 + t % ntx) * T - win.OriginX;
-          const int gy = (ty0 + t / ntx) * T - win.OriginY;
-          const int x0 = std::max(gx, 0), x1 = std::min(gx + T, win.Width);
-          const int y0 = std::max(gy, 0), y1 = std::min(gy + T, win.Height);
-          const int tw = x1 - x0, th = y1 - y0;
-          const float gx0 = static_cast<float>(x0 + win.OriginX),
-                      gx1 = static_cast<float>(x1 + win.OriginX);
-          const float gy0 = static_cast<float>(y0 + win.OriginY),
-                      gy1 = static_cast<float>(y1 + win.OriginY);
-          if (tw <= 0 || th <= 0)
+          out[static_cast<std::int64_t>(j) * win.Width + i] =
+            tile.Best[(j - tile.Y0) * tile.TW + (i - tile.X0)];
+        }
+      }
+    };
+    // Give `tile` the next tile that needs tracing; false if none is left. Tiles whose
+    // texture is constant within reach are filled at once.
+    auto startTile = [&](ReuseTile& tile)
+    {
+      for (int t = nextTile++; t < end; t = nextTile++)
+      {
+        const int gx = (tx0 + t % ntx) * T - win.OriginX;
+        const int gy = (ty0 + t / ntx) * T - win.OriginY;
+        tile.X0 = std::max(gx, 0);
+        tile.X1 = std::min(gx + T, win.Width);
+        tile.Y0 = std::max(gy, 0);
+        tile.Y1 = std::min(gy + T, win.Height);
+        tile.TW = tile.X1 - tile.X0;
+        const int th = tile.Y1 - tile.Y0;
+        if (tile.TW <= 0 || th <= 0)
+        {
+          continue;
+        }
+        // Streamlines serving this tile read the texture only within `margin` (+ the
+        // bilinear neighbour) of it. If it is constant there, so is the LIC (blank
+        // paper, flat regions). Periodic windows wrap: only Stop takes the shortcut.
+        float constant = 0.f;
+        const int reach = static_cast<int>(margin) + 2;
+        if (Bound == LICBoundary::Stop &&
+          ConstantTexture(
+            f, tile.X0 - reach, tile.X1 + reach, tile.Y0 - reach, tile.Y1 + reach, constant))
+        {
+          tile.Best.assign(static_cast<size_t>(tile.TW) * th, constant);
+          writeTile(tile);
+          continue;
+        }
+        tile.Best.assign(static_cast<size_t>(tile.TW) * th, 0.f);
+        tile.BestDistance.assign(
+          static_cast<size_t>(tile.TW) * th, std::numeric_limits<float>::infinity());
+        tile.Cursor = 0;
+        tile.Active = true;
+        return true;
+      }
+      tile.Active = false;
+      return false;
+    };
+    auto work = [&]()
+    {
+      Tracer tracer(maxSamples, simd);
+      tracer.Batch.ReturnAfterStops = 4;
+      std::vector<ReuseTile> tiles(Slots);
+      for (ReuseTile& tile : tiles)
+      {
+        tile.PX.resize(2 * maxSamples + 1);
+        tile.PY.resize(2 * maxSamples + 1);
+        tile.Tex.resize(2 * maxSamples + 1);
+      }
+      std::vector<double> prefix(2 * maxSamples + 2);
+      std::vector<int> count(2 * maxSamples + 2);
+      std::vector<int> pending; // halves waiting for a lane: slot * 2 + side
+      size_t pendingHead = 0;
+      int laneTask[Lanes];
+      std::fill(laneTask, laneTask + Lanes, -1);
+      // Move the tile in `slot` on to its next seed with a streamline to trace, serving
+      // seeds with nothing to trace at once; false once the slot has no tile left.
+      auto nextSeed = [&](int slot)
+      {
+        ReuseTile& tile = tiles[slot];
+        for (;;)
+        {
+          if (!tile.Active && !startTile(tile))
+          {
+            return false;
+          }
+          const int npix = static_cast<int>(tile.Best.size());
+          while (tile.Cursor < npix && tile.BestDistance[tile.Cursor] <= 0.5f)
+          {
+            ++tile.Cursor;
+          }
+          if (tile.Cursor >= npix)
+          {
+            writeTile(tile);
+            tile.Active = false;
+            continue;
+          }
+          tile.SeedI = tile.X0 + tile.Cursor % tile.TW;
+          tile.SeedJ = tile.Y0 + tile.Cursor / tile.TW;
+          ++tile.Cursor;
+          const int c = maxSamples;
+          tile.PX[c] = static_cast<float>(f.OX + tile.SeedI);
+          tile.PY[c] = static_cast<float>(f.OY + tile.SeedJ);
+          tile.Tex[c] = f.TextureAt(tile.SeedI, tile.SeedJ);
+          if (!f.Seed(tile.SeedI, tile.SeedJ, tile.SX, tile.SY))
+          {
+            tile.Reach[0] = tile.Reach[1] = 0;
+            tile.Stopped[0] = tile.Stopped[1] = true;
+            ServeSeed(f, L, maxSamples, tile, prefix, count);
+            continue;
+          }
+          tile.HalvesLeft = 2;
+          pending.push_back(2 * slot);
+          pending.push_back(2 * slot + 1);
+          return true;
+        }
+      };
+      for (int slot = 0; slot < Slots; ++slot)
+      {
+        nextSeed(slot);
+      }
+      for (;;)
+      {
+        int busy = 0;
+        for (int l = 0; l < Lanes; ++l)
+        {
+          if (laneTask[l] < 0 && pendingHead < pending.size())
+          {
+            const int task = laneTask[l] = pending[pendingHead++];
+            const ReuseTile& tile = tiles[task / 2];
+            tracer.Start(l, tile.PX[maxSamples], tile.PY[maxSamples], task % 2 ? -1.f : 1.f,
+              tile.SX, tile.SY, true);
+            tracer.Batch.BoxX0[l] = static_cast<float>(tile.X0 + win.OriginX) - margin;
+            tracer.Batch.BoxX1[l] = static_cast<float>(tile.X1 + win.OriginX) + margin;
+            tracer.Batch.BoxY0[l] = static_cast<float>(tile.Y0 + win.OriginY) - margin;
+            tracer.Batch.BoxY1[l] = static_cast<float>(tile.Y1 + win.OriginY) + margin;
+          }
+          busy += laneTask[l] >= 0 ? 1 : 0;
+        }
+        if (pendingHead == pending.size())
+        {
+          pending.clear();
+          pendingHead = 0;
+        }
+        if (busy == 0)
+        {
+          break;
+        }
+        tracer.Trace(f);
+        for (int l = 0; l < Lanes; ++l)
+        {
+          if (laneTask[l] < 0 || tracer.Batch.Alive[l])
           {
             continue;
           }
-          // Streamlines serving this tile read the texture only within `margin` (+ the
-          // bilinear neighbour) of it. If it is constant there, so is the LIC: fill the
-          // tile without tracing (blank paper, flat regions). Periodic windows wrap, so
-          // only Stop boundaries take the shortcut.
-          float constant = 0.f;
-          if (Bound == LICBoundary::Stop &&
-            ConstantTexture(f, x0 - static_cast<int>(margin) - 2, x1 + static_cast<int>(margin) + 2,
-              y0 - static_cast<int>(margin) - 2, y1 + static_cast<int>(margin) + 2, constant))
-          {
-            const int rx0 = std::max(x0, region.X0), rx1 = std::min(x1, region.X1);
-            const int ry0 = std::max(y0, region.Y0), ry1 = std::min(y1, region.Y1);
-            for (int j = ry0; j < ry1; ++j)
+          const int slot = laneTask[l] / 2, side = laneTask[l] % 2, sign = side ? -1 : 1;
+          laneTask[l] = -1;
+          ReuseTile& tile = tiles[slot];
+          tile.Reach[side] = tracer.Batch.Steps[l];
+          tile.Stopped[side] = tracer.Batch.Stopped[l] != 0;
+          const LICTraceBatch& b = tracer.Batch;
+          b.ForEachSample(l,
+            [&](int k, int r)
             {
-              std::fill(out + static_cast<std::int64_t>(j) * win.Width + rx0,
-                out + static_cast<std::int64_t>(j) * win.Width + std::max(rx0, rx1), constant);
-            }
-            continue;
-          }
-          best.assign(static_cast<size_t>(tw) * th, 0.f);
-          bestDistance.assign(static_cast<size_t>(tw) * th, std::numeric_limits<float>::infinity());
-          for (int j = y0; j < y1; ++j)
+              const int s = maxSamples + sign * k;
+              tile.PX[s] = b.PX[r];
+              tile.PY[s] = b.PY[r];
+              tile.Tex[s] = b.Tex[r];
+            });
+          if (--tile.HalvesLeft == 0)
           {
-            for (int i = x0; i < x1; ++i)
-            {
-              if (bestDistance[(j - y0) * tw + (i - x0)] <= 0.5f)
-              {
-                continue;
-              }
-              // Trace the long streamline; sample 0 is the seed, at index maxSamples.
-              const int c = maxSamples;
-              px[c] = static_cast<float>(f.OX + i);
-              py[c] = static_cast<float>(f.OY + j);
-              tex[c] = f.TextureAt(i, j);
-              int reach[2] = { 0, 0 };
-              bool stopped[2] = { true, true };
-              float sx, sy;
-              if (f.Seed(i, j, sx, sy))
-              {
-                for (int side = 0; side < 2; ++side)
-                {
-                  const int sign = side == 0 ? 1 : -1;
-                  float x = px[c], y = py[c], rx = sign * sx, ry = sign * sy;
-                  Cell cell = f.Locate(x, y);
-                  int traced = 0;
-                  bool physical = false;
-                  for (int k = 1; k <= maxSamples; ++k)
-                  {
-                    if (!f.template Advance<Integrator>(
-                          x, y, cell, static_cast<float>(sign), rx, ry))
-                    {
-                      physical = true;
-                      break;
-                    }
-                    if (x < gx0 - margin || x > gx1 + margin || y < gy0 - margin ||
-                      y > gy1 + margin)
-                    {
-                      // Samples this far out can no longer serve a pixel of the tile, and
-                      // those in the tile are at least L steps back: end the trace as if
-                      // the reuse length had run out.
-                      break;
-                    }
-                    const int s = c + sign * k;
-                    px[s] = x;
-                    py[s] = y;
-                    tex[s] = f.Texture(cell);
-                    traced = k;
-                  }
-                  reach[side] = traced;
-                  stopped[side] = physical;
-                }
-              }
-              const int first = c - reach[1], last = c + reach[0];
-              prefix[first] = 0.0;
-              count[first] = 0;
-              for (int s = first; s <= last; ++s)
-              {
-                const bool ok = std::isfinite(tex[s]);
-                prefix[s + 1] = prefix[s] + (ok ? tex[s] : 0.f);
-                count[s + 1] = count[s] + (ok ? 1 : 0);
-              }
-              // Samples whose full kernel was traced (or cut by a real stop) serve the
-              // pixel they fall in; each pixel keeps the sample nearest its centre.
-              auto boxValue = [&](int s)
-              {
-                const int a = std::max(first, s - L), b = std::min(last, s + L) + 1;
-                const int nv = count[b] - count[a];
-                return nv > 0 ? static_cast<float>((prefix[b] - prefix[a]) / nv) : 0.f;
-              };
-              auto serve = [&](int s)
-              {
-                const float x = px[s], y = py[s];
-                const int gi = FastFloor(x + 0.5f), gj = FastFloor(y + 0.5f);
-                int qi = gi - f.OX;
-                int qj = gj - f.OY;
-                if (Bound == LICBoundary::Periodic)
-                {
-                  qi = Wrap(qi, f.W);
-                  qj = Wrap(qj, f.H);
-                }
-                if (qi < x0 || qi >= x1 || qj < y0 || qj >= y1)
-                {
-                  return;
-                }
-                const int q = (qj - y0) * tw + (qi - x0);
-                const float ex = x - static_cast<float>(gi), ey = y - static_cast<float>(gj);
-                const float d = ex * ex + ey * ey;
-                if (d < bestDistance[q])
-                {
-                  bestDistance[q] = d;
-                  best[q] = boxValue(s);
-                }
-              };
-              const int lo = stopped[1] ? first : first + L;
-              const int hi = stopped[0] ? last : last - L;
-              for (int s = lo; s <= hi; ++s)
-              {
-                serve(s);
-              }
-            }
-          }
-          const int rx0 = std::max(x0, region.X0), rx1 = std::min(x1, region.X1);
-          const int ry0 = std::max(y0, region.Y0), ry1 = std::min(y1, region.Y1);
-          for (int j = ry0; j < ry1; ++j)
-          {
-            for (int i = rx0; i < rx1; ++i)
-            {
-              const int q = (j - y0) * tw + (i - x0);
-              out[static_cast<std::int64_t>(j) * win.Width + i] = best[q];
-            }
+            ServeSeed(f, L, maxSamples, tile, prefix, count);
+            nextSeed(slot);
           }
         }
-      });
+      }
+    };
+    for (int b = 0; b < blocks; ++b)
+    {
+      nextTile = static_cast<int>(static_cast<std::int64_t>(ntiles) * b / blocks);
+      end = static_cast<int>(static_cast<std::int64_t>(ntiles) * (b + 1) / blocks);
+      cv::parallel_for_(
+        cv::Range(0, workers),
+        [&](const cv::Range& r)
+        {
+          for (int i = r.start; i < r.end; ++i)
+          {
+            work();
+          }
+        },
+        workers);
+      if (progress && !progress(doneBefore + share * (b + 1) / blocks))
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  /// Hand the box-kernel value of every sample of `tile`'s current streamline to the
+  /// tile pixel it falls in, if it is the nearest to that pixel's centre so far.
+  static void ServeSeed(const Stepper& f, int L, int maxSamples, ReuseTile& tile,
+    std::vector<double>& prefix, std::vector<int>& count)
+  {
+    const int first = maxSamples - tile.Reach[1], last = maxSamples + tile.Reach[0];
+    prefix[first] = 0.0;
+    count[first] = 0;
+    for (int s = first; s <= last; ++s)
+    {
+      const bool ok = std::isfinite(tile.Tex[s]);
+      prefix[s + 1] = prefix[s] + (ok ? tile.Tex[s] : 0.f);
+      count[s + 1] = count[s] + (ok ? 1 : 0);
+    }
+    // Only samples whose whole kernel was traced (or cut by a real stop) serve.
+    const int lo = tile.Stopped[1] ? first : first + L;
+    const int hi = tile.Stopped[0] ? last : last - L;
+    for (int s = lo; s <= hi; ++s)
+    {
+      const float x = tile.PX[s], y = tile.PY[s];
+      const int gi = FastFloor(x + 0.5f), gj = FastFloor(y + 0.5f);
+      int qi = gi - f.OX;
+      int qj = gj - f.OY;
+      if (Bound == LICBoundary::Periodic)
+      {
+        qi = Wrap(qi, f.W);
+        qj = Wrap(qj, f.H);
+      }
+      const unsigned ti = static_cast<unsigned>(qi - tile.X0);
+      const unsigned tj = static_cast<unsigned>(qj - tile.Y0);
+      if (ti >= static_cast<unsigned>(tile.TW) || tj >= static_cast<unsigned>(tile.Y1 - tile.Y0))
+      {
+        continue; // outside the tile (the unsigned compare also catches the left and top)
+      }
+      const int q = static_cast<int>(tj) * tile.TW + static_cast<int>(ti);
+      const float ex = x - static_cast<float>(gi), ey = y - static_cast<float>(gj);
+      const float d = ex * ex + ey * ey;
+      if (d < tile.BestDistance[q])
+      {
+        tile.BestDistance[q] = d;
+        const int a = std::max(first, s - L), b = std::min(last, s + L) + 1;
+        const int nv = count[b] - count[a];
+        tile.Best[q] = nv > 0 ? static_cast<float>((prefix[b] - prefix[a]) / nv) : 0.f;
+      }
+    }
   }
 };
 
@@ -619,9 +520,12 @@ bool RunPass(const LICWindow& win, const float* vectors, const float* texture,
   FieldStepper<Mode, Bound> f{ win.Width, win.Height, vectors, texture,
     static_cast<float>(p.StepSize), p.NormalizeVectors, win.OriginX, win.OriginY };
   using Pass = LICPass<Mode, Bound, Integrator>;
-  return reuse ? Pass::Reuse(f, win, p.KernelHalfLength, p.StreamlineExtension, region, out,
+  // The AVX2 gathers index the padded window with 32-bit offsets of floats.
+  const bool simd = p.UseSIMD && LICHasAVX2() &&
+    static_cast<std::int64_t>(win.Width + 1) * (win.Height + 1) < (std::int64_t(1) << 29);
+  return reuse ? Pass::Reuse(f, win, p.KernelHalfLength, p.StreamlineExtension, region, simd, out,
                    doneBefore, share, progress)
-               : Pass::PerPixel(f, w, region, out, doneBefore, share, progress);
+               : Pass::PerPixel(f, w, region, simd, out, doneBefore, share, progress);
 }
 
 template <LICVectorMode Mode, LICBoundary Bound>
@@ -719,6 +623,11 @@ std::vector<float> LICKernelWeights(LICKernelShape shape, int halfLength)
     }
   }
   return w;
+}
+
+bool LICHasVectorizedTracer()
+{
+  return LICHasAVX2();
 }
 
 void PrepareLICVectors(float* vectors, std::int64_t count, bool normalize)

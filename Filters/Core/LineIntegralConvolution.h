@@ -90,6 +90,9 @@ struct LICParameters
   /// StreamlineReuse only: extra samples traced past the kernel at each end, i.e. how
   /// many neighbouring pixels one streamline can serve.
   int StreamlineExtension = 48;
+  /// Trace with AVX2 gathers where the CPU has them. Off: the portable tracer, which
+  /// gives the same bits (the switch exists so tests can check that).
+  bool UseSIMD = true;
 };
 
 /// Side length, in pixels, of the global tiles StreamlineReuse works in.
@@ -142,6 +145,9 @@ using LICProgress = std::function<bool(double)>;
 bool ComputeLineIntegralConvolution(const LICWindow& window, const float* vectors,
   const float* texture, const LICParameters& parameters, const LICRegion& region, float* output,
   const LICProgress& progress = LICProgress());
+
+/// True if this CPU and build trace with AVX2 gathers (see LICParameters::UseSIMD).
+bool LICHasVectorizedTracer();
 
 /**
  * Prepare a vector field for ComputeLineIntegralConvolution in place: non-finite

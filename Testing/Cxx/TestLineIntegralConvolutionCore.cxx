@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <vector>
 
 using namespace accentpencil::core;
@@ -207,6 +208,77 @@ TEST(LICCore, ThreadCountDoesNotChangeTheResult)
     cv::setNumThreads(previous);
     EXPECT_EQ(one, two) << "algorithm " << int(algorithm);
   }
+}
+
+TEST(LICCore, VectorizedTracerGivesTheSameBitsAsThePortableOne)
+{
+  // The AVX2 tracer (where the CPU has it) must round exactly like the portable one,
+  // in every mode, integrator and algorithm, with stops inside the field (a NaN patch,
+  // a zero patch, a sink) and a window whose origin is not 0.
+  Field f(150, 110,
+    [](float x, float y, float& vx, float& vy)
+    {
+      vx = -(y - 50.f) - 0.3f * (x - 70.f);
+      vy = (x - 70.f) - 0.3f * (y - 50.f);
+      if (x > 20 && x < 26 && y > 30 && y < 37)
+      {
+        vx = std::numeric_limits<float>::quiet_NaN();
+      }
+      if (x > 100 && x < 110 && y > 70 && y < 75)
+      {
+        vx = vy = 0.f;
+      }
+      if (static_cast<int>(x + y) % 7 == 0)
+      {
+        vx = -vx, vy = -vy; // sign flips: only orientation mode may ignore them
+      }
+    });
+  int compared = 0;
+  for (LICVectorMode mode : { LICVectorMode::Velocity, LICVectorMode::Orientation })
+  {
+    for (LICIntegrator integrator :
+      { LICIntegrator::Euler, LICIntegrator::RungeKutta2, LICIntegrator::RungeKutta4 })
+    {
+      for (LICAlgorithm algorithm : { LICAlgorithm::PerPixel, LICAlgorithm::StreamlineReuse })
+      {
+        for (bool normalize : { true, false })
+        {
+          LICParameters p;
+          p.VectorMode = mode;
+          p.Integrator = integrator;
+          p.Algorithm = algorithm;
+          p.NormalizeVectors = normalize;
+          p.KernelHalfLength = 12;
+          p.StepSize = 0.7;
+          std::vector<float> v = f.V;
+          PrepareLICVectors(v.data(), f.W * f.H, normalize);
+          std::vector<float> simd(f.W * f.H, -1.f), portable(f.W * f.H, -1.f);
+          const LICWindow window{ f.W, f.H, 37, -21 };
+          const LICRegion region{ 3, f.W - 5, 2, f.H - 1 };
+          ASSERT_TRUE(
+            ComputeLineIntegralConvolution(window, v.data(), f.T.data(), p, region, simd.data()));
+          p.UseSIMD = false;
+          ASSERT_TRUE(ComputeLineIntegralConvolution(
+            window, v.data(), f.T.data(), p, region, portable.data()));
+          for (size_t i = 0; i < simd.size(); ++i)
+          {
+            ASSERT_EQ(simd[i], portable[i])
+              << "pixel " << i << ", mode " << int(mode) << ", integrator " << int(integrator)
+              << ", algorithm " << int(algorithm) << ", normalize " << normalize;
+            ASSERT_FALSE(std::isnan(simd[i]));
+          }
+          ++compared;
+        }
+      }
+    }
+  }
+  EXPECT_EQ(compared, 24);
+  std::cout << "vectorized tracer on this CPU: " << (LICHasVectorizedTracer() ? "AVX2" : "none")
+            << "\n";
+#if defined(__x86_64__) && defined(__GNUC__)
+  // An x86-64 build must carry the AVX2 tracer: a CPU that has AVX2 must use it.
+  EXPECT_EQ(LICHasVectorizedTracer(), __builtin_cpu_supports("avx2") != 0);
+#endif
 }
 
 TEST(LICCore, StreamlineReuseApproximatesPerPixel)

@@ -1,0 +1,322 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The AVX2 batch tracer of LineIntegralConvolution: 16 half-streamlines as two groups of
+// eight lanes, every lookup a gather (of float pairs: a vector, two texels in a row). Compiled with
+// -mavx2 (this file only) and -ffp-contract=off, and chosen at run time, so the library still runs
+// on any x86-64. Each float operation is the one TraceLICBatchPortable does, in the same order (no
+// FMA, IEEE sqrt and division), so the two tracers give the same bits: tested.
+// Nothing inline from the shared header is called here: an -mavx2 copy of it could be
+// the one the linker keeps for the portable code.
+#include "LineIntegralConvolutionTracer.h"
+
+#include <immintrin.h>
+
+namespace accentpencil
+{
+namespace core
+{
+namespace detail
+{
+namespace
+{
+
+/// Eight lanes of a FieldStepper: the window's constants as vectors.
+struct Window8
+{
+  template <LICVectorMode Mode>
+  explicit Window8(const FieldStepper<Mode, LICBoundary::Stop>& f)
+    : V(f.V)
+    , T(f.T)
+    , S(_mm256_set1_epi32(static_cast<int>(f.S)))
+    , OX(_mm256_set1_epi32(f.OX))
+    , OY(_mm256_set1_epi32(f.OY))
+    , IMax(_mm256_set1_epi32(f.IMax))
+    , JMax(_mm256_set1_epi32(f.JMax))
+    , XMin(_mm256_set1_ps(f.XMin))
+    , YMin(_mm256_set1_ps(f.YMin))
+    , XMax(_mm256_set1_ps(f.XMax))
+    , YMax(_mm256_set1_ps(f.YMax))
+    , Step(_mm256_set1_ps(f.Step))
+    , Normalize(f.Normalize)
+    , RowFloats(static_cast<int>(2 * f.S))
+    , Stride(static_cast<int>(f.S))
+  {
+  }
+  const float* V;
+  const float* T;
+  __m256i S, OX, OY, IMax, JMax;
+  __m256 XMin, YMin, XMax, YMax, Step;
+  bool Normalize;
+  int RowFloats; ///< floats per padded vector row
+  int Stride;    ///< floats per padded texture row
+};
+
+struct Cell8
+{
+  __m256i Id;
+  __m256 Fx, Fy;
+};
+
+inline __m256 Inside(const Window8& w, __m256 x, __m256 y)
+{
+  // Ordered comparisons: NaN is outside, as in FieldStepper::Inside.
+  const __m256 inx =
+    _mm256_and_ps(_mm256_cmp_ps(x, w.XMin, _CMP_GE_OQ), _mm256_cmp_ps(x, w.XMax, _CMP_LE_OQ));
+  const __m256 iny =
+    _mm256_and_ps(_mm256_cmp_ps(y, w.YMin, _CMP_GE_OQ), _mm256_cmp_ps(y, w.YMax, _CMP_LE_OQ));
+  return _mm256_and_ps(inx, iny);
+}
+
+/// FieldStepper::Locate for the lanes in `valid`; the other lanes get the window's
+/// first cell, so that every gather stays inside the buffers.
+inline Cell8 Locate(const Window8& w, __m256 x, __m256 y, __m256 valid)
+{
+  x = _mm256_blendv_ps(w.XMin, x, valid);
+  y = _mm256_blendv_ps(w.YMin, y, valid);
+  const __m256i gx = _mm256_cvttps_epi32(_mm256_floor_ps(x));
+  const __m256i gy = _mm256_cvttps_epi32(_mm256_floor_ps(y));
+  const __m256i i0 = _mm256_min_epi32(_mm256_sub_epi32(gx, w.OX), w.IMax);
+  const __m256i j0 = _mm256_min_epi32(_mm256_sub_epi32(gy, w.OY), w.JMax);
+  Cell8 c;
+  c.Fx = _mm256_sub_ps(x, _mm256_cvtepi32_ps(_mm256_add_epi32(i0, w.OX)));
+  c.Fy = _mm256_sub_ps(y, _mm256_cvtepi32_ps(_mm256_add_epi32(j0, w.OY)));
+  c.Id = _mm256_add_epi32(_mm256_mullo_epi32(j0, w.S), i0);
+  return c;
+}
+
+inline __m256 Lerp(__m256 a, __m256 b, __m256 t)
+{
+  return _mm256_add_ps(a, _mm256_mul_ps(t, _mm256_sub_ps(b, a)));
+}
+
+/// The indices of a cell split for pair gathers: lanes (0, 1, 4, 5) and (2, 3, 6, 7), so
+/// that one shuffle of the two gathered halves puts the lanes back in order.
+struct PairIndex
+{
+  explicit PairIndex(__m256i id)
+  {
+    const __m256i p = _mm256_permutevar8x32_epi32(id, _mm256_setr_epi32(0, 1, 4, 5, 2, 3, 6, 7));
+    A = _mm256_castsi256_si128(p);
+    B = _mm256_extracti128_si256(p, 1);
+  }
+  __m128i A, B;
+};
+
+/// Two neighbouring floats per lane, (base[s * id], base[s * id + 1]) with s = Scale / 4,
+/// as one 64-bit gather per four lanes: half the loads of two float gathers.
+template <int Scale>
+inline void GatherPair(const float* base, const PairIndex& ix, __m256& first, __m256& second)
+{
+  const double* p = reinterpret_cast<const double*>(base);
+  const __m256 a = _mm256_castpd_ps(_mm256_i32gather_pd(p, ix.A, Scale));
+  const __m256 b = _mm256_castpd_ps(_mm256_i32gather_pd(p, ix.B, Scale));
+  first = _mm256_shuffle_ps(a, b, _MM_SHUFFLE(2, 0, 2, 0));
+  second = _mm256_shuffle_ps(a, b, _MM_SHUFFLE(3, 1, 3, 1));
+}
+
+inline __m256 Texture(const Window8& w, const Cell8& c)
+{
+  const PairIndex ix(c.Id);
+  __m256 t00, t10, t01, t11;
+  GatherPair<4>(w.T, ix, t00, t10);
+  GatherPair<4>(w.T + w.Stride, ix, t01, t11);
+  return Lerp(Lerp(t00, t10, c.Fx), Lerp(t01, t11, c.Fx), c.Fy);
+}
+
+/// FieldStepper::Direction: the step (dx, dy) in cell `c`, and the lanes where the
+/// vector is not zero.
+template <LICVectorMode Mode>
+inline __m256 Direction(
+  const Window8& w, const Cell8& c, __m256 sign, __m256 rx, __m256 ry, __m256& dx, __m256& dy)
+{
+  // Interleaved (vx, vy): a corner is one 64-bit pair, at 8 bytes per cell index.
+  const PairIndex ix(c.Id);
+  const float* r0 = w.V;
+  const float* r1 = w.V + w.RowFloats;
+  __m256 x00, y00, x10, y10, x01, y01, x11, y11;
+  GatherPair<8>(r0, ix, x00, y00);
+  GatherPair<8>(r0 + 2, ix, x10, y10);
+  GatherPair<8>(r1, ix, x01, y01);
+  GatherPair<8>(r1 + 2, ix, x11, y11);
+  if (Mode == LICVectorMode::Orientation)
+  {
+    const __m256 signBit = _mm256_set1_ps(-0.f);
+    auto align = [&](__m256& cx, __m256& cy)
+    {
+      const __m256 dot = _mm256_add_ps(_mm256_mul_ps(cx, rx), _mm256_mul_ps(cy, ry));
+      const __m256 flip =
+        _mm256_and_ps(_mm256_cmp_ps(dot, _mm256_setzero_ps(), _CMP_LT_OQ), signBit);
+      cx = _mm256_xor_ps(cx, flip);
+      cy = _mm256_xor_ps(cy, flip);
+    };
+    align(x00, y00);
+    align(x10, y10);
+    align(x01, y01);
+    align(x11, y11);
+  }
+  // Vertically, then horizontally: the order of the SSE2 lookup.
+  const __m256 lx = Lerp(x00, x01, c.Fy), ly = Lerp(y00, y01, c.Fy);
+  const __m256 rxv = Lerp(x10, x11, c.Fy), ryv = Lerp(y10, y11, c.Fy);
+  __m256 vx = Lerp(lx, rxv, c.Fx), vy = Lerp(ly, ryv, c.Fx);
+  if (Mode == LICVectorMode::Velocity)
+  {
+    vx = _mm256_mul_ps(vx, sign);
+    vy = _mm256_mul_ps(vy, sign);
+  }
+  const __m256 len2 = _mm256_add_ps(_mm256_mul_ps(vx, vx), _mm256_mul_ps(vy, vy));
+  const __m256 nonZero = _mm256_cmp_ps(len2, _mm256_set1_ps(1e-20f), _CMP_GT_OQ);
+  const __m256 divided = _mm256_div_ps(w.Step, _mm256_sqrt_ps(len2));
+  const __m256 scale = w.Normalize
+    ? divided
+    : _mm256_blendv_ps(w.Step, divided, _mm256_cmp_ps(len2, _mm256_set1_ps(1.f), _CMP_GT_OQ));
+  dx = _mm256_mul_ps(vx, scale);
+  dy = _mm256_mul_ps(vy, scale);
+  return nonZero;
+}
+
+/// Eight lanes of a batch and their state.
+struct Group8
+{
+  __m256 X, Y, RX, RY, Sign, Alive, Stopped;
+  __m256 BoxX0, BoxX1, BoxY0, BoxY1;
+  __m256i Steps, MaxSteps;
+  Cell8 C;
+};
+
+/// FieldStepper::Advance for the live lanes of `g`; the lanes that moved record their
+/// new position and texture sample in the ring row at (px, py, tex).
+template <LICVectorMode Mode, LICIntegrator Integrator>
+inline void Advance(const Window8& w, Group8& g, float* px, float* py, float* tex)
+{
+  const __m256 half = _mm256_set1_ps(0.5f);
+  __m256 k1x, k1y;
+  __m256 ok = _mm256_and_ps(g.Alive, Direction<Mode>(w, g.C, g.Sign, g.RX, g.RY, k1x, k1y));
+  __m256 dx = k1x, dy = k1y;
+  // A lookup at x + f * k, valid where `ok` still holds and the point is inside.
+  auto lookup = [&](__m256 f, __m256 kx, __m256 ky, __m256& outx, __m256& outy)
+  {
+    const __m256 mx = _mm256_add_ps(g.X, _mm256_mul_ps(f, kx));
+    const __m256 my = _mm256_add_ps(g.Y, _mm256_mul_ps(f, ky));
+    ok = _mm256_and_ps(ok, Inside(w, mx, my));
+    const Cell8 c = Locate(w, mx, my, ok);
+    ok = _mm256_and_ps(ok, Direction<Mode>(w, c, g.Sign, kx, ky, outx, outy));
+  };
+  if (Integrator == LICIntegrator::RungeKutta2)
+  {
+    lookup(half, k1x, k1y, dx, dy);
+  }
+  else if (Integrator == LICIntegrator::RungeKutta4)
+  {
+    __m256 k2x, k2y, k3x, k3y, k4x, k4y;
+    lookup(half, k1x, k1y, k2x, k2y);
+    lookup(half, k2x, k2y, k3x, k3y);
+    // x + k3, written as x + 1 * k3: the same rounding (1 * k is exact).
+    lookup(_mm256_set1_ps(1.f), k3x, k3y, k4x, k4y);
+    const __m256 two = _mm256_set1_ps(2.f), six = _mm256_set1_ps(6.f);
+    dx = _mm256_div_ps(
+      _mm256_add_ps(_mm256_add_ps(k1x, _mm256_mul_ps(two, _mm256_add_ps(k2x, k3x))), k4x), six);
+    dy = _mm256_div_ps(
+      _mm256_add_ps(_mm256_add_ps(k1y, _mm256_mul_ps(two, _mm256_add_ps(k2y, k3y))), k4y), six);
+  }
+  const __m256 nx = _mm256_add_ps(g.X, dx), ny = _mm256_add_ps(g.Y, dy);
+  ok = _mm256_and_ps(ok, Inside(w, nx, ny));
+  // A lane that was alive and failed a lookup or left the window stopped for real.
+  g.Stopped = _mm256_or_ps(g.Stopped, _mm256_andnot_ps(ok, g.Alive));
+  const __m256 outOfBox = _mm256_or_ps(
+    _mm256_or_ps(_mm256_cmp_ps(nx, g.BoxX0, _CMP_LT_OQ), _mm256_cmp_ps(nx, g.BoxX1, _CMP_GT_OQ)),
+    _mm256_or_ps(_mm256_cmp_ps(ny, g.BoxY0, _CMP_LT_OQ), _mm256_cmp_ps(ny, g.BoxY1, _CMP_GT_OQ)));
+  const __m256 go = _mm256_andnot_ps(outOfBox, ok);
+  const __m256i goi = _mm256_castps_si256(go);
+  g.X = _mm256_blendv_ps(g.X, nx, go);
+  g.Y = _mm256_blendv_ps(g.Y, ny, go);
+  g.RX = _mm256_blendv_ps(g.RX, dx, go);
+  g.RY = _mm256_blendv_ps(g.RY, dy, go);
+  g.C = Locate(w, g.X, g.Y, go);
+  g.Steps = _mm256_sub_epi32(g.Steps, goi); // a true lane is -1
+  g.Alive = _mm256_and_ps(go, _mm256_castsi256_ps(_mm256_cmpgt_epi32(g.MaxSteps, g.Steps)));
+  _mm256_maskstore_ps(px, goi, g.X);
+  _mm256_maskstore_ps(py, goi, g.Y);
+  _mm256_maskstore_ps(tex, goi, Texture(w, g.C));
+}
+
+Group8 Load(const LICTraceBatch& b, const Window8& w, int first)
+{
+  Group8 g;
+  g.X = _mm256_load_ps(b.X + first);
+  g.Y = _mm256_load_ps(b.Y + first);
+  g.RX = _mm256_load_ps(b.RX + first);
+  g.RY = _mm256_load_ps(b.RY + first);
+  g.Sign = _mm256_load_ps(b.Sign + first);
+  g.BoxX0 = _mm256_load_ps(b.BoxX0 + first);
+  g.BoxX1 = _mm256_load_ps(b.BoxX1 + first);
+  g.BoxY0 = _mm256_load_ps(b.BoxY0 + first);
+  g.BoxY1 = _mm256_load_ps(b.BoxY1 + first);
+  g.Steps = _mm256_load_si256(reinterpret_cast<const __m256i*>(b.Steps + first));
+  g.MaxSteps = _mm256_set1_epi32(b.MaxSteps);
+  const __m256i alive = _mm256_load_si256(reinterpret_cast<const __m256i*>(b.Alive + first));
+  g.Alive = _mm256_castsi256_ps(_mm256_and_si256(
+    _mm256_cmpgt_epi32(alive, _mm256_setzero_si256()), _mm256_cmpgt_epi32(g.MaxSteps, g.Steps)));
+  g.Stopped = _mm256_setzero_ps();
+  g.C = Locate(w, g.X, g.Y, g.Alive);
+  return g;
+}
+
+void Store(const Group8& g, LICTraceBatch& b, int first)
+{
+  _mm256_store_ps(b.X + first, g.X);
+  _mm256_store_ps(b.Y + first, g.Y);
+  _mm256_store_ps(b.RX + first, g.RX);
+  _mm256_store_ps(b.RY + first, g.RY);
+  _mm256_store_si256(reinterpret_cast<__m256i*>(b.Steps + first), g.Steps);
+  const int alive = _mm256_movemask_ps(g.Alive), stopped = _mm256_movemask_ps(g.Stopped);
+  for (int l = 0; l < 8; ++l)
+  {
+    b.Alive[first + l] = (alive >> l) & 1;
+    b.Stopped[first + l] |= (stopped >> l) & 1;
+  }
+}
+
+} // namespace
+
+template <LICVectorMode Mode, LICIntegrator Integrator>
+void TraceLICBatchAVX2(const FieldStepper<Mode, LICBoundary::Stop>& f, LICTraceBatch& b)
+{
+  static_assert(LICTraceBatch::Lanes == 16, "two groups of eight lanes");
+  if (b.MaxSteps <= 0)
+  {
+    return;
+  }
+  const Window8 w(f);
+  Group8 a = Load(b, w, 0);
+  Group8 c = Load(b, w, 8);
+  auto alive = [&]
+  { return __builtin_popcount(_mm256_movemask_ps(a.Alive) | (_mm256_movemask_ps(c.Alive) << 8)); };
+  const int aliveBefore = alive();
+  const int returnAt = b.ReturnAfterStops > 0 && aliveBefore > b.ReturnAfterStops
+    ? aliveBefore - b.ReturnAfterStops
+    : 0;
+  for (int n = aliveBefore; n > returnAt; n = alive())
+  {
+    // Two independent groups per step: while one waits for its gathers, the other runs.
+    const int row = b.Row * LICTraceBatch::Lanes;
+    b.Row = b.Row + 1 == b.MaxSteps ? 0 : b.Row + 1;
+    Advance<Mode, Integrator>(w, a, b.PX + row, b.PY + row, b.Tex + row);
+    Advance<Mode, Integrator>(w, c, b.PX + row + 8, b.PY + row + 8, b.Tex + row + 8);
+  }
+  Store(a, b, 0);
+  Store(c, b, 8);
+}
+
+#define ACCENTPENCIL_LIC_AVX2(mode, integrator)                                                    \
+  template void TraceLICBatchAVX2<LICVectorMode::mode, LICIntegrator::integrator>(                 \
+    const FieldStepper<LICVectorMode::mode, LICBoundary::Stop>&, LICTraceBatch&);
+ACCENTPENCIL_LIC_AVX2(Velocity, Euler)
+ACCENTPENCIL_LIC_AVX2(Velocity, RungeKutta2)
+ACCENTPENCIL_LIC_AVX2(Velocity, RungeKutta4)
+ACCENTPENCIL_LIC_AVX2(Orientation, Euler)
+ACCENTPENCIL_LIC_AVX2(Orientation, RungeKutta2)
+ACCENTPENCIL_LIC_AVX2(Orientation, RungeKutta4)
+#undef ACCENTPENCIL_LIC_AVX2
+
+} // namespace detail
+} // namespace core
+} // namespace accentpencil

@@ -1,0 +1,397 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file LineIntegralConvolutionTracer.h
+ * @brief Internal to LineIntegralConvolution: the streamline stepper and the batch tracer.
+ *
+ * Not installed. A streamline is a chain of dependent lookups, so one at a time the CPU
+ * mostly waits; the LIC passes therefore hand the tracer batches of independent
+ * half-streamlines (LICTraceBatch). TraceLICBatch traces them with AVX2 gathers where the
+ * CPU has them (LineIntegralConvolutionAVX2.cxx) and one by one otherwise, with the same
+ * float operations in the same order, so both give the same bits.
+ */
+#ifndef accentpencil_core_LineIntegralConvolutionTracer_h
+#define accentpencil_core_LineIntegralConvolutionTracer_h
+
+#include "LineIntegralConvolution.h"
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+namespace accentpencil
+{
+namespace core
+{
+namespace detail
+{
+
+inline int FloorDiv(int a, int b)
+{
+  return a >= 0 ? a / b : -((-a + b - 1) / b);
+}
+
+inline int Wrap(int i, int n)
+{
+  const int r = i % n;
+  return r < 0 ? r + n : r;
+}
+
+inline float WrapCoordinate(float x, int n)
+{
+  x = std::fmod(x, static_cast<float>(n));
+  return x < 0.f ? x + static_cast<float>(n) : x;
+}
+
+/// floor() for finite floats that fit an int. Without SSE4.1 std::floor is a long
+/// software sequence, and it sits in the innermost loop.
+inline int FastFloor(float x)
+{
+  const int i = static_cast<int>(x);
+  return x < static_cast<float>(i) ? i - 1 : i;
+}
+
+/// A bilinear lookup: the padded index of the lower-left corner and the fractions.
+struct Cell
+{
+  std::int64_t Id;
+  float Fx, Fy;
+};
+
+/// Bilinear sampling of the window, and one integration step along the field.
+/// Templated on what changes the inner loop, so the hot path has no mode branches.
+template <LICVectorMode Mode, LICBoundary Bound>
+struct FieldStepper
+{
+  FieldStepper(
+    int w, int h, const float* v, const float* t, float step, bool normalize, int ox, int oy)
+    : W(w)
+    , H(h)
+    , S(w + 1)
+    , V(v)
+    , T(t)
+    , Step(step)
+    , Normalize(normalize)
+    , OX(ox)
+    , OY(oy)
+    , XMin(static_cast<float>(ox))
+    , YMin(static_cast<float>(oy))
+    , XMax(static_cast<float>(ox + w - 1))
+    , YMax(static_cast<float>(oy + h - 1))
+    , IMax(std::max(w - 2, 0))
+    , JMax(std::max(h - 2, 0))
+  {
+  }
+
+  int W, H;
+  std::int64_t S; ///< row stride of the padded buffers (see PadWindow)
+  const float* V; ///< padded vectors, interleaved
+  const float* T; ///< padded texture
+  float Step;
+  bool Normalize;
+  /// Global index of window pixel (0, 0). Positions are kept in global coordinates so
+  /// that every piece of an image does exactly the same float arithmetic as the whole.
+  int OX, OY;
+  float XMin, YMin, XMax, YMax; ///< the window in global coordinates
+  int IMax, JMax;               ///< the last lower-left corner of a bilinear cell
+
+  /// True if (x, y) may be sampled: inside the window (Stop), always (Periodic).
+  /// Comparisons with NaN are false, so NaN positions are outside.
+  inline bool Inside(float x, float y) const
+  {
+    return Bound == LICBoundary::Periodic || (x >= XMin && y >= YMin && x <= XMax && y <= YMax);
+  }
+
+  /// The bilinear cell of (x, y), which must be Inside.
+  inline Cell Locate(float x, float y) const
+  {
+    Cell c;
+    if (Bound == LICBoundary::Periodic)
+    {
+      x = WrapCoordinate(x - OX, W); // the window is the whole domain here
+      y = WrapCoordinate(y - OY, H);
+      const int i0 = std::min(static_cast<int>(x), W - 1);
+      const int j0 = std::min(static_cast<int>(y), H - 1);
+      c.Fx = x - i0;
+      c.Fy = y - j0;
+      c.Id = j0 * S + i0;
+      return c;
+    }
+    const int i0 = std::min(FastFloor(x) - OX, IMax);
+    const int j0 = std::min(FastFloor(y) - OY, JMax);
+    c.Fx = x - static_cast<float>(i0 + OX);
+    c.Fy = y - static_cast<float>(j0 + OY);
+    c.Id = j0 * S + i0;
+    return c;
+  }
+
+  inline float Texture(const Cell& c) const
+  {
+    const float* r0 = T + c.Id;
+    const float* r1 = r0 + S;
+    const float a = r0[0] + c.Fx * (r0[1] - r0[0]);
+    const float b = r1[0] + c.Fx * (r1[1] - r1[0]);
+    return a + c.Fy * (b - a);
+  }
+
+  /// The texture at window pixel (i, j).
+  inline float TextureAt(int i, int j) const { return T[j * S + i]; }
+
+  /// The step vector in cell `c`: `sign` orients a velocity field (+1 forward, -1
+  /// backward); an orientation field is flipped to agree with (rx, ry) instead.
+  /// False at a zero vector.
+  inline bool Direction(const Cell& c, float sign, float rx, float ry, float& dx, float& dy) const
+  {
+    // Rows of the cell: (x00 y00 x10 y10) and (x01 y01 x11 y11), interpolated
+    // vertically, then horizontally.
+    float vx, vy;
+#if defined(__SSE2__)
+    __m128 lo = _mm_loadu_ps(V + 2 * c.Id);
+    __m128 hi = _mm_loadu_ps(V + 2 * (c.Id + S));
+    if (Mode == LICVectorMode::Orientation)
+    {
+      // A line field has no sign: align every corner with the reference direction
+      // before interpolating, or opposite corners would cancel.
+      const __m128 r = _mm_setr_ps(rx, ry, rx, ry);
+      const __m128 signBit = _mm_set1_ps(-0.f);
+      auto align = [&](__m128 row)
+      {
+        const __m128 p = _mm_mul_ps(row, r);
+        const __m128 dot = _mm_add_ps(p, _mm_shuffle_ps(p, p, _MM_SHUFFLE(2, 3, 0, 1)));
+        return _mm_xor_ps(row, _mm_and_ps(_mm_cmplt_ps(dot, _mm_setzero_ps()), signBit));
+      };
+      lo = align(lo);
+      hi = align(hi);
+    }
+    const __m128 col = _mm_add_ps(lo, _mm_mul_ps(_mm_set1_ps(c.Fy), _mm_sub_ps(hi, lo)));
+    const __m128 right = _mm_movehl_ps(col, col);
+    const __m128 v = _mm_add_ps(col, _mm_mul_ps(_mm_set1_ps(c.Fx), _mm_sub_ps(right, col)));
+    vx = _mm_cvtss_f32(v);
+    vy = _mm_cvtss_f32(_mm_shuffle_ps(v, v, _MM_SHUFFLE(1, 1, 1, 1)));
+#else
+    float lo[4], hi[4];
+    std::copy(V + 2 * c.Id, V + 2 * c.Id + 4, lo);
+    std::copy(V + 2 * (c.Id + S), V + 2 * (c.Id + S) + 4, hi);
+    if (Mode == LICVectorMode::Orientation)
+    {
+      for (float* row : { lo, hi })
+      {
+        for (int k = 0; k < 4; k += 2)
+        {
+          if (row[k] * rx + row[k + 1] * ry < 0.f)
+          {
+            row[k] = -row[k];
+            row[k + 1] = -row[k + 1];
+          }
+        }
+      }
+    }
+    float col[4];
+    for (int k = 0; k < 4; ++k)
+    {
+      col[k] = lo[k] + c.Fy * (hi[k] - lo[k]);
+    }
+    vx = col[0] + c.Fx * (col[2] - col[0]);
+    vy = col[1] + c.Fx * (col[3] - col[1]);
+#endif
+    if (Mode == LICVectorMode::Velocity)
+    {
+      vx *= sign;
+      vy *= sign;
+    }
+    const float len2 = vx * vx + vy * vy;
+    if (!(len2 > 1e-20f))
+    {
+      return false;
+    }
+    float scale = Step;
+    if (this->Normalize || len2 > 1.f)
+    {
+      scale /= std::sqrt(len2);
+    }
+    dx = vx * scale;
+    dy = vy * scale;
+    return true;
+  }
+
+  /// The step vector at (x, y); false outside the domain or at a zero vector.
+  inline bool DirectionAt(
+    float x, float y, float sign, float rx, float ry, float& dx, float& dy) const
+  {
+    return Inside(x, y) && Direction(Locate(x, y), sign, rx, ry, dx, dy);
+  }
+
+  /// Advance (x, y), whose cell is `cell`, by one step; (rx, ry) is the last step's
+  /// direction. On success `cell` is the new position's, ready for its texture sample
+  /// and the next step, so each position is located once.
+  template <LICIntegrator Integrator>
+  inline bool Advance(float& x, float& y, Cell& cell, float sign, float& rx, float& ry) const
+  {
+    float k1x, k1y;
+    if (!Direction(cell, sign, rx, ry, k1x, k1y))
+    {
+      return false;
+    }
+    float dx = k1x, dy = k1y;
+    if (Integrator == LICIntegrator::RungeKutta2)
+    {
+      if (!DirectionAt(x + 0.5f * k1x, y + 0.5f * k1y, sign, k1x, k1y, dx, dy))
+      {
+        return false;
+      }
+    }
+    else if (Integrator == LICIntegrator::RungeKutta4)
+    {
+      float k2x, k2y, k3x, k3y, k4x, k4y;
+      if (!DirectionAt(x + 0.5f * k1x, y + 0.5f * k1y, sign, k1x, k1y, k2x, k2y) ||
+        !DirectionAt(x + 0.5f * k2x, y + 0.5f * k2y, sign, k2x, k2y, k3x, k3y) ||
+        !DirectionAt(x + k3x, y + k3y, sign, k3x, k3y, k4x, k4y))
+      {
+        return false;
+      }
+      dx = (k1x + 2.f * (k2x + k3x) + k4x) / 6.f;
+      dy = (k1y + 2.f * (k2y + k3y) + k4y) / 6.f;
+    }
+    const float nx = x + dx, ny = y + dy;
+    if (!Inside(nx, ny))
+    {
+      return false;
+    }
+    x = nx;
+    y = ny;
+    rx = dx;
+    ry = dy;
+    cell = Locate(nx, ny);
+    return true;
+  }
+
+  /// The first direction at a pixel centre, or false for a zero vector. An
+  /// orientation is made canonical (x > 0, or x == 0 and y > 0) so the result does
+  /// not depend on the sign stored at the seed.
+  inline bool Seed(int i, int j, float& rx, float& ry) const
+  {
+    const float* c = V + 2 * (j * S + i);
+    rx = c[0];
+    ry = c[1];
+    if (!(rx * rx + ry * ry > 1e-20f))
+    {
+      return false;
+    }
+    if (Mode == LICVectorMode::Orientation && (rx < 0.f || (rx == 0.f && ry < 0.f)))
+    {
+      rx = -rx;
+      ry = -ry;
+    }
+    return true;
+  }
+};
+
+/**
+ * Lanes of half-streamlines traced in lockstep, resumable: a caller starts a lane,
+ * traces, collects the lanes that ended, starts new ones in their place and traces
+ * again, so the lanes stay busy although streamlines end after very different lengths.
+ *
+ * Lane l runs from (X[l], Y[l]), a position inside the window, with previous direction
+ * (RX[l], RY[l]) (what an orientation field is aligned with) and orientation Sign[l]
+ * (+1 forward, -1 backward), while Alive[l]. It ends at a real stop (zero or NaN vector,
+ * the window edge: Stopped[l] = 1), when it leaves its box [BoxX0, BoxX1] x [BoxY0,
+ * BoxY1] (that position is not recorded; Stopped stays 0) or after MaxSteps steps. The
+ * tracer changes only lanes that are alive: X, Y, RX, RY continue, Steps counts.
+ *
+ * Samples go to a ring of MaxSteps rows of Lanes columns: the k-th position (k = 1..
+ * Steps[l]) of lane l and the texture there are in row (First[l] + k - 1) % MaxSteps,
+ * column l. A caller starting a lane sets First[l] = Row, the ring row written next.
+ */
+struct LICTraceBatch
+{
+  static constexpr int Lanes = 16; ///< two AVX2 vectors, traced interleaved
+  int MaxSteps = 0;
+  /// Return once this many lanes ended in the call (0: only when every lane has).
+  int ReturnAfterStops = 0;
+  int Row = 0;
+  alignas(32) float X[Lanes];
+  alignas(32) float Y[Lanes];
+  alignas(32) float RX[Lanes];
+  alignas(32) float RY[Lanes];
+  alignas(32) float Sign[Lanes];
+  alignas(32) float BoxX0[Lanes];
+  alignas(32) float BoxX1[Lanes];
+  alignas(32) float BoxY0[Lanes];
+  alignas(32) float BoxY1[Lanes];
+  alignas(32) int Alive[Lanes];
+  alignas(32) int Steps[Lanes];
+  alignas(32) int Stopped[Lanes];
+  int First[Lanes];
+  /// The ring, MaxSteps * Lanes floats each, owned by the caller.
+  float* PX = nullptr;
+  float* PY = nullptr;
+  float* Tex = nullptr;
+
+  /// Calls visit(k, index) for the samples k = 1..Steps[lane] of `lane`, where index is
+  /// the sample's place in PX, PY and Tex.
+  template <typename Visit>
+  void ForEachSample(int lane, const Visit& visit) const
+  {
+    for (int k = 1, row = First[lane]; k <= Steps[lane]; ++k)
+    {
+      visit(k, row * Lanes + lane);
+      row = row + 1 == MaxSteps ? 0 : row + 1;
+    }
+  }
+};
+
+/// Trace every live lane of `batch` to its end, one after the other (any mode,
+/// boundary and integrator).
+template <LICVectorMode Mode, LICBoundary Bound, LICIntegrator Integrator>
+void TraceLICBatchPortable(const FieldStepper<Mode, Bound>& f, LICTraceBatch& b)
+{
+  for (int l = 0; l < LICTraceBatch::Lanes; ++l)
+  {
+    if (!b.Alive[l])
+    {
+      continue;
+    }
+    float x = b.X[l], y = b.Y[l], rx = b.RX[l], ry = b.RY[l];
+    const float sign = b.Sign[l];
+    Cell cell = f.Locate(x, y);
+    while (b.Steps[l] < b.MaxSteps)
+    {
+      if (!f.template Advance<Integrator>(x, y, cell, sign, rx, ry))
+      {
+        b.Stopped[l] = 1;
+        break;
+      }
+      if (x < b.BoxX0[l] || x > b.BoxX1[l] || y < b.BoxY0[l] || y > b.BoxY1[l])
+      {
+        break;
+      }
+      const int s = ((b.First[l] + b.Steps[l]++) % b.MaxSteps) * LICTraceBatch::Lanes + l;
+      b.PX[s] = x;
+      b.PY[s] = y;
+      b.Tex[s] = f.Texture(cell);
+    }
+    b.X[l] = x;
+    b.Y[l] = y;
+    b.RX[l] = rx;
+    b.RY[l] = ry;
+    b.Alive[l] = 0;
+  }
+}
+
+/// True if this CPU runs the AVX2 tracer (checked once).
+bool LICHasAVX2();
+
+/// The AVX2 tracer, defined for Boundary::Stop and windows of fewer than 2^30 padded
+/// pixels; bit-identical to TraceLICBatchPortable. Only call it if LICHasAVX2().
+template <LICVectorMode Mode, LICIntegrator Integrator>
+void TraceLICBatchAVX2(const FieldStepper<Mode, LICBoundary::Stop>& f, LICTraceBatch& b);
+
+} // namespace detail
+} // namespace core
+} // namespace accentpencil
+
+#endif
