@@ -185,7 +185,7 @@ public:
   ///@{
   /**
    * STREAMLINE_REUSE only: samples traced past the kernel at each end of a streamline,
-   * i.e. how many pixels along it one streamline serves. Default 48.
+   * i.e. how many pixels along it one streamline serves. Default 96.
    */
   vtkSetClampMacro(StreamlineExtension, int, 0, 10000);
   vtkGetMacro(StreamlineExtension, int);
@@ -235,7 +235,7 @@ protected:
   int Boundary = STOP;
   int ContrastEnhancement = NO_ENHANCEMENT;
   int Algorithm = PER_PIXEL;
-  int StreamlineExtension = 48;
+  int StreamlineExtension = 96;
   int Seed = 1;
   char* OutputArrayName = nullptr;
   int NumberOfThreads = 0;

@@ -138,12 +138,12 @@
         <Documentation>Per Pixel (default): every pixel integrates its own streamline. Streamline Reuse: FastLIC (Stalling and Hege 1995), long streamlines serve every pixel they cross with a running box sum; much faster for long kernels, a close approximation; Box kernel only.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="StreamlineExtension" label="Streamline Extension" command="SetStreamlineExtension"
-                         number_of_elements="1" default_values="48" panel_visibility="advanced">
+                         number_of_elements="1" default_values="96" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="256"/>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Algorithm" value="1"/>
         </Hints>
-        <Documentation>Streamline Reuse only: samples traced past the kernel at each end, i.e. how many pixels one streamline serves. Default 48.</Documentation>
+        <Documentation>Streamline Reuse only: samples traced past the kernel at each end, i.e. how many pixels one streamline serves. Default 96.</Documentation>
       </IntVectorProperty>
       <StringVectorProperty name="OutputArrayName" label="Output Array Name" command="SetOutputArrayName"
                             number_of_elements="1" default_values="LIC" panel_visibility="advanced">

@@ -89,7 +89,7 @@ struct LICParameters
   int Iterations = 1; ///< LIC applied again to its own result (>= 1)
   /// StreamlineReuse only: extra samples traced past the kernel at each end, i.e. how
   /// many neighbouring pixels one streamline can serve.
-  int StreamlineExtension = 48;
+  int StreamlineExtension = 96;
   /// Trace with AVX2 gathers where the CPU has them. Off: the portable tracer, which
   /// gives the same bits (the switch exists so tests can check that).
   bool UseSIMD = true;
