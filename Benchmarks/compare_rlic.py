@@ -1,0 +1,94 @@
+# SPDX-License-Identifier: BSD-3-Clause
+"""Side by side on one machine: rlic (DESIGN.md's LIC anchor) and vtkLineIntegralConvolution.
+
+rlic is not a dependency of AccentPencil; install it next to the system VTK for this
+comparison only:
+
+    /usr/bin/python3 -m venv --system-site-packages /tmp/rlic-venv
+    /tmp/rlic-venv/bin/pip install --no-deps rlic
+    PYTHONPATH=build/lib/python3.11/dist-packages \
+        /tmp/rlic-venv/bin/python Benchmarks/compare_rlic.py [--repeat N]
+
+Both run the same vortex field (the one accentpencil-benchmark uses) and a box kernel
+of 11, 21, 41 and 81 samples, on a uniform noise texture, each called from Python with
+its own conversion costs included (rlic: the numpy call; ours: the VTK filter update,
+noise made inside). Medians of N runs. rlic runs one thread, nearest-pixel stepping;
+ours RK2 with bilinear sampling, per pixel and with streamline reuse, on 1 and 2 threads.
+"""
+import argparse
+import statistics
+import time
+
+import numpy as np
+from vtkmodules.util import numpy_support
+from vtkmodules.vtkCommonDataModel import vtkImageData
+
+from accentpencil import vtkLineIntegralConvolution
+
+try:
+    import rlic
+except ImportError:  # the comparison still prints our side
+    rlic = None
+
+
+def vortex(width, height):
+    j, i = np.mgrid[0:height, 0:width].astype(np.float64)
+    x, y = i - 0.5 * width, j - 0.5 * height
+    return (-y - 0.2 * x).astype(np.float32), (x - 0.2 * y).astype(np.float32)
+
+
+def median_ms(repeat, run):
+    run()  # warm-up
+    times = []
+    for _ in range(repeat):
+        start = time.perf_counter()
+        run()
+        times.append(time.perf_counter() - start)
+    return 1e3 * statistics.median(times)
+
+
+def row(what, width, height, kernel, ms):
+    print(f"{what:52s} {width:5d}x{height:<5d} box {kernel:2d}  {ms:8.1f} ms"
+          f"  {width * height / (ms * 1e3):6.2f} Mpixel/s")
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--repeat", type=int, default=5)
+    args = parser.parse_args()
+    rng = np.random.default_rng(0)
+    for width, height in ((962, 642), (1024, 1024)):
+        u, v = vortex(width, height)
+        texture = rng.random((height, width), dtype=np.float32)
+        image = vtkImageData()
+        image.SetDimensions(width, height, 1)
+        vectors = numpy_support.numpy_to_vtk(
+            np.stack([u.ravel(), v.ravel(), np.zeros(u.size, np.float32)], axis=1), deep=1)
+        vectors.SetName("Velocity")
+        image.GetPointData().SetVectors(vectors)
+        for kernel in (11, 21, 41, 81):
+            if rlic is not None:
+                weights = np.ones(kernel, dtype=np.float32)
+                row("rlic 0.5 (1 thread, nearest pixel)", width, height, kernel,
+                    median_ms(args.repeat,
+                              lambda: rlic.convolve(texture, u, v, kernel=weights)))
+            for algorithm, name in ((0, "per pixel"), (1, "streamline reuse")):
+                for threads in (1, 2):
+                    lic = vtkLineIntegralConvolution()
+                    lic.SetInputData(image)
+                    lic.SetKernelHalfLength(kernel // 2)
+                    lic.SetAlgorithm(algorithm)
+                    lic.SetNumberOfThreads(threads)
+
+                    def run():
+                        lic.Modified()
+                        lic.Update()
+
+                    row(f"AccentPencil RK2 bilinear, {name}, {threads} th", width, height,
+                        kernel, median_ms(args.repeat, run))
+    if rlic is None:
+        print("rlic is not installed: see the instructions at the top of this file")
+
+
+if __name__ == "__main__":
+    main()
