@@ -216,8 +216,8 @@ void BenchmarkDrawing(int width, int height, int repeat, int threads, int licAlg
   cv::Mat grey, colour;
   const double sketch = MedianMilliseconds(repeat, [&] { cv::pencilSketch(bgr, grey, colour); });
   Row("cv::pencilSketch (no accentuation)", width, height, "defaults", threads, sketch);
-  std::printf("%-34s %5dx%-5d peak resident memory so far: %.0f MB\n", "", width, height,
-    PeakMegabytes());
+  std::printf(
+    "%-34s %5dx%-5d peak resident memory so far: %.0f MB\n", "", width, height, PeakMegabytes());
 }
 
 } // namespace

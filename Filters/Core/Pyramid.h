@@ -40,7 +40,8 @@ cv::Mat BlendLayersByDrawMap(const std::vector<cv::Mat>& layers, const cv::Mat& 
  * grown by `margin` layer pixels and clipped; an empty Rect if the layer is not used.
  * Computing a layer only there gives the same blend: its weight is 0 everywhere else.
  */
-cv::Rect LayerSupport(const cv::Mat& drawMap, int depth, int n, const cv::Size& layerSize, int margin);
+cv::Rect LayerSupport(
+  const cv::Mat& drawMap, int depth, int n, const cv::Size& layerSize, int margin);
 
 } // namespace core
 } // namespace accentpencil

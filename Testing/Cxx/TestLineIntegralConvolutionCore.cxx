@@ -399,7 +399,8 @@ TEST(LICCore, InputReachCoversTheKernel)
   p.Iterations = 3;
   EXPECT_GE(LICInputReach(p), 3 * 16);
   p.Algorithm = LICAlgorithm::StreamlineReuse;
-  EXPECT_GE(LICInputReach(p), 3 * (static_cast<int>((10 + p.StreamlineExtension) * 1.5) + LICReuseTileSize));
+  EXPECT_GE(LICInputReach(p),
+    3 * (static_cast<int>((10 + p.StreamlineExtension) * 1.5) + LICReuseTileSize));
 }
 
 TEST(LICCore, ContrastEnhancementSpansTheUnitInterval)
