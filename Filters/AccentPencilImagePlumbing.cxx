@@ -32,7 +32,8 @@ namespace
 struct PlaneVectorsWorker
 {
   template <typename ArrayT>
-  void operator()(ArrayT* array, const ImagePlane& plane, const double spacing[3], float* out)
+  void operator()(
+    ArrayT* array, const ImagePlane& plane, const double spacing[3], float* out, bool parallel)
   {
     const auto tuples = vtk::DataArrayTupleRange(array);
     const int nc = array->GetNumberOfComponents();
@@ -40,12 +41,29 @@ struct PlaneVectorsWorker
     const int cb = nc == 2 ? 1 : plane.Axes[1];
     const double sa = spacing[plane.Axes[0]] != 0.0 ? 1.0 / spacing[plane.Axes[0]] : 1.0;
     const double sb = spacing[plane.Axes[1]] != 0.0 ? 1.0 / spacing[plane.Axes[1]] : 1.0;
-    vtkIdType i = 0;
-    for (const auto tuple : tuples)
+    // In parallel blocks: at 962 x 642 this copy alone took 3.4 ms on one thread. Only
+    // typed arrays: the generic vtkDataArray API may use a shared tuple buffer.
+    constexpr vtkIdType block = 16384;
+    const vtkIdType n = tuples.size();
+    const int blocks = static_cast<int>((n + block - 1) / block);
+    auto copy = [&](const cv::Range& r)
     {
-      out[2 * i] = static_cast<float>(static_cast<double>(tuple[ca]) * sa);
-      out[2 * i + 1] = static_cast<float>(static_cast<double>(tuple[cb]) * sb);
-      ++i;
+      const vtkIdType end = std::min(n, block * r.end);
+      vtkIdType i = block * r.start;
+      for (const auto tuple : vtk::DataArrayTupleRange(array, i, end))
+      {
+        out[2 * i] = static_cast<float>(static_cast<double>(tuple[ca]) * sa);
+        out[2 * i + 1] = static_cast<float>(static_cast<double>(tuple[cb]) * sb);
+        ++i;
+      }
+    };
+    if (parallel)
+    {
+      cv::parallel_for_(cv::Range(0, blocks), copy);
+    }
+    else
+    {
+      copy(cv::Range(0, blocks));
     }
   }
 };
@@ -147,9 +165,9 @@ void ExtractPlaneVectors(vtkDataArray* array, const ImagePlane& plane, const dou
 {
   vectors.resize(2 * static_cast<size_t>(array->GetNumberOfTuples()));
   PlaneVectorsWorker worker;
-  if (!vtkArrayDispatch::Dispatch::Execute(array, worker, plane, spacing, vectors.data()))
+  if (!vtkArrayDispatch::Dispatch::Execute(array, worker, plane, spacing, vectors.data(), true))
   {
-    worker(array, plane, spacing, vectors.data()); // generic vtkDataArray API fallback
+    worker(array, plane, spacing, vectors.data(), false); // generic vtkDataArray API fallback
   }
 }
 

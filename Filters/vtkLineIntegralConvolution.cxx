@@ -215,15 +215,33 @@ int vtkLineIntegralConvolution::RequestData(
   {
     region = core::LICRegion{ 0, window.Width, 0, window.Height }; // for global statistics
   }
-  std::vector<float> lic(texture.size(), 0.f);
+  // The LIC goes straight into the output array unless the output is a crop of the
+  // (padded) input window.
+  const char* name = this->OutputArrayName ? this->OutputArrayName : "LIC";
+  const bool crop = !std::equal(inExt, inExt + 6, outExt);
+  vtkSmartPointer<vtkFloatArray> result;
+  std::vector<float> padded;
+  float* lic = nullptr;
+  if (crop)
+  {
+    padded.assign(texture.size(), 0.f);
+    lic = padded.data();
+  }
+  else
+  {
+    result = vtkSmartPointer<vtkFloatArray>::New();
+    result->SetName(name);
+    result->SetNumberOfTuples(static_cast<vtkIdType>(texture.size()));
+    lic = result->GetPointer(0);
+  }
   this->UpdateProgress(0.0);
-  const bool done = core::ComputeLineIntegralConvolution(window, field.data(), texture.data(), p,
-    region, lic.data(),
-    [this](double f)
-    {
-      this->UpdateProgress(f);
-      return !this->GetAbortExecute();
-    });
+  const bool done =
+    core::ComputeLineIntegralConvolution(window, field.data(), texture.data(), p, region, lic,
+      [this](double f)
+      {
+        this->UpdateProgress(f);
+        return !this->GetAbortExecute();
+      });
   if (!done)
   {
     if (!this->GetAbortExecute())
@@ -236,11 +254,13 @@ int vtkLineIntegralConvolution::RequestData(
   if (this->ContrastEnhancement != NO_ENHANCEMENT)
   {
     // Statistics of the whole image (RequestUpdateExtent asked for it), not the piece.
-    core::EnhanceContrast(lic.data(), static_cast<std::int64_t>(lic.size()),
+    core::EnhanceContrast(lic, static_cast<std::int64_t>(texture.size()),
       static_cast<core::ContrastEnhancement>(this->ContrastEnhancement));
   }
-  vtkSmartPointer<vtkFloatArray> result = plumbing::CropToFloatArray(
-    this->OutputArrayName ? this->OutputArrayName : "LIC", lic.data(), inExt, outExt);
+  if (crop)
+  {
+    result = plumbing::CropToFloatArray(name, lic, inExt, outExt);
+  }
   output->GetPointData()->AddArray(result);
   output->GetPointData()->SetActiveScalars(result->GetName());
   this->UpdateProgress(1.0);

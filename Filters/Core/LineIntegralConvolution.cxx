@@ -8,6 +8,7 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <memory>
 
 namespace accentpencil
 {
@@ -37,10 +38,14 @@ using namespace detail;
  * (S = W + 1): no edge cases, and each row pair is one contiguous load.
  */
 void PadWindow(
-  const float* src, int W, int H, int components, bool periodic, std::vector<float>& dst)
+  const float* src, int W, int H, int components, bool periodic, std::unique_ptr<float[]>& dst)
 {
   const std::int64_t S = W + 1;
-  dst.resize(static_cast<size_t>(S) * (H + 1) * components);
+  if (!dst)
+  {
+    // Every element is written below: no zeroing (std::vector would) of a buffer this big.
+    dst.reset(new float[static_cast<size_t>(S) * (H + 1) * components]);
+  }
   cv::parallel_for_(cv::Range(0, H + 1),
     [&](const cv::Range& rows)
     {
@@ -48,7 +53,7 @@ void PadWindow(
       {
         const int sj = j < H ? j : (periodic ? 0 : H - 1);
         const float* in = src + static_cast<std::int64_t>(sj) * W * components;
-        float* out = dst.data() + j * S * components;
+        float* out = dst.get() + j * S * components;
         std::copy(in, in + static_cast<std::int64_t>(W) * components, out);
         const float* extra = in + (periodic ? 0 : static_cast<std::int64_t>(W - 1) * components);
         std::copy(extra, extra + components, out + static_cast<std::int64_t>(W) * components);
@@ -240,7 +245,10 @@ struct LICPass
     int HalvesLeft = 0;       ///< halves of the streamline still being traced
     int Reach[2] = { 0, 0 };  ///< samples traced forward, backward
     bool Stopped[2] = { true, true };
-    std::vector<float> PX, PY, Tex; ///< the streamline, the seed at index L + M
+    /// The streamline, the seed at index L + M: per sample the texture, the tile pixel
+    /// it falls in (-1: outside the tile) and its squared distance to that centre.
+    std::vector<float> Tex, Distance;
+    std::vector<int> Pixel;
     std::vector<float> Best, BestDistance;
   };
 
@@ -253,7 +261,7 @@ struct LICPass
   static bool Reuse(const Stepper& f, const LICWindow& win, int L, int M, const LICRegion& region,
     bool simd, float* out, double doneBefore, double share, const LICProgress& progress)
   {
-    constexpr int Slots = 12;
+    constexpr int Slots = 24;
     const int T = LICReuseTileSize;
     const int tx0 = FloorDiv(win.OriginX + region.X0, T);
     const int tx1 = FloorDiv(win.OriginX + region.X1 - 1, T) + 1;
@@ -326,13 +334,13 @@ struct LICPass
     auto work = [&]()
     {
       Tracer tracer(maxSamples, simd);
-      tracer.Batch.ReturnAfterStops = 4;
+      tracer.Batch.ReturnAfterStops = 2;
       std::vector<ReuseTile> tiles(Slots);
       for (ReuseTile& tile : tiles)
       {
-        tile.PX.resize(2 * maxSamples + 1);
-        tile.PY.resize(2 * maxSamples + 1);
         tile.Tex.resize(2 * maxSamples + 1);
+        tile.Distance.resize(2 * maxSamples + 1);
+        tile.Pixel.resize(2 * maxSamples + 1);
       }
       std::vector<double> prefix(2 * maxSamples + 2);
       std::vector<int> count(2 * maxSamples + 2);
@@ -366,9 +374,9 @@ struct LICPass
           tile.SeedJ = tile.Y0 + tile.Cursor / tile.TW;
           ++tile.Cursor;
           const int c = maxSamples;
-          tile.PX[c] = static_cast<float>(f.OX + tile.SeedI);
-          tile.PY[c] = static_cast<float>(f.OY + tile.SeedJ);
           tile.Tex[c] = f.TextureAt(tile.SeedI, tile.SeedJ);
+          tile.Pixel[c] = tile.Cursor - 1;
+          tile.Distance[c] = 0.f;
           if (!f.Seed(tile.SeedI, tile.SeedJ, tile.SX, tile.SY))
           {
             tile.Reach[0] = tile.Reach[1] = 0;
@@ -395,8 +403,8 @@ struct LICPass
           {
             const int task = laneTask[l] = pending[pendingHead++];
             const ReuseTile& tile = tiles[task / 2];
-            tracer.Start(l, tile.PX[maxSamples], tile.PY[maxSamples], task % 2 ? -1.f : 1.f,
-              tile.SX, tile.SY, true);
+            tracer.Start(l, static_cast<float>(f.OX + tile.SeedI),
+              static_cast<float>(f.OY + tile.SeedJ), task % 2 ? -1.f : 1.f, tile.SX, tile.SY, true);
             tracer.Batch.BoxX0[l] = static_cast<float>(tile.X0 + win.OriginX) - margin;
             tracer.Batch.BoxX1[l] = static_cast<float>(tile.X1 + win.OriginX) + margin;
             tracer.Batch.BoxY0[l] = static_cast<float>(tile.Y0 + win.OriginY) - margin;
@@ -430,9 +438,8 @@ struct LICPass
             [&](int k, int r)
             {
               const int s = maxSamples + sign * k;
-              tile.PX[s] = b.PX[r];
-              tile.PY[s] = b.PY[r];
               tile.Tex[s] = b.Tex[r];
+              tile.Pixel[s] = TilePixel(f, tile, b.PX[r], b.PY[r], tile.Distance[s]);
             });
           if (--tile.HalvesLeft == 0)
           {
@@ -483,32 +490,37 @@ struct LICPass
     const int hi = tile.Stopped[0] ? last : last - L;
     for (int s = lo; s <= hi; ++s)
     {
-      const float x = tile.PX[s], y = tile.PY[s];
-      const int gi = FastFloor(x + 0.5f), gj = FastFloor(y + 0.5f);
-      int qi = gi - f.OX;
-      int qj = gj - f.OY;
-      if (Bound == LICBoundary::Periodic)
+      const int q = tile.Pixel[s];
+      if (q >= 0 && tile.Distance[s] < tile.BestDistance[q])
       {
-        qi = Wrap(qi, f.W);
-        qj = Wrap(qj, f.H);
-      }
-      const unsigned ti = static_cast<unsigned>(qi - tile.X0);
-      const unsigned tj = static_cast<unsigned>(qj - tile.Y0);
-      if (ti >= static_cast<unsigned>(tile.TW) || tj >= static_cast<unsigned>(tile.Y1 - tile.Y0))
-      {
-        continue; // outside the tile (the unsigned compare also catches the left and top)
-      }
-      const int q = static_cast<int>(tj) * tile.TW + static_cast<int>(ti);
-      const float ex = x - static_cast<float>(gi), ey = y - static_cast<float>(gj);
-      const float d = ex * ex + ey * ey;
-      if (d < tile.BestDistance[q])
-      {
-        tile.BestDistance[q] = d;
+        tile.BestDistance[q] = tile.Distance[s];
         const int a = std::max(first, s - L), b = std::min(last, s + L) + 1;
         const int nv = count[b] - count[a];
         tile.Best[q] = nv > 0 ? static_cast<float>((prefix[b] - prefix[a]) / nv) : 0.f;
       }
     }
+  }
+
+  /// The pixel of `tile` (row-major index) nearest the global position (x, y), and the
+  /// squared distance to its centre; -1 if that pixel is not in the tile.
+  static int TilePixel(const Stepper& f, const ReuseTile& tile, float x, float y, float& distance)
+  {
+    const int gi = FastFloor(x + 0.5f), gj = FastFloor(y + 0.5f);
+    int qi = gi - f.OX;
+    int qj = gj - f.OY;
+    if (Bound == LICBoundary::Periodic)
+    {
+      qi = Wrap(qi, f.W);
+      qj = Wrap(qj, f.H);
+    }
+    const float ex = x - static_cast<float>(gi), ey = y - static_cast<float>(gj);
+    distance = ex * ex + ey * ey;
+    // The unsigned compares also catch the left and top.
+    const unsigned ti = static_cast<unsigned>(qi - tile.X0);
+    const unsigned tj = static_cast<unsigned>(qj - tile.Y0);
+    const bool inside =
+      ti < static_cast<unsigned>(tile.TW) && tj < static_cast<unsigned>(tile.Y1 - tile.Y0);
+    return inside ? static_cast<int>(tj) * tile.TW + static_cast<int>(ti) : -1;
   }
 };
 
@@ -675,7 +687,7 @@ bool ComputeLineIntegralConvolution(const LICWindow& win, const float* vectors,
   const int iterations = std::max(1, p.Iterations);
   const LICRegion all{ 0, win.Width, 0, win.Height };
   const bool periodic = p.Boundary == LICBoundary::Periodic;
-  std::vector<float> paddedVectors, paddedTexture;
+  std::unique_ptr<float[]> paddedVectors, paddedTexture;
   PadWindow(vectors, win.Width, win.Height, 2, periodic, paddedVectors);
   std::vector<float> current, next;
   const float* src = texture;
@@ -689,7 +701,7 @@ bool ComputeLineIntegralConvolution(const LICWindow& win, const float* vectors,
       dst = next.data();
     }
     PadWindow(src, win.Width, win.Height, 1, periodic, paddedTexture);
-    if (!Dispatch(win, paddedVectors.data(), paddedTexture.data(), p, w, reuse,
+    if (!Dispatch(win, paddedVectors.get(), paddedTexture.get(), p, w, reuse,
           lastPass ? region : all, dst, static_cast<double>(it) / iterations, 1.0 / iterations,
           progress))
     {
