@@ -344,41 +344,51 @@ struct LICTraceBatch
   }
 };
 
-/// Trace every live lane of `batch` to its end, one after the other (any mode,
-/// boundary and integrator).
+/// Trace every live lane of `batch` to its end (any mode, boundary and integrator). The
+/// lanes take their steps in turn, so that the CPU can overlap their independent chains.
 template <LICVectorMode Mode, LICBoundary Bound, LICIntegrator Integrator>
 void TraceLICBatchPortable(const FieldStepper<Mode, Bound>& f, LICTraceBatch& b)
 {
-  for (int l = 0; l < LICTraceBatch::Lanes; ++l)
+  constexpr int Lanes = LICTraceBatch::Lanes;
+  Cell cell[Lanes];
+  int live[Lanes], n = 0;
+  for (int l = 0; l < Lanes; ++l)
   {
-    if (!b.Alive[l])
+    if (b.Alive[l] && b.Steps[l] < b.MaxSteps)
     {
-      continue;
+      cell[l] = f.Locate(b.X[l], b.Y[l]);
+      live[n++] = l;
     }
-    float x = b.X[l], y = b.Y[l], rx = b.RX[l], ry = b.RY[l];
-    const float sign = b.Sign[l];
-    Cell cell = f.Locate(x, y);
-    while (b.Steps[l] < b.MaxSteps)
+    b.Alive[l] = 0;
+  }
+  while (n > 0)
+  {
+    int kept = 0;
+    for (int i = 0; i < n; ++i)
     {
-      if (!f.template Advance<Integrator>(x, y, cell, sign, rx, ry))
+      const int l = live[i];
+      float x = b.X[l], y = b.Y[l];
+      if (!f.template Advance<Integrator>(x, y, cell[l], b.Sign[l], b.RX[l], b.RY[l]))
       {
         b.Stopped[l] = 1;
-        break;
+        continue;
       }
       if (x < b.BoxX0[l] || x > b.BoxX1[l] || y < b.BoxY0[l] || y > b.BoxY1[l])
       {
-        break;
+        continue; // left the box: not recorded
       }
-      const int s = ((b.First[l] + b.Steps[l]++) % b.MaxSteps) * LICTraceBatch::Lanes + l;
+      b.X[l] = x;
+      b.Y[l] = y;
+      const int s = ((b.First[l] + b.Steps[l]++) % b.MaxSteps) * Lanes + l;
       b.PX[s] = x;
       b.PY[s] = y;
-      b.Tex[s] = f.Texture(cell);
+      b.Tex[s] = f.Texture(cell[l]);
+      if (b.Steps[l] < b.MaxSteps)
+      {
+        live[kept++] = l;
+      }
     }
-    b.X[l] = x;
-    b.Y[l] = y;
-    b.RX[l] = rx;
-    b.RY[l] = ry;
-    b.Alive[l] = 0;
+    n = kept;
   }
 }
 
