@@ -92,18 +92,20 @@ template <LICVectorMode Mode, LICBoundary Bound, LICIntegrator Integrator>
 struct BatchTracer
 {
   BatchTracer(int maxSteps, bool simd)
-    : Samples(static_cast<size_t>(std::max(maxSteps, 1)) * LICTraceBatch::Lanes * 3)
+    : Samples(static_cast<size_t>(std::max(maxSteps, 1)) * LICTraceBatch::Lanes * 2)
+    , Pixels(Samples.size() / 2)
     , SIMD(simd)
   {
     Batch.MaxSteps = maxSteps;
-    Batch.PX = Samples.data();
-    Batch.PY = Batch.PX + Samples.size() / 3;
-    Batch.Tex = Batch.PY + Samples.size() / 3;
+    Batch.Tex = Samples.data();
+    Batch.Distance = Batch.Tex + Samples.size() / 2;
+    Batch.Pixel = Pixels.data();
     const float inf = std::numeric_limits<float>::infinity();
     for (int l = 0; l < LICTraceBatch::Lanes; ++l)
     {
       Batch.BoxX0[l] = Batch.BoxY0[l] = -inf;
       Batch.BoxX1[l] = Batch.BoxY1[l] = inf;
+      Batch.PixelX0[l] = Batch.PixelY0[l] = Batch.PixelW[l] = Batch.PixelH[l] = 0;
       Start(l, 0.f, 0.f, 1.f, 0.f, 0.f, false);
     }
   }
@@ -138,7 +140,8 @@ struct BatchTracer
     TraceLICBatchPortable<Mode, Bound, Integrator>(f, Batch);
   }
 
-  std::vector<float> Samples;
+  std::vector<float> Samples; ///< the ring's Tex and Distance
+  std::vector<int> Pixels;
   LICTraceBatch Batch;
   bool SIMD;
 };
@@ -335,6 +338,7 @@ struct LICPass
     {
       Tracer tracer(maxSamples, simd);
       tracer.Batch.ReturnAfterStops = 2;
+      tracer.Batch.RecordPixels = true;
       std::vector<ReuseTile> tiles(Slots);
       for (ReuseTile& tile : tiles)
       {
@@ -409,6 +413,10 @@ struct LICPass
             tracer.Batch.BoxX1[l] = static_cast<float>(tile.X1 + win.OriginX) + margin;
             tracer.Batch.BoxY0[l] = static_cast<float>(tile.Y0 + win.OriginY) - margin;
             tracer.Batch.BoxY1[l] = static_cast<float>(tile.Y1 + win.OriginY) + margin;
+            tracer.Batch.PixelX0[l] = tile.X0 + win.OriginX;
+            tracer.Batch.PixelY0[l] = tile.Y0 + win.OriginY;
+            tracer.Batch.PixelW[l] = tile.TW;
+            tracer.Batch.PixelH[l] = tile.Y1 - tile.Y0;
           }
           busy += laneTask[l] >= 0 ? 1 : 0;
         }
@@ -439,7 +447,8 @@ struct LICPass
             {
               const int s = maxSamples + sign * k;
               tile.Tex[s] = b.Tex[r];
-              tile.Pixel[s] = TilePixel(f, tile, b.PX[r], b.PY[r], tile.Distance[s]);
+              tile.Pixel[s] = b.Pixel[r];
+              tile.Distance[s] = b.Distance[r];
             });
           if (--tile.HalvesLeft == 0)
           {
@@ -499,28 +508,6 @@ struct LICPass
         tile.Best[q] = nv > 0 ? static_cast<float>((prefix[b] - prefix[a]) / nv) : 0.f;
       }
     }
-  }
-
-  /// The pixel of `tile` (row-major index) nearest the global position (x, y), and the
-  /// squared distance to its centre; -1 if that pixel is not in the tile.
-  static int TilePixel(const Stepper& f, const ReuseTile& tile, float x, float y, float& distance)
-  {
-    const int gi = FastFloor(x + 0.5f), gj = FastFloor(y + 0.5f);
-    int qi = gi - f.OX;
-    int qj = gj - f.OY;
-    if (Bound == LICBoundary::Periodic)
-    {
-      qi = Wrap(qi, f.W);
-      qj = Wrap(qj, f.H);
-    }
-    const float ex = x - static_cast<float>(gi), ey = y - static_cast<float>(gj);
-    distance = ex * ex + ey * ey;
-    // The unsigned compares also catch the left and top.
-    const unsigned ti = static_cast<unsigned>(qi - tile.X0);
-    const unsigned tj = static_cast<unsigned>(qj - tile.Y0);
-    const bool inside =
-      ti < static_cast<unsigned>(tile.TW) && tj < static_cast<unsigned>(tile.Y1 - tile.Y0);
-    return inside ? static_cast<int>(tj) * tile.TW + static_cast<int>(ti) : -1;
   }
 };
 

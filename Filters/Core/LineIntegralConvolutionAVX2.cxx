@@ -179,13 +179,15 @@ struct Group8
   __m256 X, Y, RX, RY, Sign, Alive, Stopped;
   __m256 BoxX0, BoxX1, BoxY0, BoxY1;
   __m256i Steps, MaxSteps;
+  __m256i PixelX0, PixelY0, PixelW, PixelH;
   Cell8 C;
 };
 
 /// FieldStepper::Advance for the live lanes of `g`; the lanes that moved record their
 /// new position and texture sample in the ring row at (px, py, tex).
 template <LICVectorMode Mode, LICIntegrator Integrator>
-inline void Advance(const Window8& w, Group8& g, float* px, float* py, float* tex)
+inline void Advance(
+  const Window8& w, Group8& g, bool recordPixels, float* tex, int* pixel, float* distance)
 {
   const __m256 half = _mm256_set1_ps(0.5f);
   __m256 k1x, k1y;
@@ -233,9 +235,26 @@ inline void Advance(const Window8& w, Group8& g, float* px, float* py, float* te
   g.C = Locate(w, g.X, g.Y, go);
   g.Steps = _mm256_sub_epi32(g.Steps, goi); // a true lane is -1
   g.Alive = _mm256_and_ps(go, _mm256_castsi256_ps(_mm256_cmpgt_epi32(g.MaxSteps, g.Steps)));
-  _mm256_maskstore_ps(px, goi, g.X);
-  _mm256_maskstore_ps(py, goi, g.Y);
   _mm256_maskstore_ps(tex, goi, Texture(w, g.C));
+  if (recordPixels)
+  {
+    // NearestPixel: floor(x + 0.5) is the nearest centre; the compares against -1 and
+    // the size are the unsigned range check.
+    const __m256 halfPixel = _mm256_set1_ps(0.5f);
+    const __m256i gi = _mm256_cvttps_epi32(_mm256_floor_ps(_mm256_add_ps(g.X, halfPixel)));
+    const __m256i gj = _mm256_cvttps_epi32(_mm256_floor_ps(_mm256_add_ps(g.Y, halfPixel)));
+    const __m256 ex = _mm256_sub_ps(g.X, _mm256_cvtepi32_ps(gi));
+    const __m256 ey = _mm256_sub_ps(g.Y, _mm256_cvtepi32_ps(gj));
+    const __m256 d = _mm256_add_ps(_mm256_mul_ps(ex, ex), _mm256_mul_ps(ey, ey));
+    const __m256i ti = _mm256_sub_epi32(gi, g.PixelX0), tj = _mm256_sub_epi32(gj, g.PixelY0);
+    const __m256i none = _mm256_set1_epi32(-1);
+    const __m256i inside = _mm256_and_si256(
+      _mm256_and_si256(_mm256_cmpgt_epi32(ti, none), _mm256_cmpgt_epi32(g.PixelW, ti)),
+      _mm256_and_si256(_mm256_cmpgt_epi32(tj, none), _mm256_cmpgt_epi32(g.PixelH, tj)));
+    const __m256i q = _mm256_add_epi32(_mm256_mullo_epi32(tj, g.PixelW), ti);
+    _mm256_maskstore_epi32(pixel, goi, _mm256_blendv_epi8(none, q, inside));
+    _mm256_maskstore_ps(distance, goi, d);
+  }
 }
 
 Group8 Load(const LICTraceBatch& b, const Window8& w, int first)
@@ -252,6 +271,10 @@ Group8 Load(const LICTraceBatch& b, const Window8& w, int first)
   g.BoxY1 = _mm256_load_ps(b.BoxY1 + first);
   g.Steps = _mm256_load_si256(reinterpret_cast<const __m256i*>(b.Steps + first));
   g.MaxSteps = _mm256_set1_epi32(b.MaxSteps);
+  g.PixelX0 = _mm256_load_si256(reinterpret_cast<const __m256i*>(b.PixelX0 + first));
+  g.PixelY0 = _mm256_load_si256(reinterpret_cast<const __m256i*>(b.PixelY0 + first));
+  g.PixelW = _mm256_load_si256(reinterpret_cast<const __m256i*>(b.PixelW + first));
+  g.PixelH = _mm256_load_si256(reinterpret_cast<const __m256i*>(b.PixelH + first));
   const __m256i alive = _mm256_load_si256(reinterpret_cast<const __m256i*>(b.Alive + first));
   g.Alive = _mm256_castsi256_ps(_mm256_and_si256(
     _mm256_cmpgt_epi32(alive, _mm256_setzero_si256()), _mm256_cmpgt_epi32(g.MaxSteps, g.Steps)));
@@ -299,8 +322,9 @@ void TraceLICBatchAVX2(const FieldStepper<Mode, LICBoundary::Stop>& f, LICTraceB
     // Two independent groups per step: while one waits for its gathers, the other runs.
     const int row = b.Row * LICTraceBatch::Lanes;
     b.Row = b.Row + 1 == b.MaxSteps ? 0 : b.Row + 1;
-    Advance<Mode, Integrator>(w, a, b.PX + row, b.PY + row, b.Tex + row);
-    Advance<Mode, Integrator>(w, c, b.PX + row + 8, b.PY + row + 8, b.Tex + row + 8);
+    Advance<Mode, Integrator>(w, a, b.RecordPixels, b.Tex + row, b.Pixel + row, b.Distance + row);
+    Advance<Mode, Integrator>(
+      w, c, b.RecordPixels, b.Tex + row + 8, b.Pixel + row + 8, b.Distance + row + 8);
   }
   Store(a, b, 0);
   Store(c, b, 8);

@@ -302,9 +302,12 @@ struct FieldStepper
  * BoxY1] (that position is not recorded; Stopped stays 0) or after MaxSteps steps. The
  * tracer changes only lanes that are alive: X, Y, RX, RY continue, Steps counts.
  *
- * Samples go to a ring of MaxSteps rows of Lanes columns: the k-th position (k = 1..
- * Steps[l]) of lane l and the texture there are in row (First[l] + k - 1) % MaxSteps,
- * column l. A caller starting a lane sets First[l] = Row, the ring row written next.
+ * Samples go to a ring of MaxSteps rows of Lanes columns: what the k-th position (k = 1..
+ * Steps[l]) of lane l gave is in row (First[l] + k - 1) % MaxSteps, column l: the texture
+ * there and, with RecordPixels, the pixel nearest to it (its row-major index in the lane's
+ * block of PixelW[l] x PixelH[l] pixels whose first is global pixel (PixelX0[l],
+ * PixelY0[l]), or -1 outside that block) and the squared distance to that pixel's centre.
+ * A caller starting a lane sets First[l] = Row, the ring row written next.
  */
 struct LICTraceBatch
 {
@@ -326,13 +329,18 @@ struct LICTraceBatch
   alignas(32) int Steps[Lanes];
   alignas(32) int Stopped[Lanes];
   int First[Lanes];
-  /// The ring, MaxSteps * Lanes floats each, owned by the caller.
-  float* PX = nullptr;
-  float* PY = nullptr;
+  bool RecordPixels = false;
+  alignas(32) int PixelX0[Lanes];
+  alignas(32) int PixelY0[Lanes];
+  alignas(32) int PixelW[Lanes];
+  alignas(32) int PixelH[Lanes];
+  /// The ring, MaxSteps * Lanes elements each, owned by the caller.
   float* Tex = nullptr;
+  int* Pixel = nullptr;
+  float* Distance = nullptr;
 
   /// Calls visit(k, index) for the samples k = 1..Steps[lane] of `lane`, where index is
-  /// the sample's place in PX, PY and Tex.
+  /// the sample's place in Tex, Pixel and Distance.
   template <typename Visit>
   void ForEachSample(int lane, const Visit& visit) const
   {
@@ -343,6 +351,28 @@ struct LICTraceBatch
     }
   }
 };
+
+/// The pixel of lane l's block nearest the global position (x, y) and the squared
+/// distance to its centre (see LICTraceBatch); -1 if that pixel is not in the block.
+template <LICVectorMode Mode, LICBoundary Bound>
+inline int NearestPixel(
+  const FieldStepper<Mode, Bound>& f, const LICTraceBatch& b, int l, float x, float y, float& d)
+{
+  int gi = FastFloor(x + 0.5f), gj = FastFloor(y + 0.5f);
+  const float ex = x - static_cast<float>(gi), ey = y - static_cast<float>(gj);
+  d = ex * ex + ey * ey;
+  if (Bound == LICBoundary::Periodic)
+  {
+    gi = Wrap(gi - f.OX, f.W) + f.OX;
+    gj = Wrap(gj - f.OY, f.H) + f.OY;
+  }
+  // The unsigned compares also catch the left and top.
+  const unsigned ti = static_cast<unsigned>(gi - b.PixelX0[l]);
+  const unsigned tj = static_cast<unsigned>(gj - b.PixelY0[l]);
+  const bool inside =
+    ti < static_cast<unsigned>(b.PixelW[l]) && tj < static_cast<unsigned>(b.PixelH[l]);
+  return inside ? static_cast<int>(tj) * b.PixelW[l] + static_cast<int>(ti) : -1;
+}
 
 /// Trace every live lane of `batch` to its end (any mode, boundary and integrator). The
 /// lanes take their steps in turn, so that the CPU can overlap their independent chains.
@@ -380,9 +410,11 @@ void TraceLICBatchPortable(const FieldStepper<Mode, Bound>& f, LICTraceBatch& b)
       b.X[l] = x;
       b.Y[l] = y;
       const int s = ((b.First[l] + b.Steps[l]++) % b.MaxSteps) * Lanes + l;
-      b.PX[s] = x;
-      b.PY[s] = y;
       b.Tex[s] = f.Texture(cell[l]);
+      if (b.RecordPixels)
+      {
+        b.Pixel[s] = NearestPixel(f, b, l, x, y, b.Distance[s]);
+      }
       if (b.Steps[l] < b.MaxSteps)
       {
         live[kept++] = l;
