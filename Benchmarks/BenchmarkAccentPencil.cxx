@@ -3,7 +3,7 @@
 //
 //   build/bin/accentpencil-benchmark [--repeat N] [--quick]
 //
-// Every figure is the median of N runs (default 5) of the VTK filter as a user runs
+// Every figure is the median (and the best) of N runs (default 5) of the VTK filter as a user runs
 // it (array conversion, noise, LIC, output array), on a vortex field.
 #include "vtkAccentedPencilDrawing.h"
 #include "vtkDrawMap.h"
@@ -62,8 +62,22 @@ vtkSmartPointer<vtkImageData> MakeVortex(int width, int height)
   return image;
 }
 
+/// Milliseconds of N runs: the median, and the best (this shared host's timings jitter
+/// by tens of percent from run to run, so both are printed).
+struct Timing
+{
+  double Median = 0;
+  double Best = 0;
+  Timing& operator+=(const Timing& t)
+  {
+    this->Median += t.Median;
+    this->Best += t.Best;
+    return *this;
+  }
+};
+
 template <typename F>
-double MedianMilliseconds(int repeat, const F& run)
+Timing MedianMilliseconds(int repeat, const F& run)
 {
   std::vector<double> times;
   for (int r = 0; r < repeat; ++r)
@@ -74,16 +88,16 @@ double MedianMilliseconds(int repeat, const F& run)
     times.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
   }
   std::sort(times.begin(), times.end());
-  return times[times.size() / 2];
+  return Timing{ times[times.size() / 2], times.front() };
 }
 
-void Row(const char* stage, int w, int h, const std::string& setting, int threads, double ms)
+void Row(const char* stage, int w, int h, const std::string& setting, int threads, const Timing& t)
 {
-  std::printf("%-34s %5dx%-5d %-34s %2d  %9.1f ms  %8.2f Mpixel/s\n", stage, w, h, setting.c_str(),
-    threads, ms, w * static_cast<double>(h) / (ms * 1e3));
+  std::printf("%-34s %5dx%-5d %-34s %2d  %9.1f ms  %8.2f Mpixel/s  (best %.1f ms)\n", stage, w, h,
+    setting.c_str(), threads, t.Median, w * static_cast<double>(h) / (t.Median * 1e3), t.Best);
 }
 
-double TimeLIC(vtkImageData* image, int threads, int halfLength, int algorithm, int repeat)
+Timing TimeLIC(vtkImageData* image, int threads, int halfLength, int algorithm, int repeat)
 {
   vtkNew<vtkLineIntegralConvolution> lic;
   lic->SetInputData(image);
@@ -119,7 +133,7 @@ void BenchmarkSaliency(int width, int height, int repeat, int threads)
   vtkNew<vtkSaliencyMap> saliency;
   saliency->SetInputData(photo);
   saliency->Update();
-  const double ms = MedianMilliseconds(repeat,
+  const Timing ms = MedianMilliseconds(repeat,
     [&]
     {
       saliency->Modified();
@@ -131,7 +145,7 @@ void BenchmarkSaliency(int width, int height, int repeat, int threads)
   vtkNew<vtkDrawMap> drawMap;
   drawMap->SetInputData(withSaliency);
   drawMap->Update();
-  const double dm = MedianMilliseconds(repeat,
+  const Timing dm = MedianMilliseconds(repeat,
     [&]
     {
       drawMap->Modified();
@@ -175,14 +189,14 @@ void BenchmarkDrawing(int width, int height, int repeat, int threads, int licAlg
   edges->SetAlgorithm(licAlgorithm);
   strokes->SetAlgorithm(licAlgorithm);
   const std::string lic = licAlgorithm ? "LIC streamline-reuse" : "LIC per-pixel";
-  double total = 0;
+  Timing total;
   for (int k = 0; k < 7; ++k)
   {
     for (int u = 0; u <= k; ++u)
     {
       chain[u]->Update(); // upstream cached
     }
-    const double ms = MedianMilliseconds(repeat,
+    const Timing ms = MedianMilliseconds(repeat,
       [&]
       {
         chain[k]->Modified();
@@ -195,7 +209,7 @@ void BenchmarkDrawing(int width, int height, int repeat, int threads, int licAlg
   vtkNew<vtkAccentedPencilDrawing> drawing;
   drawing->SetInputData(photo);
   drawing->SetLICAlgorithm(licAlgorithm);
-  const double whole = MedianMilliseconds(repeat,
+  const Timing whole = MedianMilliseconds(repeat,
     [&]
     {
       drawing->Modified();
@@ -214,7 +228,7 @@ void BenchmarkDrawing(int width, int height, int repeat, int threads, int licAlg
     }
   }
   cv::Mat grey, colour;
-  const double sketch = MedianMilliseconds(repeat, [&] { cv::pencilSketch(bgr, grey, colour); });
+  const Timing sketch = MedianMilliseconds(repeat, [&] { cv::pencilSketch(bgr, grey, colour); });
   Row("cv::pencilSketch (no accentuation)", width, height, "defaults", threads, sketch);
   std::printf(
     "%-34s %5dx%-5d peak resident memory so far: %.0f MB\n", "", width, height, PeakMegabytes());
@@ -262,7 +276,7 @@ int main(int argc, char* argv[])
     {
       for (int threads : { 1, cores })
       {
-        const double ms = TimeLIC(image, threads, 10, algorithm, repeat);
+        const Timing ms = TimeLIC(image, threads, 10, algorithm, repeat);
         Row("LIC (vtkLineIntegralConvolution)", s.W, s.H,
           std::string("box 21, RK2 bilinear, ") + algorithmName[algorithm], threads, ms);
       }
@@ -288,7 +302,7 @@ int main(int argc, char* argv[])
         continue;
       }
       const int half = (length - 1) / 2;
-      const double ms = TimeLIC(image, cores, half, algorithm, repeat);
+      const Timing ms = TimeLIC(image, cores, half, algorithm, repeat);
       Row("LIC kernel length", 962, 642,
         "box " + std::to_string(length) + ", " + algorithmName[algorithm], cores, ms);
     }
@@ -298,7 +312,7 @@ int main(int argc, char* argv[])
     auto large = MakeVortex(4096, 4096);
     for (int algorithm : { 0, 1 })
     {
-      const double ms = TimeLIC(large, cores, 10, algorithm, std::min(repeat, 3));
+      const Timing ms = TimeLIC(large, cores, 10, algorithm, std::min(repeat, 3));
       Row("LIC large", 4096, 4096, std::string("box 21, ") + algorithmName[algorithm], cores, ms);
     }
   }

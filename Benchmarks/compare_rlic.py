@@ -12,7 +12,7 @@ comparison only:
 Both run the same vortex field (the one accentpencil-benchmark uses) and a box kernel
 of 11, 21, 41 and 81 samples, on a uniform noise texture, each called from Python with
 its own conversion costs included (rlic: the numpy call; ours: the VTK filter update,
-noise made inside). Medians of N runs. rlic runs one thread, nearest-pixel stepping;
+noise made inside). Median and best of N runs. rlic runs one thread, nearest-pixel stepping;
 ours RK2 with bilinear sampling, per pixel and with streamline reuse, on 1 and 2 threads.
 """
 import argparse
@@ -38,18 +38,20 @@ def vortex(width, height):
 
 
 def median_ms(repeat, run):
-    run()  # warm-up
+    """Median and best of `repeat` runs, in milliseconds (after a warm-up run)."""
+    run()
     times = []
     for _ in range(repeat):
         start = time.perf_counter()
         run()
         times.append(time.perf_counter() - start)
-    return 1e3 * statistics.median(times)
+    return 1e3 * statistics.median(times), 1e3 * min(times)
 
 
-def row(what, width, height, kernel, ms):
+def row(what, width, height, kernel, timing):
+    ms, best = timing
     print(f"{what:52s} {width:5d}x{height:<5d} box {kernel:2d}  {ms:8.1f} ms"
-          f"  {width * height / (ms * 1e3):6.2f} Mpixel/s")
+          f"  {width * height / (ms * 1e3):6.2f} Mpixel/s  (best {best:.1f} ms)")
 
 
 def main():
