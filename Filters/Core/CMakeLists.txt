@@ -17,14 +17,15 @@ target_compile_features(AccentPencilCore PUBLIC cxx_std_17)
 
 # The LIC tracer's AVX2 twin: only this file is built for AVX2, and the library picks it
 # at run time, so the build still runs on any x86-64. Both tracers must round the same:
-# no FMA contraction in either.
+# no FMA contraction in either. No errno from sqrt either (its argument is never
+# negative): no call and test around each square root.
 include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag(-mavx2 ACCENTPENCIL_COMPILER_HAS_AVX2)
 set_source_files_properties(LineIntegralConvolution.cxx PROPERTIES COMPILE_OPTIONS
-  "$<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>")
+  "$<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off;-fno-math-errno>")
 if (ACCENTPENCIL_COMPILER_HAS_AVX2 AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
   target_sources(AccentPencilCore PRIVATE LineIntegralConvolutionAVX2.cxx)
   set_source_files_properties(LineIntegralConvolutionAVX2.cxx PROPERTIES COMPILE_OPTIONS
-    "-mavx2;-ffp-contract=off")
+    "-mavx2;-ffp-contract=off;-fno-math-errno")
   target_compile_definitions(AccentPencilCore PRIVATE ACCENTPENCIL_HAVE_AVX2_TRACER)
 endif ()
