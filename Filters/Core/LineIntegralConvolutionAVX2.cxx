@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The AVX2 batch tracer of LineIntegralConvolution: 16 half-streamlines as two groups of
-// eight lanes, every lookup a gather (of float pairs: a vector, two texels in a row). Compiled with
-// -mavx2 (this file only) and -ffp-contract=off, and chosen at run time, so the library still runs
-// on any x86-64. Each float operation is the one TraceLICBatchPortable does, in the same order (no
-// FMA, IEEE sqrt and division), so the two tracers give the same bits: tested.
+// eight lanes, every lookup a gather of float pairs (a vector, two texels of a row).
+// Only this file is compiled with -mavx2 (and, like the portable tracer, with
+// -ffp-contract=off), and the library picks it at run time, so it still runs on any
+// x86-64. Each float operation is the one TraceLICBatchPortable does, in the same order
+// (no FMA; IEEE sqrt and division), so the two tracers give the same bits: tested.
 // Nothing inline from the shared header is called here: an -mavx2 copy of it could be
 // the one the linker keeps for the portable code.
 #include "LineIntegralConvolutionTracer.h"

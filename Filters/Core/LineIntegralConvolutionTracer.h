@@ -5,9 +5,10 @@
  *
  * Not installed. A streamline is a chain of dependent lookups, so one at a time the CPU
  * mostly waits; the LIC passes therefore hand the tracer batches of independent
- * half-streamlines (LICTraceBatch). TraceLICBatch traces them with AVX2 gathers where the
- * CPU has them (LineIntegralConvolutionAVX2.cxx) and one by one otherwise, with the same
- * float operations in the same order, so both give the same bits.
+ * half-streamlines (LICTraceBatch), traced with AVX2 gathers where the CPU has them
+ * (TraceLICBatchAVX2, LineIntegralConvolutionAVX2.cxx) and lane by lane in turn otherwise
+ * (TraceLICBatchPortable), with the same float operations in the same order, so both
+ * give the same bits.
  */
 #ifndef accentpencil_core_LineIntegralConvolutionTracer_h
 #define accentpencil_core_LineIntegralConvolutionTracer_h
