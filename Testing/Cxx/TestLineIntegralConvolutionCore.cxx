@@ -281,6 +281,65 @@ TEST(LICCore, VectorizedTracerGivesTheSameBitsAsThePortableOne)
 #endif
 }
 
+TEST(LICCore, EveryModeOnSmallWindowsWritesEveryPixelFinite)
+{
+  // Windows narrower than a cell, a batch or a tile, in every mode and with either
+  // tracer: each output pixel is written, and finite, with NaN vectors in the field.
+  int runs = 0;
+  for (int W : { 1, 2, 7, 65 })
+  {
+    for (int H : { 1, 3, 66 })
+    {
+      std::vector<float> v(2 * W * H), t(W * H);
+      for (int j = 0; j < H; ++j)
+      {
+        for (int i = 0; i < W; ++i)
+        {
+          const bool hole = (i + j) % 5 == 0;
+          v[2 * (j * W + i)] =
+            hole ? std::numeric_limits<float>::quiet_NaN() : std::sin(0.3f * i + 0.1f * j);
+          v[2 * (j * W + i) + 1] = std::cos(0.2f * i - 0.4f * j);
+          t[j * W + i] = static_cast<float>((i * 7 + j * 13) % 11) / 11.f;
+        }
+      }
+      PrepareLICVectors(v.data(), W * H, true);
+      for (int algorithm : { 0, 1 })
+      {
+        for (int integrator : { 0, 1, 2 })
+        {
+          for (int mode : { 0, 1 })
+          {
+            for (int boundary : { 0, 1 })
+            {
+              for (bool simd : { true, false })
+              {
+                LICParameters p;
+                p.Algorithm = static_cast<LICAlgorithm>(algorithm);
+                p.Integrator = static_cast<LICIntegrator>(integrator);
+                p.VectorMode = static_cast<LICVectorMode>(mode);
+                p.Boundary = static_cast<LICBoundary>(boundary);
+                p.UseSIMD = simd;
+                p.Iterations = 2;
+                std::vector<float> out(W * H, -7.f);
+                ASSERT_TRUE(ComputeLineIntegralConvolution(LICWindow{ W, H, -3, 5 }, v.data(),
+                  t.data(), p, LICRegion{ 0, W, 0, H }, out.data()));
+                for (float x : out)
+                {
+                  ASSERT_TRUE(std::isfinite(x) && x != -7.f)
+                    << W << "x" << H << " algorithm " << algorithm << " integrator " << integrator
+                    << " mode " << mode << " boundary " << boundary << " simd " << simd;
+                }
+                ++runs;
+              }
+            }
+          }
+        }
+      }
+    }
+  }
+  EXPECT_EQ(runs, 12 * 48);
+}
+
 TEST(LICCore, StreamlineReuseApproximatesPerPixel)
 {
   Field f = Circular(256);
