@@ -6,7 +6,9 @@
  * vtkLineIntegralConvolution convolves a texture along the streamlines of a vector
  * field defined on a 2D vtkImageData (in the XY, XZ or YZ plane) and adds the result
  * as a float point-data array (default name "LIC") to a copy of the input's arrays.
- * It needs no OpenGL context (unlike vtkImageDataLIC2D) and runs on all cores.
+ * It needs no OpenGL context (unlike vtkImageDataLIC2D) and runs on all cores; on
+ * x86-64 CPUs with AVX2 it traces 16 streamlines at a time with vector gathers (picked
+ * at run time; other CPUs run a portable tracer that gives the same bits).
  *
  * Inputs:
  * - port 0: the image with the vector array, chosen with SetInputArrayToProcess(0, ...)
