@@ -13,7 +13,8 @@ Both run the same vortex field (the one accentpencil-benchmark uses) and a box k
 of 11, 21, 41 and 81 samples, on a uniform noise texture, each called from Python with
 its own conversion costs included (rlic: the numpy call; ours: the VTK filter update,
 noise made inside). Median and best of N runs. rlic runs one thread, nearest-pixel stepping;
-ours RK2 with bilinear sampling, per pixel and with streamline reuse, on 1 and 2 threads.
+ours RK2 with bilinear sampling, per pixel and with streamline reuse, on 1 and 2 threads,
+and Euler steps with bilinear sampling (reuse, 2 threads).
 """
 import argparse
 import statistics
@@ -74,20 +75,24 @@ def main():
                 row("rlic 0.5 (1 thread, nearest pixel)", width, height, kernel,
                     median_ms(args.repeat,
                               lambda: rlic.convolve(texture, u, v, kernel=weights)))
-            for algorithm, name in ((0, "per pixel"), (1, "streamline reuse")):
-                for threads in (1, 2):
-                    lic = vtkLineIntegralConvolution()
-                    lic.SetInputData(image)
-                    lic.SetKernelHalfLength(kernel // 2)
-                    lic.SetAlgorithm(algorithm)
-                    lic.SetNumberOfThreads(threads)
+            runs = [(1, 0, "per pixel", t) for t in (1, 2)]
+            runs += [(1, 1, "streamline reuse", t) for t in (1, 2)]
+            runs += [(0, 1, "streamline reuse", 2)]  # Euler: rlic's own order of stepping
+            for integrator, algorithm, name, threads in runs:
+                lic = vtkLineIntegralConvolution()
+                lic.SetInputData(image)
+                lic.SetKernelHalfLength(kernel // 2)
+                lic.SetIntegrator(integrator)
+                lic.SetAlgorithm(algorithm)
+                lic.SetNumberOfThreads(threads)
 
-                    def run():
-                        lic.Modified()
-                        lic.Update()
+                def run():
+                    lic.Modified()
+                    lic.Update()
 
-                    row(f"AccentPencil RK2 bilinear, {name}, {threads} th", width, height,
-                        kernel, median_ms(args.repeat, run))
+                stepping = "RK2" if integrator == 1 else "Euler"
+                row(f"AccentPencil {stepping} bilinear, {name}, {threads} th", width, height,
+                    kernel, median_ms(args.repeat, run))
     if rlic is None:
         print("rlic is not installed: see the instructions at the top of this file")
 
