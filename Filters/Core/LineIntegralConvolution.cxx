@@ -61,11 +61,11 @@ void PadWindow(
     });
 }
 
-/// Runs body(begin, end) over [0, count) in `blocks` blocks, calling progress in
-/// between; each block is split in `stripes` parallel ranges (<= 0: one per item).
-template <typename Body>
-bool ForBlocks(int count, int blocks, int stripes, double doneBefore, double share,
-  const LICProgress& progress, const Body& body)
+/// Runs runBlock(begin, end) on `blocks` consecutive blocks of [0, count), reporting
+/// progress after each; false if progress asked to stop.
+template <typename RunBlock>
+bool ForBlocks(int count, int blocks, double doneBefore, double share, const LICProgress& progress,
+  const RunBlock& runBlock)
 {
   if (count <= 0)
   {
@@ -74,11 +74,8 @@ bool ForBlocks(int count, int blocks, int stripes, double doneBefore, double sha
   blocks = std::max(1, std::min(count, blocks));
   for (int b = 0; b < blocks; ++b)
   {
-    const int begin = static_cast<int>(static_cast<std::int64_t>(count) * b / blocks);
-    const int end = static_cast<int>(static_cast<std::int64_t>(count) * (b + 1) / blocks);
-    cv::parallel_for_(
-      cv::Range(begin, end), [&](const cv::Range& r) { body(r.start, r.end); },
-      stripes > 0 ? static_cast<double>(stripes) : -1.0);
+    runBlock(static_cast<int>(static_cast<std::int64_t>(count) * b / blocks),
+      static_cast<int>(static_cast<std::int64_t>(count) * (b + 1) / blocks));
     if (progress && !progress(doneBefore + share * (b + 1) / blocks))
     {
       return false;
@@ -92,14 +89,15 @@ template <LICVectorMode Mode, LICBoundary Bound, LICIntegrator Integrator>
 struct BatchTracer
 {
   BatchTracer(int maxSteps, bool simd)
-    : Samples(static_cast<size_t>(std::max(maxSteps, 1)) * LICTraceBatch::Lanes * 2)
-    , Pixels(Samples.size() / 2)
+    : Tex(static_cast<size_t>(std::max(maxSteps, 1)) * LICTraceBatch::Lanes)
+    , Distance(Tex.size())
+    , Pixel(Tex.size())
     , SIMD(simd)
   {
     Batch.MaxSteps = maxSteps;
-    Batch.Tex = Samples.data();
-    Batch.Distance = Batch.Tex + Samples.size() / 2;
-    Batch.Pixel = Pixels.data();
+    Batch.Tex = Tex.data();
+    Batch.Distance = Distance.data();
+    Batch.Pixel = Pixel.data();
     const float inf = std::numeric_limits<float>::infinity();
     for (int l = 0; l < LICTraceBatch::Lanes; ++l)
     {
@@ -140,8 +138,8 @@ struct BatchTracer
     TraceLICBatchPortable<Mode, Bound, Integrator>(f, Batch);
   }
 
-  std::vector<float> Samples; ///< the ring's Tex and Distance
-  std::vector<int> Pixels;
+  std::vector<float> Tex, Distance; ///< the ring (see LICTraceBatch)
+  std::vector<int> Pixel;
   LICTraceBatch Batch;
   bool SIMD;
 };
@@ -160,50 +158,55 @@ struct LICPass
     bool simd, float* out, double doneBefore, double share, const LICProgress& progress)
   {
     const int L = static_cast<int>(w.size()) - 1;
-    return ForBlocks(region.Y1 - region.Y0, 16, 0, doneBefore, share, progress,
-      [&](int begin, int end)
+    auto rows = [&](int begin, int end)
+    {
+      Tracer tracer(L, simd);
+      for (int j = begin; j < end; ++j)
       {
-        Tracer tracer(L, simd);
-        for (int j = region.Y0 + begin; j < region.Y0 + end; ++j)
+        for (int i0 = region.X0; i0 < region.X1; i0 += Half)
         {
-          for (int i0 = region.X0; i0 < region.X1; i0 += Half)
+          const int n = std::min(Half, region.X1 - i0);
+          float sum[Half], wsum[Half];
+          for (int l = 0; l < Half; ++l)
           {
-            const int n = std::min(Half, region.X1 - i0);
-            float sum[Half], wsum[Half];
-            for (int l = 0; l < Half; ++l)
+            float sx = 0.f, sy = 0.f;
+            const bool seeded = l < n && f.Seed(i0 + l, j, sx, sy);
+            const int i = l < n ? i0 + l : i0;
+            const float x = static_cast<float>(f.OX + i), y = static_cast<float>(f.OY + j);
+            tracer.Start(l, x, y, 1.f, sx, sy, seeded);
+            tracer.Start(l + Half, x, y, -1.f, sx, sy, seeded);
+            const float tc = f.TextureAt(i, j);
+            const bool ok = std::isfinite(tc);
+            sum[l] = ok ? w[0] * tc : 0.f;
+            wsum[l] = ok ? w[0] : 0.f;
+          }
+          tracer.Trace(f);
+          for (int l = 0; l < n; ++l)
+          {
+            for (const int lane : { l, l + Half })
             {
-              float sx = 0.f, sy = 0.f;
-              const bool seeded = l < n && f.Seed(i0 + l, j, sx, sy);
-              const int i = l < n ? i0 + l : i0;
-              const float x = static_cast<float>(f.OX + i), y = static_cast<float>(f.OY + j);
-              tracer.Start(l, x, y, 1.f, sx, sy, seeded);
-              tracer.Start(l + Half, x, y, -1.f, sx, sy, seeded);
-              const float tc = f.TextureAt(i, j);
-              const bool ok = std::isfinite(tc);
-              sum[l] = ok ? w[0] * tc : 0.f;
-              wsum[l] = ok ? w[0] : 0.f;
-            }
-            tracer.Trace(f);
-            for (int l = 0; l < n; ++l)
-            {
-              for (const int lane : { l, l + Half })
-              {
-                tracer.Batch.ForEachSample(lane,
-                  [&](int k, int r)
+              tracer.Batch.ForEachSample(lane,
+                [&](int k, int r)
+                {
+                  const float t = tracer.Batch.Tex[r];
+                  if (std::isfinite(t))
                   {
-                    const float t = tracer.Batch.Tex[r];
-                    if (std::isfinite(t))
-                    {
-                      sum[l] += w[k] * t;
-                      wsum[l] += w[k];
-                    }
-                  });
-              }
-              out[static_cast<std::int64_t>(j) * f.W + i0 + l] =
-                wsum[l] > 0.f ? sum[l] / wsum[l] : 0.f;
+                    sum[l] += w[k] * t;
+                    wsum[l] += w[k];
+                  }
+                });
             }
+            out[static_cast<std::int64_t>(j) * f.W + i0 + l] =
+              wsum[l] > 0.f ? sum[l] / wsum[l] : 0.f;
           }
         }
+      }
+    };
+    return ForBlocks(region.Y1 - region.Y0, 16, doneBefore, share, progress,
+      [&](int begin, int end)
+      {
+        cv::parallel_for_(cv::Range(region.Y0 + begin, region.Y0 + end),
+          [&](const cv::Range& r) { rows(r.start, r.end); });
       });
   }
 
@@ -458,26 +461,22 @@ struct LICPass
         }
       }
     };
-    for (int b = 0; b < blocks; ++b)
-    {
-      nextTile = static_cast<int>(static_cast<std::int64_t>(ntiles) * b / blocks);
-      end = static_cast<int>(static_cast<std::int64_t>(ntiles) * (b + 1) / blocks);
-      cv::parallel_for_(
-        cv::Range(0, workers),
-        [&](const cv::Range& r)
-        {
-          for (int i = r.start; i < r.end; ++i)
-          {
-            work();
-          }
-        },
-        workers);
-      if (progress && !progress(doneBefore + share * (b + 1) / blocks))
+    return ForBlocks(ntiles, blocks, doneBefore, share, progress,
+      [&](int begin, int blockEnd)
       {
-        return false;
-      }
-    }
-    return true;
+        nextTile = begin;
+        end = blockEnd;
+        cv::parallel_for_(
+          cv::Range(0, workers),
+          [&](const cv::Range& r)
+          {
+            for (int i = r.start; i < r.end; ++i)
+            {
+              work();
+            }
+          },
+          workers);
+      });
   }
 
   /// Hand the box-kernel value of every sample of `tile`'s current streamline to the
