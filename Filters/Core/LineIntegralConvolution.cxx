@@ -14,19 +14,6 @@ namespace accentpencil
 {
 namespace core
 {
-namespace detail
-{
-bool LICHasAVX2()
-{
-#if defined(ACCENTPENCIL_HAVE_AVX2_TRACER)
-  static const bool has = __builtin_cpu_supports("avx2");
-  return has;
-#else
-  return false;
-#endif
-}
-} // namespace detail
-
 namespace
 {
 using namespace detail;
@@ -519,7 +506,7 @@ bool RunPass(const LICWindow& win, const float* vectors, const float* texture,
     static_cast<float>(p.StepSize), p.NormalizeVectors, win.OriginX, win.OriginY };
   using Pass = LICPass<Mode, Bound, Integrator>;
   // The AVX2 gathers index the padded window with 32-bit offsets of floats.
-  const bool simd = p.UseSIMD && LICHasAVX2() &&
+  const bool simd = p.UseSIMD && LICHasVectorizedTracer() &&
     static_cast<std::int64_t>(win.Width + 1) * (win.Height + 1) < (std::int64_t(1) << 29);
   return reuse ? Pass::Reuse(f, win, p.KernelHalfLength, p.StreamlineExtension, region, simd, out,
                    doneBefore, share, progress)
@@ -625,7 +612,12 @@ std::vector<float> LICKernelWeights(LICKernelShape shape, int halfLength)
 
 bool LICHasVectorizedTracer()
 {
-  return LICHasAVX2();
+#if defined(ACCENTPENCIL_HAVE_AVX2_TRACER)
+  static const bool has = __builtin_cpu_supports("avx2");
+  return has;
+#else
+  return false;
+#endif
 }
 
 void PrepareLICVectors(float* vectors, std::int64_t count, bool normalize)

@@ -425,11 +425,9 @@ void TraceLICBatchPortable(const FieldStepper<Mode, Bound>& f, LICTraceBatch& b)
   }
 }
 
-/// True if this CPU runs the AVX2 tracer (checked once).
-bool LICHasAVX2();
-
-/// The AVX2 tracer, defined for Boundary::Stop and windows of fewer than 2^30 padded
-/// pixels; bit-identical to TraceLICBatchPortable. Only call it if LICHasAVX2().
+/// The AVX2 tracer, defined for Boundary::Stop and windows of fewer than 2^29 padded
+/// pixels (RunPass checks); bit-identical to TraceLICBatchPortable. Only call it if
+/// LICHasVectorizedTracer().
 template <LICVectorMode Mode, LICIntegrator Integrator>
 void TraceLICBatchAVX2(const FieldStepper<Mode, LICBoundary::Stop>& f, LICTraceBatch& b);
 
