@@ -15,17 +15,27 @@ target_include_directories(AccentPencilCore
 target_link_libraries(AccentPencilCore PUBLIC ${OpenCV_LIBS})
 target_compile_features(AccentPencilCore PUBLIC cxx_std_17)
 
-# The LIC tracer's AVX2 twin: only this file is built for AVX2, and the library picks it
-# at run time, so the build still runs on any x86-64. Both tracers must round the same:
-# no FMA contraction in either. No errno from sqrt either (its argument is never
-# negative): no call and test around each square root.
+# The LIC tracer's AVX2 and AVX-512 twins: only these files are built for those
+# instruction sets, and the library picks one at run time, so the build still runs on
+# any x86-64. All tracers must round the same: no FMA contraction in any. No errno from
+# sqrt either (its argument is never negative): no call and test around each square root.
 include(CheckCXXCompilerFlag)
-check_cxx_compiler_flag(-mavx2 ACCENTPENCIL_COMPILER_HAS_AVX2)
+set(accentpencil_fp_options "-ffp-contract=off;-fno-math-errno")
 set_source_files_properties(LineIntegralConvolution.cxx PROPERTIES COMPILE_OPTIONS
-  "$<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off;-fno-math-errno>")
-if (ACCENTPENCIL_COMPILER_HAS_AVX2 AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
-  target_sources(AccentPencilCore PRIVATE LineIntegralConvolutionAVX2.cxx)
-  set_source_files_properties(LineIntegralConvolutionAVX2.cxx PROPERTIES COMPILE_OPTIONS
-    "-mavx2;-ffp-contract=off;-fno-math-errno")
-  target_compile_definitions(AccentPencilCore PRIVATE ACCENTPENCIL_HAVE_AVX2_TRACER)
+  "$<$<CXX_COMPILER_ID:GNU,Clang>:${accentpencil_fp_options}>")
+if (CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
+  check_cxx_compiler_flag(-mavx2 ACCENTPENCIL_COMPILER_HAS_AVX2)
+  check_cxx_compiler_flag("-mavx512f -mavx512dq" ACCENTPENCIL_COMPILER_HAS_AVX512)
+  if (ACCENTPENCIL_COMPILER_HAS_AVX2)
+    target_sources(AccentPencilCore PRIVATE LineIntegralConvolutionAVX2.cxx)
+    set_source_files_properties(LineIntegralConvolutionAVX2.cxx PROPERTIES COMPILE_OPTIONS
+      "-mavx2;${accentpencil_fp_options}")
+    target_compile_definitions(AccentPencilCore PRIVATE ACCENTPENCIL_HAVE_AVX2_TRACER)
+  endif ()
+  if (ACCENTPENCIL_COMPILER_HAS_AVX512)
+    target_sources(AccentPencilCore PRIVATE LineIntegralConvolutionAVX512.cxx)
+    set_source_files_properties(LineIntegralConvolutionAVX512.cxx PROPERTIES COMPILE_OPTIONS
+      "-mavx512f;-mavx512dq;${accentpencil_fp_options}")
+    target_compile_definitions(AccentPencilCore PRIVATE ACCENTPENCIL_HAVE_AVX512_TRACER)
+  endif ()
 endif ()

@@ -75,11 +75,11 @@ bool ForBlocks(int count, int blocks, double doneBefore, double share, const LIC
 template <LICVectorMode Mode, LICBoundary Bound, LICIntegrator Integrator>
 struct BatchTracer
 {
-  BatchTracer(int maxSteps, bool simd)
+  BatchTracer(int maxSteps, LICTracer kind)
     : Tex(static_cast<size_t>(std::max(maxSteps, 1)) * LICTraceBatch::Lanes)
     , Distance(Tex.size())
     , Pixel(Tex.size())
-    , SIMD(simd)
+    , Kind(kind)
   {
     Batch.MaxSteps = maxSteps;
     Batch.Tex = Tex.data();
@@ -112,23 +112,30 @@ struct BatchTracer
 
   void Trace(const FieldStepper<Mode, Bound>& f)
   {
-#if defined(ACCENTPENCIL_HAVE_AVX2_TRACER)
     if constexpr (Bound == LICBoundary::Stop)
     {
-      if (SIMD)
+#if defined(ACCENTPENCIL_HAVE_AVX512_TRACER)
+      if (Kind == LICTracer::AVX512)
+      {
+        TraceLICBatchAVX512<Mode, Integrator>(f, Batch);
+        return;
+      }
+#endif
+#if defined(ACCENTPENCIL_HAVE_AVX2_TRACER)
+      if (Kind == LICTracer::AVX2)
       {
         TraceLICBatchAVX2<Mode, Integrator>(f, Batch);
         return;
       }
-    }
 #endif
+    }
     TraceLICBatchPortable<Mode, Bound, Integrator>(f, Batch);
   }
 
   std::vector<float> Tex, Distance; ///< the ring (see LICTraceBatch)
   std::vector<int> Pixel;
   LICTraceBatch Batch;
-  bool SIMD;
+  LICTracer Kind; ///< one this CPU has (see ResolveTracer)
 };
 
 template <LICVectorMode Mode, LICBoundary Bound, LICIntegrator Integrator>
@@ -142,12 +149,12 @@ struct LICPass
 
   /// PerPixel: every pixel of `region` integrates its own streamline.
   static bool PerPixel(const Stepper& f, const std::vector<float>& w, const LICRegion& region,
-    bool simd, float* out, double doneBefore, double share, const LICProgress& progress)
+    LICTracer kind, float* out, double doneBefore, double share, const LICProgress& progress)
   {
     const int L = static_cast<int>(w.size()) - 1;
     auto rows = [&](int begin, int end)
     {
-      Tracer tracer(L, simd);
+      Tracer tracer(L, kind);
       for (int j = begin; j < end; ++j)
       {
         for (int i0 = region.X0; i0 < region.X1; i0 += Half)
@@ -252,7 +259,7 @@ struct LICPass
   /// and feeds the halves of their streamlines to the lanes of one batch tracer as lanes
   /// free up.
   static bool Reuse(const Stepper& f, const LICWindow& win, int L, int M, const LICRegion& region,
-    bool simd, float* out, double doneBefore, double share, const LICProgress& progress)
+    LICTracer kind, float* out, double doneBefore, double share, const LICProgress& progress)
   {
     constexpr int Slots = 24;
     const int T = LICReuseTileSize;
@@ -326,7 +333,7 @@ struct LICPass
     };
     auto work = [&]()
     {
-      Tracer tracer(maxSamples, simd);
+      Tracer tracer(maxSamples, kind);
       tracer.Batch.ReturnAfterStops = 2;
       tracer.Batch.RecordPixels = true;
       std::vector<ReuseTile> tiles(Slots);
@@ -497,6 +504,13 @@ struct LICPass
   }
 };
 
+/// The tracer to run for `requested`: itself if this CPU has it, else the fastest one.
+LICTracer ResolveTracer(LICTracer requested)
+{
+  return requested != LICTracer::Fastest && LICHasTracer(requested) ? requested
+                                                                    : LICFastestTracer();
+}
+
 template <LICVectorMode Mode, LICBoundary Bound, LICIntegrator Integrator>
 bool RunPass(const LICWindow& win, const float* vectors, const float* texture,
   const LICParameters& p, const std::vector<float>& w, bool reuse, const LICRegion& region,
@@ -505,12 +519,13 @@ bool RunPass(const LICWindow& win, const float* vectors, const float* texture,
   FieldStepper<Mode, Bound> f{ win.Width, win.Height, vectors, texture,
     static_cast<float>(p.StepSize), p.NormalizeVectors, win.OriginX, win.OriginY };
   using Pass = LICPass<Mode, Bound, Integrator>;
-  // The AVX2 gathers index the padded window with 32-bit offsets of floats.
-  const bool simd = p.UseSIMD && LICHasVectorizedTracer() &&
+  // The vector tracers index the padded window with 32-bit offsets of floats.
+  const bool fits =
     static_cast<std::int64_t>(win.Width + 1) * (win.Height + 1) < (std::int64_t(1) << 29);
-  return reuse ? Pass::Reuse(f, win, p.KernelHalfLength, p.StreamlineExtension, region, simd, out,
+  const LICTracer kind = fits ? ResolveTracer(p.Tracer) : LICTracer::Portable;
+  return reuse ? Pass::Reuse(f, win, p.KernelHalfLength, p.StreamlineExtension, region, kind, out,
                    doneBefore, share, progress)
-               : Pass::PerPixel(f, w, region, simd, out, doneBefore, share, progress);
+               : Pass::PerPixel(f, w, region, kind, out, doneBefore, share, progress);
 }
 
 template <LICVectorMode Mode, LICBoundary Bound>
@@ -610,14 +625,34 @@ std::vector<float> LICKernelWeights(LICKernelShape shape, int halfLength)
   return w;
 }
 
-bool LICHasVectorizedTracer()
+bool LICHasTracer(LICTracer tracer)
 {
+  switch (tracer)
+  {
+    case LICTracer::AVX2:
 #if defined(ACCENTPENCIL_HAVE_AVX2_TRACER)
-  static const bool has = __builtin_cpu_supports("avx2");
-  return has;
+      return __builtin_cpu_supports("avx2");
 #else
-  return false;
+      return false;
 #endif
+    case LICTracer::AVX512:
+#if defined(ACCENTPENCIL_HAVE_AVX512_TRACER)
+      // GCC and Clang also check that the OS saves the mask and 512-bit registers.
+      return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq");
+#else
+      return false;
+#endif
+    default:
+      return true;
+  }
+}
+
+LICTracer LICFastestTracer()
+{
+  static const LICTracer fastest = LICHasTracer(LICTracer::AVX512)
+    ? LICTracer::AVX512
+    : (LICHasTracer(LICTracer::AVX2) ? LICTracer::AVX2 : LICTracer::Portable);
+  return fastest;
 }
 
 void PrepareLICVectors(float* vectors, std::int64_t count, bool normalize)

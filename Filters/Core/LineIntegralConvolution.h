@@ -59,6 +59,16 @@ enum class LICBoundary
   Periodic = 1 ///< streamlines wrap around; the window must be the whole domain
 };
 
+/// The batch tracer that steps the streamlines. All give the same bits (each float
+/// operation the same, in the same order); they differ only in speed.
+enum class LICTracer
+{
+  Fastest = 0,  ///< the fastest this CPU and build have: AVX-512, else AVX2, else Portable
+  Portable = 1, ///< plain C++, lanes stepped in turn; any CPU, any boundary
+  AVX2 = 2,     ///< 2 x 8 lanes with AVX2 gathers
+  AVX512 = 3    ///< 16 lanes with AVX-512F/DQ gathers and mask registers
+};
+
 enum class LICAlgorithm
 {
   /// Every pixel integrates its own streamline through its centre: exact, and
@@ -90,9 +100,9 @@ struct LICParameters
   /// StreamlineReuse only: extra samples traced past the kernel at each end, i.e. how
   /// many neighbouring pixels one streamline can serve.
   int StreamlineExtension = 96;
-  /// Trace with AVX2 gathers where the CPU has them. Off: the portable tracer, which
-  /// gives the same bits (the switch exists so tests can check that).
-  bool UseSIMD = true;
+  /// Which tracer steps the streamlines (see LICTracer); one the CPU or build lacks is
+  /// replaced by the fastest it has. The choice exists so tests can compare them.
+  LICTracer Tracer = LICTracer::Fastest;
 };
 
 /// Side length, in pixels, of the global tiles StreamlineReuse works in.
@@ -146,8 +156,11 @@ bool ComputeLineIntegralConvolution(const LICWindow& window, const float* vector
   const float* texture, const LICParameters& parameters, const LICRegion& region, float* output,
   const LICProgress& progress = LICProgress());
 
-/// True if this CPU and build trace with AVX2 gathers (see LICParameters::UseSIMD).
-bool LICHasVectorizedTracer();
+/// True if this CPU and build can run `tracer` (Fastest and Portable always can).
+bool LICHasTracer(LICTracer tracer);
+
+/// The tracer LICTracer::Fastest stands for on this CPU and build.
+LICTracer LICFastestTracer();
 
 /**
  * Prepare a vector field for ComputeLineIntegralConvolution in place: non-finite

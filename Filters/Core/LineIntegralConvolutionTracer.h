@@ -5,9 +5,10 @@
  *
  * Not installed. A streamline is a chain of dependent lookups, so one at a time the CPU
  * mostly waits; the LIC passes therefore hand the tracer batches of independent
- * half-streamlines (LICTraceBatch), traced with AVX2 gathers where the CPU has them
- * (TraceLICBatchAVX2, LineIntegralConvolutionAVX2.cxx) and lane by lane in turn otherwise
- * (TraceLICBatchPortable), with the same float operations in the same order, so both
+ * half-streamlines (LICTraceBatch), traced with AVX-512 or AVX2 gathers where the CPU
+ * has them (TraceLICBatchAVX512, TraceLICBatchAVX2 in LineIntegralConvolutionAVX512.cxx,
+ * LineIntegralConvolutionAVX2.cxx) and lane by lane in turn otherwise
+ * (TraceLICBatchPortable), with the same float operations in the same order, so all
  * give the same bits.
  */
 #ifndef accentpencil_core_LineIntegralConvolutionTracer_h
@@ -312,29 +313,29 @@ struct FieldStepper
  */
 struct LICTraceBatch
 {
-  static constexpr int Lanes = 16; ///< two AVX2 vectors, traced interleaved
+  static constexpr int Lanes = 16; ///< one AVX-512 vector, or two AVX2 ones interleaved
   int MaxSteps = 0;
   /// Return once this many lanes ended in the call (0: only when every lane has).
   int ReturnAfterStops = 0;
   int Row = 0;
-  alignas(32) float X[Lanes];
-  alignas(32) float Y[Lanes];
-  alignas(32) float RX[Lanes];
-  alignas(32) float RY[Lanes];
-  alignas(32) float Sign[Lanes];
-  alignas(32) float BoxX0[Lanes];
-  alignas(32) float BoxX1[Lanes];
-  alignas(32) float BoxY0[Lanes];
-  alignas(32) float BoxY1[Lanes];
-  alignas(32) int Alive[Lanes];
-  alignas(32) int Steps[Lanes];
-  alignas(32) int Stopped[Lanes];
+  alignas(64) float X[Lanes];
+  alignas(64) float Y[Lanes];
+  alignas(64) float RX[Lanes];
+  alignas(64) float RY[Lanes];
+  alignas(64) float Sign[Lanes];
+  alignas(64) float BoxX0[Lanes];
+  alignas(64) float BoxX1[Lanes];
+  alignas(64) float BoxY0[Lanes];
+  alignas(64) float BoxY1[Lanes];
+  alignas(64) int Alive[Lanes];
+  alignas(64) int Steps[Lanes];
+  alignas(64) int Stopped[Lanes];
   int First[Lanes];
   bool RecordPixels = false;
-  alignas(32) int PixelX0[Lanes];
-  alignas(32) int PixelY0[Lanes];
-  alignas(32) int PixelW[Lanes];
-  alignas(32) int PixelH[Lanes];
+  alignas(64) int PixelX0[Lanes];
+  alignas(64) int PixelY0[Lanes];
+  alignas(64) int PixelW[Lanes];
+  alignas(64) int PixelH[Lanes];
   /// The ring, MaxSteps * Lanes elements each, owned by the caller.
   float* Tex = nullptr;
   int* Pixel = nullptr;
@@ -425,11 +426,13 @@ void TraceLICBatchPortable(const FieldStepper<Mode, Bound>& f, LICTraceBatch& b)
   }
 }
 
-/// The AVX2 tracer, defined for Boundary::Stop and windows of fewer than 2^29 padded
-/// pixels (RunPass checks); bit-identical to TraceLICBatchPortable. Only call it if
-/// LICHasVectorizedTracer().
+/// The vector tracers, defined for Boundary::Stop and windows of fewer than 2^29 padded
+/// pixels (RunPass checks); bit-identical to TraceLICBatchPortable. Only call one if
+/// LICHasTracer() says the CPU has it.
 template <LICVectorMode Mode, LICIntegrator Integrator>
 void TraceLICBatchAVX2(const FieldStepper<Mode, LICBoundary::Stop>& f, LICTraceBatch& b);
+template <LICVectorMode Mode, LICIntegrator Integrator>
+void TraceLICBatchAVX512(const FieldStepper<Mode, LICBoundary::Stop>& f, LICTraceBatch& b);
 
 } // namespace detail
 } // namespace core

@@ -210,11 +210,11 @@ TEST(LICCore, ThreadCountDoesNotChangeTheResult)
   }
 }
 
-TEST(LICCore, VectorizedTracerGivesTheSameBitsAsThePortableOne)
+TEST(LICCore, VectorTracersGiveTheSameBitsAsThePortableOne)
 {
-  // The AVX2 tracer (where the CPU has it) must round exactly like the portable one,
-  // in every mode, integrator and algorithm, with stops inside the field (a NaN patch,
-  // a zero patch, a sink) and a window whose origin is not 0.
+  // The AVX2 and AVX-512 tracers (where the CPU has them) must round exactly like the
+  // portable one, in every mode, integrator and algorithm, with stops inside the field
+  // (a NaN patch, a zero patch, a sink) and a window whose origin is not 0.
   Field f(150, 110,
     [](float x, float y, float& vx, float& vy)
     {
@@ -233,6 +233,15 @@ TEST(LICCore, VectorizedTracerGivesTheSameBitsAsThePortableOne)
         vx = -vx, vy = -vy; // sign flips: only orientation mode may ignore them
       }
     });
+  // Each vector tracer this CPU has, against the portable one.
+  std::vector<LICTracer> vectorTracers;
+  for (LICTracer t : { LICTracer::AVX2, LICTracer::AVX512 })
+  {
+    if (LICHasTracer(t))
+    {
+      vectorTracers.push_back(t);
+    }
+  }
   int compared = 0;
   for (LICVectorMode mode : { LICVectorMode::Velocity, LICVectorMode::Orientation })
   {
@@ -252,38 +261,56 @@ TEST(LICCore, VectorizedTracerGivesTheSameBitsAsThePortableOne)
           p.StepSize = 0.7;
           std::vector<float> v = f.V;
           PrepareLICVectors(v.data(), f.W * f.H, normalize);
-          std::vector<float> simd(f.W * f.H, -1.f), portable(f.W * f.H, -1.f);
           const LICWindow window{ f.W, f.H, 37, -21 };
           const LICRegion region{ 3, f.W - 5, 2, f.H - 1 };
-          ASSERT_TRUE(
-            ComputeLineIntegralConvolution(window, v.data(), f.T.data(), p, region, simd.data()));
-          p.UseSIMD = false;
+          std::vector<float> portable(f.W * f.H, -1.f);
+          p.Tracer = LICTracer::Portable;
           ASSERT_TRUE(ComputeLineIntegralConvolution(
             window, v.data(), f.T.data(), p, region, portable.data()));
-          for (size_t i = 0; i < simd.size(); ++i)
+          for (LICTracer tracer : vectorTracers)
           {
-            ASSERT_EQ(simd[i], portable[i])
-              << "pixel " << i << ", mode " << int(mode) << ", integrator " << int(integrator)
-              << ", algorithm " << int(algorithm) << ", normalize " << normalize;
-            ASSERT_FALSE(std::isnan(simd[i]));
+            std::vector<float> simd(f.W * f.H, -1.f);
+            p.Tracer = tracer;
+            ASSERT_TRUE(
+              ComputeLineIntegralConvolution(window, v.data(), f.T.data(), p, region, simd.data()));
+            for (size_t i = 0; i < simd.size(); ++i)
+            {
+              ASSERT_EQ(simd[i], portable[i])
+                << "pixel " << i << ", tracer " << int(tracer) << ", mode " << int(mode)
+                << ", integrator " << int(integrator) << ", algorithm " << int(algorithm)
+                << ", normalize " << normalize;
+              ASSERT_FALSE(std::isnan(simd[i]));
+            }
+            ++compared;
           }
-          ++compared;
         }
       }
     }
   }
-  EXPECT_EQ(compared, 24);
-  std::cout << "vectorized tracer on this CPU: " << (LICHasVectorizedTracer() ? "AVX2" : "none")
-            << "\n";
+  EXPECT_EQ(compared, 24 * static_cast<int>(vectorTracers.size()));
+  const char* names[] = { "fastest", "portable", "AVX2", "AVX-512" };
+  std::cout << "tracers on this CPU compared with the portable one:";
+  for (LICTracer t : vectorTracers)
+  {
+    std::cout << " " << names[static_cast<int>(t)];
+  }
+  std::cout << "; fastest: " << names[static_cast<int>(LICFastestTracer())] << "\n";
 #if defined(__x86_64__) && defined(__GNUC__)
-  // An x86-64 build must carry the AVX2 tracer: a CPU that has AVX2 must use it.
-  EXPECT_EQ(LICHasVectorizedTracer(), __builtin_cpu_supports("avx2") != 0);
+  // An x86-64 build carries both vector tracers: a CPU that has the instructions must use
+  // them, the widest first.
+  const bool avx512 =
+    __builtin_cpu_supports("avx512f") != 0 && __builtin_cpu_supports("avx512dq") != 0;
+  EXPECT_EQ(LICHasTracer(LICTracer::AVX2), __builtin_cpu_supports("avx2") != 0);
+  EXPECT_EQ(LICHasTracer(LICTracer::AVX512), avx512);
+  EXPECT_EQ(LICFastestTracer(),
+    avx512 ? LICTracer::AVX512
+           : (LICHasTracer(LICTracer::AVX2) ? LICTracer::AVX2 : LICTracer::Portable));
 #endif
 }
 
 TEST(LICCore, EveryModeOnSmallWindowsWritesEveryPixelFinite)
 {
-  // Windows narrower than a cell, a batch or a tile, in every mode and with either
+  // Windows narrower than a cell, a batch or a tile, in every mode and with every
   // tracer: each output pixel is written, and finite, with NaN vectors in the field.
   int runs = 0;
   for (int W : { 1, 2, 7, 65 })
@@ -311,14 +338,14 @@ TEST(LICCore, EveryModeOnSmallWindowsWritesEveryPixelFinite)
           {
             for (int boundary : { 0, 1 })
             {
-              for (bool simd : { true, false })
+              for (LICTracer tracer : { LICTracer::Portable, LICTracer::AVX2, LICTracer::AVX512 })
               {
                 LICParameters p;
                 p.Algorithm = static_cast<LICAlgorithm>(algorithm);
                 p.Integrator = static_cast<LICIntegrator>(integrator);
                 p.VectorMode = static_cast<LICVectorMode>(mode);
                 p.Boundary = static_cast<LICBoundary>(boundary);
-                p.UseSIMD = simd;
+                p.Tracer = tracer;
                 p.Iterations = 2;
                 std::vector<float> out(W * H, -7.f);
                 ASSERT_TRUE(ComputeLineIntegralConvolution(LICWindow{ W, H, -3, 5 }, v.data(),
@@ -327,7 +354,7 @@ TEST(LICCore, EveryModeOnSmallWindowsWritesEveryPixelFinite)
                 {
                   ASSERT_TRUE(std::isfinite(x) && x != -7.f)
                     << W << "x" << H << " algorithm " << algorithm << " integrator " << integrator
-                    << " mode " << mode << " boundary " << boundary << " simd " << simd;
+                    << " mode " << mode << " boundary " << boundary << " tracer " << int(tracer);
                 }
                 ++runs;
               }
@@ -337,7 +364,7 @@ TEST(LICCore, EveryModeOnSmallWindowsWritesEveryPixelFinite)
       }
     }
   }
-  EXPECT_EQ(runs, 12 * 48);
+  EXPECT_EQ(runs, 12 * 72);
 }
 
 TEST(LICCore, StreamlineReuseApproximatesPerPixel)

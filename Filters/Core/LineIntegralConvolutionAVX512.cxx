@@ -1,0 +1,331 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The AVX-512 batch tracer of LineIntegralConvolution: the 16 half-streamlines of a batch
+// in one group of 16-float vectors. The tracer is bound by how many instructions the core
+// can retire, not by latency (a second group of lanes gains nothing: measured), so what
+// counts is work per lane: 16 lanes per instruction, compares into mask registers instead
+// of 3-uop blends, floor and conversion in one rounding-mode conversion.
+// Only this file is compiled with -mavx512f -mavx512dq (and, like the portable tracer,
+// with -ffp-contract=off), and the library picks it at run time. Each float operation is
+// the one TraceLICBatchPortable does, in the same order (no FMA; IEEE sqrt and division),
+// so all tracers give the same bits: tested.
+// Nothing inline from the shared header is called here: an AVX-512 copy of it could be
+// the one the linker keeps for the portable code.
+#include "LineIntegralConvolutionTracer.h"
+
+#include <immintrin.h>
+
+namespace accentpencil
+{
+namespace core
+{
+namespace detail
+{
+namespace
+{
+
+static_assert(LICTraceBatch::Lanes == 16, "one group of sixteen lanes");
+
+/// The window's constants as 16-lane vectors.
+struct Window16
+{
+  template <LICVectorMode Mode>
+  explicit Window16(const FieldStepper<Mode, LICBoundary::Stop>& f)
+    : V(f.V)
+    , T(f.T)
+    , S(_mm512_set1_epi32(static_cast<int>(f.S)))
+    , OX(_mm512_set1_epi32(f.OX))
+    , OY(_mm512_set1_epi32(f.OY))
+    , IMax(_mm512_set1_epi32(f.IMax))
+    , JMax(_mm512_set1_epi32(f.JMax))
+    , XMin(_mm512_set1_ps(f.XMin))
+    , YMin(_mm512_set1_ps(f.YMin))
+    , XMax(_mm512_set1_ps(f.XMax))
+    , YMax(_mm512_set1_ps(f.YMax))
+    , Step(_mm512_set1_ps(f.Step))
+    , Normalize(f.Normalize)
+    , RowFloats(static_cast<int>(2 * f.S))
+    , Stride(static_cast<int>(f.S))
+  {
+  }
+  const float* V;
+  const float* T;
+  __m512i S, OX, OY, IMax, JMax;
+  __m512 XMin, YMin, XMax, YMax, Step;
+  bool Normalize;
+  int RowFloats; ///< floats per padded vector row
+  int Stride;    ///< floats per padded texture row
+};
+
+struct Cell16
+{
+  __m512i Id;
+  __m512 Fx, Fy;
+};
+
+inline __mmask16 Inside(const Window16& w, __m512 x, __m512 y, __mmask16 m)
+{
+  // Ordered comparisons: NaN is outside, as in FieldStepper::Inside.
+  m = _mm512_mask_cmp_ps_mask(m, x, w.XMin, _CMP_GE_OQ);
+  m = _mm512_mask_cmp_ps_mask(m, x, w.XMax, _CMP_LE_OQ);
+  m = _mm512_mask_cmp_ps_mask(m, y, w.YMin, _CMP_GE_OQ);
+  return _mm512_mask_cmp_ps_mask(m, y, w.YMax, _CMP_LE_OQ);
+}
+
+/// FieldStepper::Locate for the lanes in `valid`; the other lanes get the window's
+/// first cell, so that every index stays inside the buffers.
+inline Cell16 Locate(const Window16& w, __m512 x, __m512 y, __mmask16 valid)
+{
+  x = _mm512_mask_mov_ps(w.XMin, valid, x);
+  y = _mm512_mask_mov_ps(w.YMin, valid, y);
+  // Rounding toward -inf in the conversion is FastFloor (finite, in-range positions).
+  const __m512i gx = _mm512_cvt_roundps_epi32(x, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
+  const __m512i gy = _mm512_cvt_roundps_epi32(y, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
+  const __m512i i0 = _mm512_min_epi32(_mm512_sub_epi32(gx, w.OX), w.IMax);
+  const __m512i j0 = _mm512_min_epi32(_mm512_sub_epi32(gy, w.OY), w.JMax);
+  Cell16 c;
+  c.Fx = _mm512_sub_ps(x, _mm512_cvtepi32_ps(_mm512_add_epi32(i0, w.OX)));
+  c.Fy = _mm512_sub_ps(y, _mm512_cvtepi32_ps(_mm512_add_epi32(j0, w.OY)));
+  c.Id = _mm512_add_epi32(_mm512_mullo_epi32(j0, w.S), i0);
+  return c;
+}
+
+inline __m512 Lerp(__m512 a, __m512 b, __m512 t)
+{
+  return _mm512_add_ps(a, _mm512_mul_ps(t, _mm512_sub_ps(b, a)));
+}
+
+/// Two neighbouring floats per lane, (base[s * id], base[s * id + 1]) with s = Scale / 4,
+/// as one 64-bit gather per eight lanes, split into the first and second of each pair.
+template <int Scale>
+inline void GatherPair(const float* base, __m512i id, __m512& first, __m512& second)
+{
+  const double* p = reinterpret_cast<const double*>(base);
+  const __m512 a = _mm512_castpd_ps(_mm512_i32gather_pd(_mm512_castsi512_si256(id), p, Scale));
+  const __m512 b =
+    _mm512_castpd_ps(_mm512_i32gather_pd(_mm512_extracti64x4_epi64(id, 1), p, Scale));
+  const __m512i even = _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30);
+  const __m512i odd = _mm512_setr_epi32(1, 3, 5, 7, 9, 11, 13, 15, 17, 19, 21, 23, 25, 27, 29, 31);
+  first = _mm512_permutex2var_ps(a, even, b);
+  second = _mm512_permutex2var_ps(a, odd, b);
+}
+
+inline __m512 Texture(const Window16& w, const Cell16& c)
+{
+  __m512 t00, t10, t01, t11;
+  GatherPair<4>(w.T, c.Id, t00, t10);
+  GatherPair<4>(w.T + w.Stride, c.Id, t01, t11);
+  return Lerp(Lerp(t00, t10, c.Fx), Lerp(t01, t11, c.Fx), c.Fy);
+}
+
+/// FieldStepper::Direction: the step (dx, dy) in cell `c`, and the lanes where the
+/// vector is not zero.
+template <LICVectorMode Mode>
+inline __mmask16 Direction(
+  const Window16& w, const Cell16& c, __m512 sign, __m512 rx, __m512 ry, __m512& dx, __m512& dy)
+{
+  // Interleaved (vx, vy): a corner is one 64-bit pair, at 8 bytes per cell index.
+  const float* r0 = w.V;
+  const float* r1 = w.V + w.RowFloats;
+  __m512 x00, y00, x10, y10, x01, y01, x11, y11;
+  GatherPair<8>(r0, c.Id, x00, y00);
+  GatherPair<8>(r0 + 2, c.Id, x10, y10);
+  GatherPair<8>(r1, c.Id, x01, y01);
+  GatherPair<8>(r1 + 2, c.Id, x11, y11);
+  if (Mode == LICVectorMode::Orientation)
+  {
+    const __m512 signBit = _mm512_set1_ps(-0.f);
+    auto align = [&](__m512& cx, __m512& cy)
+    {
+      const __m512 dot = _mm512_add_ps(_mm512_mul_ps(cx, rx), _mm512_mul_ps(cy, ry));
+      const __mmask16 flip = _mm512_cmp_ps_mask(dot, _mm512_setzero_ps(), _CMP_LT_OQ);
+      cx = _mm512_mask_xor_ps(cx, flip, cx, signBit);
+      cy = _mm512_mask_xor_ps(cy, flip, cy, signBit);
+    };
+    align(x00, y00);
+    align(x10, y10);
+    align(x01, y01);
+    align(x11, y11);
+  }
+  // Vertically, then horizontally: the order of the SSE2 lookup.
+  const __m512 lx = Lerp(x00, x01, c.Fy), ly = Lerp(y00, y01, c.Fy);
+  const __m512 rxv = Lerp(x10, x11, c.Fy), ryv = Lerp(y10, y11, c.Fy);
+  __m512 vx = Lerp(lx, rxv, c.Fx), vy = Lerp(ly, ryv, c.Fx);
+  if (Mode == LICVectorMode::Velocity)
+  {
+    vx = _mm512_mul_ps(vx, sign);
+    vy = _mm512_mul_ps(vy, sign);
+  }
+  const __m512 len2 = _mm512_add_ps(_mm512_mul_ps(vx, vx), _mm512_mul_ps(vy, vy));
+  const __mmask16 nonZero = _mm512_cmp_ps_mask(len2, _mm512_set1_ps(1e-20f), _CMP_GT_OQ);
+  const __m512 divided = _mm512_div_ps(w.Step, _mm512_sqrt_ps(len2));
+  const __m512 scale = w.Normalize
+    ? divided
+    : _mm512_mask_mov_ps(
+        w.Step, _mm512_cmp_ps_mask(len2, _mm512_set1_ps(1.f), _CMP_GT_OQ), divided);
+  dx = _mm512_mul_ps(vx, scale);
+  dy = _mm512_mul_ps(vy, scale);
+  return nonZero;
+}
+
+/// The lanes of a batch and their state.
+struct Group16
+{
+  __m512 X, Y, RX, RY, Sign;
+  __m512 BoxX0, BoxX1, BoxY0, BoxY1;
+  __m512i Steps, MaxSteps;
+  __m512i PixelX0, PixelY0, PixelW, PixelH;
+  __mmask16 Alive, Stopped;
+  Cell16 C;
+};
+
+/// FieldStepper::Advance for the live lanes of `g`; the lanes that moved record their
+/// new position and texture sample in the ring row at (tex, pixel, distance).
+template <LICVectorMode Mode, LICIntegrator Integrator>
+inline void Advance(
+  const Window16& w, Group16& g, bool recordPixels, float* tex, int* pixel, float* distance)
+{
+  const __m512 half = _mm512_set1_ps(0.5f);
+  __m512 k1x, k1y;
+  __mmask16 ok = g.Alive & Direction<Mode>(w, g.C, g.Sign, g.RX, g.RY, k1x, k1y);
+  __m512 dx = k1x, dy = k1y;
+  // A lookup at x + f * k, valid where `ok` still holds and the point is inside.
+  auto lookup = [&](__m512 f, __m512 kx, __m512 ky, __m512& outx, __m512& outy)
+  {
+    const __m512 mx = _mm512_add_ps(g.X, _mm512_mul_ps(f, kx));
+    const __m512 my = _mm512_add_ps(g.Y, _mm512_mul_ps(f, ky));
+    ok = Inside(w, mx, my, ok);
+    const Cell16 c = Locate(w, mx, my, ok);
+    ok &= Direction<Mode>(w, c, g.Sign, kx, ky, outx, outy);
+  };
+  if (Integrator == LICIntegrator::RungeKutta2)
+  {
+    lookup(half, k1x, k1y, dx, dy);
+  }
+  else if (Integrator == LICIntegrator::RungeKutta4)
+  {
+    __m512 k2x, k2y, k3x, k3y, k4x, k4y;
+    lookup(half, k1x, k1y, k2x, k2y);
+    lookup(half, k2x, k2y, k3x, k3y);
+    // x + k3, written as x + 1 * k3: the same rounding (1 * k is exact).
+    lookup(_mm512_set1_ps(1.f), k3x, k3y, k4x, k4y);
+    const __m512 two = _mm512_set1_ps(2.f), six = _mm512_set1_ps(6.f);
+    dx = _mm512_div_ps(
+      _mm512_add_ps(_mm512_add_ps(k1x, _mm512_mul_ps(two, _mm512_add_ps(k2x, k3x))), k4x), six);
+    dy = _mm512_div_ps(
+      _mm512_add_ps(_mm512_add_ps(k1y, _mm512_mul_ps(two, _mm512_add_ps(k2y, k3y))), k4y), six);
+  }
+  const __m512 nx = _mm512_add_ps(g.X, dx), ny = _mm512_add_ps(g.Y, dy);
+  ok = Inside(w, nx, ny, ok);
+  // A lane that was alive and failed a lookup or left the window stopped for real.
+  g.Stopped |= g.Alive & ~ok;
+  __mmask16 go = _mm512_mask_cmp_ps_mask(ok, nx, g.BoxX0, _CMP_GE_OQ);
+  go = _mm512_mask_cmp_ps_mask(go, nx, g.BoxX1, _CMP_LE_OQ);
+  go = _mm512_mask_cmp_ps_mask(go, ny, g.BoxY0, _CMP_GE_OQ);
+  go = _mm512_mask_cmp_ps_mask(go, ny, g.BoxY1, _CMP_LE_OQ);
+  g.X = _mm512_mask_mov_ps(g.X, go, nx);
+  g.Y = _mm512_mask_mov_ps(g.Y, go, ny);
+  g.RX = _mm512_mask_mov_ps(g.RX, go, dx);
+  g.RY = _mm512_mask_mov_ps(g.RY, go, dy);
+  g.C = Locate(w, g.X, g.Y, go);
+  g.Steps = _mm512_mask_add_epi32(g.Steps, go, g.Steps, _mm512_set1_epi32(1));
+  g.Alive = _mm512_mask_cmpgt_epi32_mask(go, g.MaxSteps, g.Steps);
+  _mm512_mask_storeu_ps(tex, go, Texture(w, g.C));
+  if (recordPixels)
+  {
+    // NearestPixel: floor(x + 0.5) is the nearest centre.
+    const __m512 halfPixel = _mm512_set1_ps(0.5f);
+    const __m512i gi = _mm512_cvt_roundps_epi32(
+      _mm512_add_ps(g.X, halfPixel), _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
+    const __m512i gj = _mm512_cvt_roundps_epi32(
+      _mm512_add_ps(g.Y, halfPixel), _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
+    const __m512 ex = _mm512_sub_ps(g.X, _mm512_cvtepi32_ps(gi));
+    const __m512 ey = _mm512_sub_ps(g.Y, _mm512_cvtepi32_ps(gj));
+    const __m512 d = _mm512_add_ps(_mm512_mul_ps(ex, ex), _mm512_mul_ps(ey, ey));
+    const __m512i ti = _mm512_sub_epi32(gi, g.PixelX0), tj = _mm512_sub_epi32(gj, g.PixelY0);
+    // The unsigned compares also catch the left and top, as in NearestPixel.
+    const __mmask16 inside =
+      _mm512_cmplt_epu32_mask(ti, g.PixelW) & _mm512_cmplt_epu32_mask(tj, g.PixelH);
+    const __m512i q = _mm512_add_epi32(_mm512_mullo_epi32(tj, g.PixelW), ti);
+    _mm512_mask_storeu_epi32(pixel, go, _mm512_mask_mov_epi32(_mm512_set1_epi32(-1), inside, q));
+    _mm512_mask_storeu_ps(distance, go, d);
+  }
+}
+
+Group16 Load(const LICTraceBatch& b, const Window16& w)
+{
+  Group16 g;
+  g.X = _mm512_load_ps(b.X);
+  g.Y = _mm512_load_ps(b.Y);
+  g.RX = _mm512_load_ps(b.RX);
+  g.RY = _mm512_load_ps(b.RY);
+  g.Sign = _mm512_load_ps(b.Sign);
+  g.BoxX0 = _mm512_load_ps(b.BoxX0);
+  g.BoxX1 = _mm512_load_ps(b.BoxX1);
+  g.BoxY0 = _mm512_load_ps(b.BoxY0);
+  g.BoxY1 = _mm512_load_ps(b.BoxY1);
+  g.Steps = _mm512_load_si512(b.Steps);
+  g.MaxSteps = _mm512_set1_epi32(b.MaxSteps);
+  g.PixelX0 = _mm512_load_si512(b.PixelX0);
+  g.PixelY0 = _mm512_load_si512(b.PixelY0);
+  g.PixelW = _mm512_load_si512(b.PixelW);
+  g.PixelH = _mm512_load_si512(b.PixelH);
+  const __mmask16 alive =
+    _mm512_cmpgt_epi32_mask(_mm512_load_si512(b.Alive), _mm512_setzero_si512());
+  g.Alive = _mm512_mask_cmpgt_epi32_mask(alive, g.MaxSteps, g.Steps);
+  g.Stopped = 0;
+  g.C = Locate(w, g.X, g.Y, g.Alive);
+  return g;
+}
+
+void Store(const Group16& g, LICTraceBatch& b)
+{
+  _mm512_store_ps(b.X, g.X);
+  _mm512_store_ps(b.Y, g.Y);
+  _mm512_store_ps(b.RX, g.RX);
+  _mm512_store_ps(b.RY, g.RY);
+  _mm512_store_si512(b.Steps, g.Steps);
+  for (int l = 0; l < 16; ++l)
+  {
+    b.Alive[l] = (g.Alive >> l) & 1;
+    b.Stopped[l] |= (g.Stopped >> l) & 1;
+  }
+}
+
+} // namespace
+
+template <LICVectorMode Mode, LICIntegrator Integrator>
+void TraceLICBatchAVX512(const FieldStepper<Mode, LICBoundary::Stop>& f, LICTraceBatch& b)
+{
+  if (b.MaxSteps <= 0)
+  {
+    return;
+  }
+  const Window16 w(f);
+  Group16 g = Load(b, w);
+  const int aliveBefore = __builtin_popcount(g.Alive);
+  const int returnAt = b.ReturnAfterStops > 0 && aliveBefore > b.ReturnAfterStops
+    ? aliveBefore - b.ReturnAfterStops
+    : 0;
+  while (__builtin_popcount(g.Alive) > returnAt)
+  {
+    const int row = b.Row * LICTraceBatch::Lanes;
+    b.Row = b.Row + 1 == b.MaxSteps ? 0 : b.Row + 1;
+    Advance<Mode, Integrator>(w, g, b.RecordPixels, b.Tex + row, b.Pixel + row, b.Distance + row);
+  }
+  Store(g, b);
+}
+
+#define ACCENTPENCIL_LIC_AVX512(mode, integrator)                                                  \
+  template void TraceLICBatchAVX512<LICVectorMode::mode, LICIntegrator::integrator>(               \
+    const FieldStepper<LICVectorMode::mode, LICBoundary::Stop>&, LICTraceBatch&);
+ACCENTPENCIL_LIC_AVX512(Velocity, Euler)
+ACCENTPENCIL_LIC_AVX512(Velocity, RungeKutta2)
+ACCENTPENCIL_LIC_AVX512(Velocity, RungeKutta4)
+ACCENTPENCIL_LIC_AVX512(Orientation, Euler)
+ACCENTPENCIL_LIC_AVX512(Orientation, RungeKutta2)
+ACCENTPENCIL_LIC_AVX512(Orientation, RungeKutta4)
+#undef ACCENTPENCIL_LIC_AVX512
+
+} // namespace detail
+} // namespace core
+} // namespace accentpencil
