@@ -160,8 +160,8 @@ void PadExtent(int extent[6], const ImagePlane& plane, int pad, const int whole[
   }
 }
 
-void ExtractPlaneVectors(vtkDataArray* array, const ImagePlane& plane, const double spacing[3],
-  std::vector<float>& vectors)
+void ExtractPlaneVectors(
+  vtkDataArray* array, const ImagePlane& plane, const double spacing[3], FloatBuffer& vectors)
 {
   vectors.resize(2 * static_cast<size_t>(array->GetNumberOfTuples()));
   PlaneVectorsWorker worker;
@@ -171,7 +171,7 @@ void ExtractPlaneVectors(vtkDataArray* array, const ImagePlane& plane, const dou
   }
 }
 
-void ExtractComponent(vtkDataArray* array, int component, std::vector<float>& values)
+void ExtractComponent(vtkDataArray* array, int component, FloatBuffer& values)
 {
   values.resize(static_cast<size_t>(array->GetNumberOfTuples()));
   ComponentWorker worker;
@@ -238,7 +238,7 @@ ImagePlane PlaneOf(vtkImageData* image)
 
 cv::Mat ArrayToMap(vtkDataArray* array, int width, int height, int component)
 {
-  std::vector<float> values;
+  FloatBuffer values;
   ExtractComponent(array, component, values);
   cv::Mat map(height, width, CV_32F);
   for (size_t i = 0; i < values.size() && i < map.total(); ++i)
@@ -420,7 +420,7 @@ cv::Mat ArrayToField(vtkDataArray* array, vtkImageData* image)
   image->GetExtent(extent);
   FindImagePlane(extent, plane, error);
   PlaneSize(extent, plane, w, h);
-  std::vector<float> vectors;
+  FloatBuffer vectors;
   ExtractPlaneVectors(array, plane, image->GetSpacing(), vectors);
   cv::Mat field(h, w, CV_32FC2);
   std::copy(vectors.begin(), vectors.end(), field.ptr<float>());

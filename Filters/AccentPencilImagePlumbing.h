@@ -15,7 +15,10 @@
 
 #include <opencv2/core.hpp>
 
+#include <memory>
+#include <new>
 #include <string>
+#include <utility>
 #include <vector>
 
 class vtkAlgorithm;
@@ -29,6 +32,36 @@ namespace accentpencil
 {
 namespace plumbing
 {
+
+/// An allocator whose value-initialisation does nothing, for FloatBuffer.
+template <typename T>
+struct UninitializedAllocator : std::allocator<T>
+{
+  template <typename U>
+  struct rebind
+  {
+    using other = UninitializedAllocator<U>;
+  };
+  UninitializedAllocator() = default;
+  template <typename U>
+  UninitializedAllocator(const UninitializedAllocator<U>&) noexcept
+  {
+  }
+  template <typename U>
+  void construct(U* p) noexcept
+  {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <typename U, typename... Args>
+  void construct(U* p, Args&&... args)
+  {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
+
+/// Floats whose resize() leaves them unset: for window buffers that are filled at once,
+/// in parallel, where zeroing megabytes first would be a serial pass (and its page faults).
+using FloatBuffer = std::vector<float, UninitializedAllocator<float>>;
 
 /// The two in-plane axes of a 2D image and the collapsed one.
 struct ImagePlane
@@ -57,11 +90,11 @@ void PadExtent(int extent[6], const ImagePlane& plane, int pad, const int whole[
  * floats in index units (each component divided by the spacing along its axis).
  * 2-component arrays are taken as (in-plane axis 0, in-plane axis 1).
  */
-void ExtractPlaneVectors(vtkDataArray* array, const ImagePlane& plane, const double spacing[3],
-  std::vector<float>& vectors);
+void ExtractPlaneVectors(
+  vtkDataArray* array, const ImagePlane& plane, const double spacing[3], FloatBuffer& vectors);
 
 /// Copy component `component` of any array into floats (scalar type converted).
-void ExtractComponent(vtkDataArray* array, int component, std::vector<float>& values);
+void ExtractComponent(vtkDataArray* array, int component, FloatBuffer& values);
 
 /**
  * Give `output` (whose extent is already set) the input's point, cell and field

@@ -159,12 +159,10 @@ int vtkLineIntegralConvolution::RequestData(
   window.OriginX = inExt[2 * plane.Axes[0]];
   window.OriginY = inExt[2 * plane.Axes[1]];
 
-  std::vector<float> field;
+  plumbing::FloatBuffer field;
   plumbing::ExtractPlaneVectors(vectors, plane, input->GetSpacing(), field);
-  core::PrepareLICVectors(
-    field.data(), window.Width * static_cast<std::int64_t>(window.Height), p.NormalizeVectors);
 
-  std::vector<float> texture;
+  plumbing::FloatBuffer texture;
   if (this->GetNumberOfInputConnections(1) > 0)
   {
     vtkImageData* texImage = vtkImageData::GetData(inputVector[1]);

@@ -18,14 +18,34 @@ namespace
 {
 using namespace detail;
 
+/// A vector as the tracers want it: zero if not finite, and of unit length if `normalize`
+/// (so that bilinear interpolation weighs directions, not magnitudes).
+inline void PrepareVector(float& vx, float& vy, bool normalize)
+{
+  if (!std::isfinite(vx) || !std::isfinite(vy))
+  {
+    vx = vy = 0.f;
+    return;
+  }
+  const float len2 = vx * vx + vy * vy;
+  if (normalize && len2 > 1e-20f)
+  {
+    const float inv = 1.f / std::sqrt(len2);
+    vx *= inv;
+    vy *= inv;
+  }
+}
+
 /**
  * Copy a W x H window of `components`-vectors into a (W + 1) x (H + 1) buffer whose
  * extra column and row repeat the last ones (Stop) or the first ones (Periodic), so
  * that the four corners of every bilinear cell are at Id, Id + 1, Id + S, Id + S + 1
- * (S = W + 1): no edge cases, and each row pair is one contiguous load.
+ * (S = W + 1): no edge cases, and each row pair is one contiguous load. Vectors
+ * (components == 2) are prepared on the way (PrepareVector); for scalars, returns
+ * whether every value is finite.
  */
-void PadWindow(
-  const float* src, int W, int H, int components, bool periodic, std::unique_ptr<float[]>& dst)
+bool PadWindow(const float* src, int W, int H, int components, bool periodic, bool normalize,
+  std::unique_ptr<float[]>& dst)
 {
   const std::int64_t S = W + 1;
   if (!dst)
@@ -33,9 +53,11 @@ void PadWindow(
     // Every element is written below: no zeroing (std::vector would) of a buffer this big.
     dst.reset(new float[static_cast<size_t>(S) * (H + 1) * components]);
   }
+  std::atomic<bool> finite{ true };
   cv::parallel_for_(cv::Range(0, H + 1),
     [&](const cv::Range& rows)
     {
+      bool rowsFinite = true;
       for (int j = rows.start; j < rows.end; ++j)
       {
         const int sj = j < H ? j : (periodic ? 0 : H - 1);
@@ -44,8 +66,25 @@ void PadWindow(
         std::copy(in, in + static_cast<std::int64_t>(W) * components, out);
         const float* extra = in + (periodic ? 0 : static_cast<std::int64_t>(W - 1) * components);
         std::copy(extra, extra + components, out + static_cast<std::int64_t>(W) * components);
+        if (components == 2)
+        {
+          for (std::int64_t i = 0; i < S; ++i)
+          {
+            PrepareVector(out[2 * i], out[2 * i + 1], normalize);
+          }
+          continue;
+        }
+        for (std::int64_t i = 0; i < S * components; ++i)
+        {
+          rowsFinite &= out[i] - out[i] == 0.f; // false for NaN and infinities
+        }
+      }
+      if (!rowsFinite)
+      {
+        finite = false;
       }
     });
+  return finite;
 }
 
 /// Runs runBlock(begin, end) on `blocks` consecutive blocks of [0, count), reporting
@@ -478,14 +517,33 @@ struct LICPass
   static void ServeSeed(const Stepper& f, int L, int maxSamples, ReuseTile& tile,
     std::vector<double>& prefix, std::vector<int>& count)
   {
+    if (f.TextureFinite)
+    {
+      ServeSamples<true>(L, maxSamples, tile, prefix, count);
+    }
+    else
+    {
+      ServeSamples<false>(L, maxSamples, tile, prefix, count);
+    }
+  }
+
+  /// ServeSeed; `Finite`: the texture has no NaN or infinity, so no sample is skipped and
+  /// the checks and counts go (the same sums, bit for bit).
+  template <bool Finite>
+  static void ServeSamples(
+    int L, int maxSamples, ReuseTile& tile, std::vector<double>& prefix, std::vector<int>& count)
+  {
     const int first = maxSamples - tile.Reach[1], last = maxSamples + tile.Reach[0];
     prefix[first] = 0.0;
     count[first] = 0;
     for (int s = first; s <= last; ++s)
     {
-      const bool ok = std::isfinite(tile.Tex[s]);
+      const bool ok = Finite || std::isfinite(tile.Tex[s]);
       prefix[s + 1] = prefix[s] + (ok ? tile.Tex[s] : 0.f);
-      count[s + 1] = count[s] + (ok ? 1 : 0);
+      if (!Finite)
+      {
+        count[s + 1] = count[s] + (ok ? 1 : 0);
+      }
     }
     // Only samples whose whole kernel was traced (or cut by a real stop) serve.
     const int lo = tile.Stopped[1] ? first : first + L;
@@ -497,7 +555,7 @@ struct LICPass
       {
         tile.BestDistance[q] = tile.Distance[s];
         const int a = std::max(first, s - L), b = std::min(last, s + L) + 1;
-        const int nv = count[b] - count[a];
+        const int nv = Finite ? b - a : count[b] - count[a];
         tile.Best[q] = nv > 0 ? static_cast<float>((prefix[b] - prefix[a]) / nv) : 0.f;
       }
     }
@@ -511,13 +569,22 @@ LICTracer ResolveTracer(LICTracer requested)
                                                                     : LICFastestTracer();
 }
 
-template <LICVectorMode Mode, LICBoundary Bound, LICIntegrator Integrator>
-bool RunPass(const LICWindow& win, const float* vectors, const float* texture,
-  const LICParameters& p, const std::vector<float>& w, bool reuse, const LICRegion& region,
-  float* out, double doneBefore, double share, const LICProgress& progress)
+/// A pass's input: the padded window (see PadWindow).
+struct PaddedInput
 {
-  FieldStepper<Mode, Bound> f{ win.Width, win.Height, vectors, texture,
+  const float* Vectors;
+  const float* Texture;
+  bool TextureFinite;
+};
+
+template <LICVectorMode Mode, LICBoundary Bound, LICIntegrator Integrator>
+bool RunPass(const LICWindow& win, const PaddedInput& in, const LICParameters& p,
+  const std::vector<float>& w, bool reuse, const LICRegion& region, float* out, double doneBefore,
+  double share, const LICProgress& progress)
+{
+  FieldStepper<Mode, Bound> f{ win.Width, win.Height, in.Vectors, in.Texture,
     static_cast<float>(p.StepSize), p.NormalizeVectors, win.OriginX, win.OriginY };
+  f.TextureFinite = in.TextureFinite;
   using Pass = LICPass<Mode, Bound, Integrator>;
   // The vector tracers index the padded window with 32-bit offsets of floats.
   const bool fits =
@@ -529,42 +596,41 @@ bool RunPass(const LICWindow& win, const float* vectors, const float* texture,
 }
 
 template <LICVectorMode Mode, LICBoundary Bound>
-bool DispatchIntegrator(LICIntegrator integrator, const LICWindow& win, const float* vectors,
-  const float* texture, const LICParameters& p, const std::vector<float>& w, bool reuse,
-  const LICRegion& region, float* out, double done, double share, const LICProgress& progress)
+bool DispatchIntegrator(LICIntegrator integrator, const LICWindow& win, const PaddedInput& in,
+  const LICParameters& p, const std::vector<float>& w, bool reuse, const LICRegion& region,
+  float* out, double done, double share, const LICProgress& progress)
 {
   switch (integrator)
   {
     case LICIntegrator::Euler:
       return RunPass<Mode, Bound, LICIntegrator::Euler>(
-        win, vectors, texture, p, w, reuse, region, out, done, share, progress);
+        win, in, p, w, reuse, region, out, done, share, progress);
     case LICIntegrator::RungeKutta4:
       return RunPass<Mode, Bound, LICIntegrator::RungeKutta4>(
-        win, vectors, texture, p, w, reuse, region, out, done, share, progress);
+        win, in, p, w, reuse, region, out, done, share, progress);
     default:
       return RunPass<Mode, Bound, LICIntegrator::RungeKutta2>(
-        win, vectors, texture, p, w, reuse, region, out, done, share, progress);
+        win, in, p, w, reuse, region, out, done, share, progress);
   }
 }
 
-bool Dispatch(const LICWindow& win, const float* vectors, const float* texture,
-  const LICParameters& p, const std::vector<float>& w, bool reuse, const LICRegion& region,
-  float* out, double done, double share, const LICProgress& progress)
+bool Dispatch(const LICWindow& win, const PaddedInput& in, const LICParameters& p,
+  const std::vector<float>& w, bool reuse, const LICRegion& region, float* out, double done,
+  double share, const LICProgress& progress)
 {
   const bool orientation = p.VectorMode == LICVectorMode::Orientation;
   const bool periodic = p.Boundary == LICBoundary::Periodic;
   if (orientation)
   {
-    return periodic
-      ? DispatchIntegrator<LICVectorMode::Orientation, LICBoundary::Periodic>(
-          p.Integrator, win, vectors, texture, p, w, reuse, region, out, done, share, progress)
-      : DispatchIntegrator<LICVectorMode::Orientation, LICBoundary::Stop>(
-          p.Integrator, win, vectors, texture, p, w, reuse, region, out, done, share, progress);
+    return periodic ? DispatchIntegrator<LICVectorMode::Orientation, LICBoundary::Periodic>(
+                        p.Integrator, win, in, p, w, reuse, region, out, done, share, progress)
+                    : DispatchIntegrator<LICVectorMode::Orientation, LICBoundary::Stop>(
+                        p.Integrator, win, in, p, w, reuse, region, out, done, share, progress);
   }
-  return periodic ? DispatchIntegrator<LICVectorMode::Velocity, LICBoundary::Periodic>(p.Integrator,
-                      win, vectors, texture, p, w, reuse, region, out, done, share, progress)
-                  : DispatchIntegrator<LICVectorMode::Velocity, LICBoundary::Stop>(p.Integrator,
-                      win, vectors, texture, p, w, reuse, region, out, done, share, progress);
+  return periodic ? DispatchIntegrator<LICVectorMode::Velocity, LICBoundary::Periodic>(
+                      p.Integrator, win, in, p, w, reuse, region, out, done, share, progress)
+                  : DispatchIntegrator<LICVectorMode::Velocity, LICBoundary::Stop>(
+                      p.Integrator, win, in, p, w, reuse, region, out, done, share, progress);
 }
 
 bool UsesReuse(const LICParameters& p)
@@ -655,32 +721,6 @@ LICTracer LICFastestTracer()
   return fastest;
 }
 
-void PrepareLICVectors(float* vectors, std::int64_t count, bool normalize)
-{
-  cv::parallel_for_(cv::Range(0, static_cast<int>((count + 4095) / 4096)),
-    [&](const cv::Range& r)
-    {
-      const std::int64_t end = std::min<std::int64_t>(count, std::int64_t(r.end) * 4096);
-      for (std::int64_t i = std::int64_t(r.start) * 4096; i < end; ++i)
-      {
-        float& vx = vectors[2 * i];
-        float& vy = vectors[2 * i + 1];
-        if (!std::isfinite(vx) || !std::isfinite(vy))
-        {
-          vx = vy = 0.f;
-          continue;
-        }
-        const float len2 = vx * vx + vy * vy;
-        if (normalize && len2 > 1e-20f)
-        {
-          const float inv = 1.f / std::sqrt(len2);
-          vx *= inv;
-          vy *= inv;
-        }
-      }
-    });
-}
-
 bool ComputeLineIntegralConvolution(const LICWindow& win, const float* vectors,
   const float* texture, const LICParameters& p, const LICRegion& region, float* output,
   const LICProgress& progress)
@@ -701,7 +741,7 @@ bool ComputeLineIntegralConvolution(const LICWindow& win, const float* vectors,
   const LICRegion all{ 0, win.Width, 0, win.Height };
   const bool periodic = p.Boundary == LICBoundary::Periodic;
   std::unique_ptr<float[]> paddedVectors, paddedTexture;
-  PadWindow(vectors, win.Width, win.Height, 2, periodic, paddedVectors);
+  PadWindow(vectors, win.Width, win.Height, 2, periodic, p.NormalizeVectors, paddedVectors);
   std::vector<float> current, next;
   const float* src = texture;
   for (int it = 0; it < iterations; ++it)
@@ -713,10 +753,10 @@ bool ComputeLineIntegralConvolution(const LICWindow& win, const float* vectors,
       next.resize(static_cast<size_t>(win.Width) * win.Height);
       dst = next.data();
     }
-    PadWindow(src, win.Width, win.Height, 1, periodic, paddedTexture);
-    if (!Dispatch(win, paddedVectors.get(), paddedTexture.get(), p, w, reuse,
-          lastPass ? region : all, dst, static_cast<double>(it) / iterations, 1.0 / iterations,
-          progress))
+    const bool finite = PadWindow(src, win.Width, win.Height, 1, periodic, false, paddedTexture);
+    const PaddedInput in{ paddedVectors.get(), paddedTexture.get(), finite };
+    if (!Dispatch(win, in, p, w, reuse, lastPass ? region : all, dst,
+          static_cast<double>(it) / iterations, 1.0 / iterations, progress))
     {
       return false;
     }

@@ -12,7 +12,9 @@
  *   global pixel (OriginX + i, OriginY + j). Positions are in window index units, pixel
  *   centres at integer coordinates.
  * - Vectors are interleaved (vx, vy) in index units (already divided by the spacing).
- *   Non-finite vectors are treated as zero; a zero vector stops a streamline.
+ *   Non-finite vectors are treated as zero; a zero vector stops a streamline. With
+ *   NormalizeVectors each pixel's vector is made a unit vector before interpolation,
+ *   so bilinear lookups weigh directions, not magnitudes.
  * - Texture samples that are not finite are skipped (carry no weight); a pixel whose
  *   samples are all skipped gets 0. No NaN ever reaches the output.
  * - A streamline stops at the window edge (Boundary::Stop) or wraps around it
@@ -161,13 +163,6 @@ bool LICHasTracer(LICTracer tracer);
 
 /// The tracer LICTracer::Fastest stands for on this CPU and build.
 LICTracer LICFastestTracer();
-
-/**
- * Prepare a vector field for ComputeLineIntegralConvolution in place: non-finite
- * vectors become zero, and with `normalize` every non-zero vector becomes a unit
- * vector (so bilinear interpolation weighs directions, not magnitudes).
- */
-void PrepareLICVectors(float* vectors, std::int64_t count, bool normalize);
 
 } // namespace core
 } // namespace accentpencil

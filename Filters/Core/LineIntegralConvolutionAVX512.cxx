@@ -64,11 +64,13 @@ struct Cell16
 
 inline __mmask16 Inside(const Window16& w, __m512 x, __m512 y, __mmask16 m)
 {
-  // Ordered comparisons: NaN is outside, as in FieldStepper::Inside.
-  m = _mm512_mask_cmp_ps_mask(m, x, w.XMin, _CMP_GE_OQ);
-  m = _mm512_mask_cmp_ps_mask(m, x, w.XMax, _CMP_LE_OQ);
-  m = _mm512_mask_cmp_ps_mask(m, y, w.YMin, _CMP_GE_OQ);
-  return _mm512_mask_cmp_ps_mask(m, y, w.YMax, _CMP_LE_OQ);
+  // Ordered comparisons: NaN is outside, as in FieldStepper::Inside. Four independent
+  // compares (not chained through a mask operand): they sit on the critical path.
+  const __mmask16 inx =
+    _mm512_cmp_ps_mask(x, w.XMin, _CMP_GE_OQ) & _mm512_cmp_ps_mask(x, w.XMax, _CMP_LE_OQ);
+  const __mmask16 iny =
+    _mm512_cmp_ps_mask(y, w.YMin, _CMP_GE_OQ) & _mm512_cmp_ps_mask(y, w.YMax, _CMP_LE_OQ);
+  return m & inx & iny;
 }
 
 /// FieldStepper::Locate for the lanes in `valid`; the other lanes get the window's
@@ -218,10 +220,11 @@ inline void Advance(
   ok = Inside(w, nx, ny, ok);
   // A lane that was alive and failed a lookup or left the window stopped for real.
   g.Stopped |= g.Alive & ~ok;
-  __mmask16 go = _mm512_mask_cmp_ps_mask(ok, nx, g.BoxX0, _CMP_GE_OQ);
-  go = _mm512_mask_cmp_ps_mask(go, nx, g.BoxX1, _CMP_LE_OQ);
-  go = _mm512_mask_cmp_ps_mask(go, ny, g.BoxY0, _CMP_GE_OQ);
-  go = _mm512_mask_cmp_ps_mask(go, ny, g.BoxY1, _CMP_LE_OQ);
+  const __mmask16 inBoxX =
+    _mm512_cmp_ps_mask(nx, g.BoxX0, _CMP_GE_OQ) & _mm512_cmp_ps_mask(nx, g.BoxX1, _CMP_LE_OQ);
+  const __mmask16 inBoxY =
+    _mm512_cmp_ps_mask(ny, g.BoxY0, _CMP_GE_OQ) & _mm512_cmp_ps_mask(ny, g.BoxY1, _CMP_LE_OQ);
+  const __mmask16 go = ok & inBoxX & inBoxY;
   g.X = _mm512_mask_mov_ps(g.X, go, nx);
   g.Y = _mm512_mask_mov_ps(g.Y, go, ny);
   g.RX = _mm512_mask_mov_ps(g.RX, go, dx);

@@ -100,6 +100,8 @@ struct FieldStepper
   int OX, OY;
   float XMin, YMin, XMax, YMax; ///< the window in global coordinates
   int IMax, JMax;               ///< the last lower-left corner of a bilinear cell
+  /// T holds no NaN or infinity, so no texture sample is ever skipped (set by the pass).
+  bool TextureFinite = false;
 
   /// True if (x, y) may be sampled: inside the window (Stop), always (Periodic).
   /// Comparisons with NaN are false, so NaN positions are outside.

@@ -285,9 +285,9 @@ cv::Mat ConvolveAlongField(
 {
   CV_Assert(
     texture.type() == CV_32FC1 && field.type() == CV_32FC2 && texture.size() == field.size());
-  cv::Mat vectors = field.clone(), tex = texture.isContinuous() ? texture : texture.clone();
+  cv::Mat vectors = field.isContinuous() ? field : field.clone(),
+          tex = texture.isContinuous() ? texture : texture.clone();
   p.VectorMode = LICVectorMode::Orientation; // a Gabor field has no sign
-  PrepareLICVectors(vectors.ptr<float>(), static_cast<std::int64_t>(vectors.total()), true);
   const cv::Rect all(0, 0, texture.cols, texture.rows);
   region = region.width < 0 ? all : (region & all);
   cv::Mat out(texture.size(), CV_32F, cv::Scalar(1.0));

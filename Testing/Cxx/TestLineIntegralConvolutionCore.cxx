@@ -36,15 +36,11 @@ struct Field
     }
     FillWhiteNoise(T.data(), w, h, 0, 0, 0, 7);
   }
-  std::vector<float> LIC(const LICParameters& p, bool prepare = true) const
+  std::vector<float> LIC(const LICParameters& p) const
   {
-    std::vector<float> v = V, out(W * H, -1.f);
-    if (prepare)
-    {
-      PrepareLICVectors(v.data(), W * H, p.NormalizeVectors);
-    }
+    std::vector<float> out(W * H, -1.f);
     EXPECT_TRUE(ComputeLineIntegralConvolution(
-      LICWindow{ W, H, 0, 0 }, v.data(), T.data(), p, LICRegion{ 0, W, 0, H }, out.data()));
+      LICWindow{ W, H, 0, 0 }, V.data(), T.data(), p, LICRegion{ 0, W, 0, H }, out.data()));
     return out;
   }
 };
@@ -259,8 +255,7 @@ TEST(LICCore, VectorTracersGiveTheSameBitsAsThePortableOne)
           p.NormalizeVectors = normalize;
           p.KernelHalfLength = 12;
           p.StepSize = 0.7;
-          std::vector<float> v = f.V;
-          PrepareLICVectors(v.data(), f.W * f.H, normalize);
+          const std::vector<float>& v = f.V;
           const LICWindow window{ f.W, f.H, 37, -21 };
           const LICRegion region{ 3, f.W - 5, 2, f.H - 1 };
           std::vector<float> portable(f.W * f.H, -1.f);
@@ -329,7 +324,6 @@ TEST(LICCore, EveryModeOnSmallWindowsWritesEveryPixelFinite)
           t[j * W + i] = static_cast<float>((i * 7 + j * 13) % 11) / 11.f;
         }
       }
-      PrepareLICVectors(v.data(), W * H, true);
       for (int algorithm : { 0, 1 })
       {
         for (int integrator : { 0, 1, 2 })
@@ -402,9 +396,8 @@ TEST(LICCore, StreamlineReuseRegionEqualsTheWhole)
   LICParameters p;
   p.Algorithm = LICAlgorithm::StreamlineReuse;
   const std::vector<float> whole = f.LIC(p);
-  std::vector<float> v = f.V, part(192 * 192, -1.f);
-  PrepareLICVectors(v.data(), 192 * 192, true);
-  ASSERT_TRUE(ComputeLineIntegralConvolution(LICWindow{ 192, 192, 0, 0 }, v.data(), f.T.data(), p,
+  std::vector<float> part(192 * 192, -1.f);
+  ASSERT_TRUE(ComputeLineIntegralConvolution(LICWindow{ 192, 192, 0, 0 }, f.V.data(), f.T.data(), p,
     LICRegion{ 64, 128, 64, 128 }, part.data()));
   for (int j = 64; j < 128; ++j)
   {
