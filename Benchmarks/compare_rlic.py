@@ -15,6 +15,11 @@ its own conversion costs included (rlic: the numpy call; ours: the VTK filter up
 noise made inside). Median and best of N runs. rlic runs one thread, nearest-pixel stepping;
 ours RK2 with bilinear sampling, per pixel and with streamline reuse, on 1 and 2 threads,
 and Euler steps with bilinear sampling (reuse, 2 threads).
+
+This host's speed drifts by tens of percent within minutes, so `--rounds R` repeats the
+whole comparison R times, each of ours right after its rlic run, and ends with the
+ratios rlic / ours (of the medians) per configuration over the rounds: lowest, median,
+highest. `--sizes 962x642 --kernels 21` restricts it to the issue's case.
 """
 import argparse
 import statistics
@@ -49,52 +54,73 @@ def median_ms(repeat, run):
     return 1e3 * statistics.median(times), 1e3 * min(times)
 
 
-def row(what, width, height, kernel, timing):
+def row(what, width, height, kernel, timing, ratio=None):
     ms, best = timing
+    against = f"  {ratio:4.2f}x rlic" if ratio else ""
     print(f"{what:52s} {width:5d}x{height:<5d} box {kernel:2d}  {ms:8.1f} ms"
-          f"  {width * height / (ms * 1e3):6.2f} Mpixel/s  (best {best:.1f} ms)")
+          f"  {width * height / (ms * 1e3):6.2f} Mpixel/s  (best {best:.1f} ms){against}",
+          flush=True)
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--repeat", type=int, default=5)
+    parser.add_argument("--repeat", type=int, default=5, help="runs per timing")
+    parser.add_argument("--rounds", type=int, default=1, help="repeats of the whole comparison")
+    parser.add_argument("--sizes", default="962x642,1024x1024")
+    parser.add_argument("--kernels", default="11,21,41,81")
     args = parser.parse_args()
-    rng = np.random.default_rng(0)
-    for width, height in ((962, 642), (1024, 1024)):
-        u, v = vortex(width, height)
-        texture = rng.random((height, width), dtype=np.float32)
-        image = vtkImageData()
-        image.SetDimensions(width, height, 1)
-        vectors = numpy_support.numpy_to_vtk(
-            np.stack([u.ravel(), v.ravel(), np.zeros(u.size, np.float32)], axis=1), deep=1)
-        vectors.SetName("Velocity")
-        image.GetPointData().SetVectors(vectors)
-        for kernel in (11, 21, 41, 81):
-            if rlic is not None:
-                weights = np.ones(kernel, dtype=np.float32)
-                row("rlic 0.5 (1 thread, nearest pixel)", width, height, kernel,
-                    median_ms(args.repeat,
-                              lambda: rlic.convolve(texture, u, v, kernel=weights)))
-            runs = [(1, 0, "per pixel", t) for t in (1, 2)]
-            runs += [(1, 1, "streamline reuse", t) for t in (1, 2)]
-            runs += [(0, 1, "streamline reuse", 2)]  # Euler: rlic's own order of stepping
-            for integrator, algorithm, name, threads in runs:
-                lic = vtkLineIntegralConvolution()
-                lic.SetInputData(image)
-                lic.SetKernelHalfLength(kernel // 2)
-                lic.SetIntegrator(integrator)
-                lic.SetAlgorithm(algorithm)
-                lic.SetNumberOfThreads(threads)
+    sizes = [tuple(int(n) for n in size.split("x")) for size in args.sizes.split(",")]
+    kernels = [int(k) for k in args.kernels.split(",")]
+    print(f"vtkLineIntegralConvolution tracer on this CPU: "
+          f"{vtkLineIntegralConvolution.GetTracerName()}")
+    ratios = {}  # (size, kernel, configuration) -> rlic / ours per round
+    for _ in range(args.rounds):
+        rng = np.random.default_rng(0)
+        for width, height in sizes:
+            u, v = vortex(width, height)
+            texture = rng.random((height, width), dtype=np.float32)
+            image = vtkImageData()
+            image.SetDimensions(width, height, 1)
+            vectors = numpy_support.numpy_to_vtk(
+                np.stack([u.ravel(), v.ravel(), np.zeros(u.size, np.float32)], axis=1), deep=1)
+            vectors.SetName("Velocity")
+            image.GetPointData().SetVectors(vectors)
+            for kernel in kernels:
+                theirs = None
+                if rlic is not None:
+                    weights = np.ones(kernel, dtype=np.float32)
+                    theirs = median_ms(args.repeat,
+                                       lambda: rlic.convolve(texture, u, v, kernel=weights))
+                    row("rlic 0.5 (1 thread, nearest pixel)", width, height, kernel, theirs)
+                runs = [(1, 0, "per pixel", t) for t in (1, 2)]
+                runs += [(1, 1, "streamline reuse", t) for t in (1, 2)]
+                runs += [(0, 1, "streamline reuse", 2)]  # Euler: rlic's own order of stepping
+                for integrator, algorithm, name, threads in runs:
+                    lic = vtkLineIntegralConvolution()
+                    lic.SetInputData(image)
+                    lic.SetKernelHalfLength(kernel // 2)
+                    lic.SetIntegrator(integrator)
+                    lic.SetAlgorithm(algorithm)
+                    lic.SetNumberOfThreads(threads)
 
-                def run():
-                    lic.Modified()
-                    lic.Update()
+                    def run():
+                        lic.Modified()
+                        lic.Update()
 
-                stepping = "RK2" if integrator == 1 else "Euler"
-                row(f"AccentPencil {stepping} bilinear, {name}, {threads} th", width, height,
-                    kernel, median_ms(args.repeat, run))
+                    stepping = "RK2" if integrator == 1 else "Euler"
+                    what = f"AccentPencil {stepping} bilinear, {name}, {threads} th"
+                    ours = median_ms(args.repeat, run)
+                    ratio = theirs[0] / ours[0] if theirs else None
+                    row(what, width, height, kernel, ours, ratio)
+                    if ratio:
+                        ratios.setdefault((width, height, kernel, what), []).append(ratio)
     if rlic is None:
         print("rlic is not installed: see the instructions at the top of this file")
+    elif args.rounds > 1:
+        print(f"\nrlic / ours over {args.rounds} rounds: lowest, median, highest")
+        for (width, height, kernel, what), r in ratios.items():
+            print(f"{what:52s} {width:5d}x{height:<5d} box {kernel:2d}  "
+                  f"{min(r):4.2f}x  {statistics.median(r):4.2f}x  {max(r):4.2f}x")
 
 
 if __name__ == "__main__":

@@ -266,6 +266,20 @@ int vtkLineIntegralConvolution::RequestData(
 }
 
 //------------------------------------------------------------------------------
+const char* vtkLineIntegralConvolution::GetTracerName()
+{
+  switch (core::LICFastestTracer())
+  {
+    case core::LICTracer::AVX512:
+      return "AVX-512";
+    case core::LICTracer::AVX2:
+      return "AVX2";
+    default:
+      return "portable";
+  }
+}
+
+//------------------------------------------------------------------------------
 void vtkLineIntegralConvolution::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
@@ -284,4 +298,5 @@ void vtkLineIntegralConvolution::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "OutputArrayName: " << (this->OutputArrayName ? this->OutputArrayName : "(none)")
      << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
+  os << indent << "Tracer (this CPU): " << vtkLineIntegralConvolution::GetTracerName() << "\n";
 }

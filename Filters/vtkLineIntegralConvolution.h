@@ -7,8 +7,9 @@
  * field defined on a 2D vtkImageData (in the XY, XZ or YZ plane) and adds the result
  * as a float point-data array (default name "LIC") to a copy of the input's arrays.
  * It needs no OpenGL context (unlike vtkImageDataLIC2D) and runs on all cores; on
- * x86-64 CPUs with AVX2 it traces 16 streamlines at a time with vector gathers (picked
- * at run time; other CPUs run a portable tracer that gives the same bits).
+ * x86-64 CPUs with AVX-512 or AVX2 it traces 16 streamlines at a time with vector
+ * gathers (picked at run time, see GetTracerName(); other CPUs run a portable tracer
+ * that gives the same bits).
  *
  * Inputs:
  * - port 0: the image with the vector array, chosen with SetInputArrayToProcess(0, ...)
@@ -46,6 +47,12 @@ public:
   static vtkLineIntegralConvolution* New();
   vtkTypeMacro(vtkLineIntegralConvolution, vtkImageAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /**
+   * The streamline tracer this CPU and build run: "AVX-512", "AVX2" or "portable"
+   * (all give the same bits; for benchmarks and bug reports).
+   */
+  static const char* GetTracerName();
 
   enum KernelShapes
   {

@@ -79,6 +79,9 @@ class LineIntegralConvolutionFromPython(unittest.TestCase):
         lic.SetKernelHalfLength(-5)
         self.assertEqual(lic.GetKernelHalfLength(), 0, "clamped")
         self.assertIn("KernelHalfLength", str(lic))
+        # The tracer this CPU runs, a static method through the wrapping.
+        self.assertIn(vtkLineIntegralConvolution.GetTracerName(), ("AVX-512", "AVX2", "portable"))
+        self.assertIn("Tracer (this CPU)", str(lic))
 
     def test_missing_array_is_an_error_not_a_crash(self):
         image = vtk.vtkImageData()
