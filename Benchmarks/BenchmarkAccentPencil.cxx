@@ -258,7 +258,8 @@ int main(int argc, char* argv[])
     }
   }
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  std::printf("accentpencil-benchmark: median of %d run(s), %d core(s)\n\n", repeat, cores);
+  std::printf("accentpencil-benchmark: median of %d run(s), %d core(s), LIC tracer %s\n\n", repeat,
+    cores, vtkLineIntegralConvolution::GetTracerName());
   std::printf(
     "%-34s %-11s %-34s %2s  %12s  %17s\n", "stage", "size", "setting", "th", "time", "throughput");
 

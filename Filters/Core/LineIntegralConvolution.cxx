@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "LineIntegralConvolution.h"
 #include "LineIntegralConvolutionTracer.h"
+#include "TargetClones.h"
 
 #include <opencv2/core.hpp>
 
@@ -18,21 +19,20 @@ namespace
 {
 using namespace detail;
 
-/// A vector as the tracers want it: zero if not finite, and of unit length if `normalize`
-/// (so that bilinear interpolation weighs directions, not magnitudes).
-inline void PrepareVector(float& vx, float& vy, bool normalize)
+/// Make `n` interleaved vectors what the tracers want: zero if not finite, and of unit
+/// length if `normalize` (so that bilinear interpolation weighs directions, not
+/// magnitudes). Written without branches (x * 1 is x), so that it vectorises.
+ACCENTPENCIL_X86_64_V4_CLONE
+void PrepareVectors(float* v, std::int64_t n, bool normalize)
 {
-  if (!std::isfinite(vx) || !std::isfinite(vy))
+  for (std::int64_t i = 0; i < n; ++i)
   {
-    vx = vy = 0.f;
-    return;
-  }
-  const float len2 = vx * vx + vy * vy;
-  if (normalize && len2 > 1e-20f)
-  {
-    const float inv = 1.f / std::sqrt(len2);
-    vx *= inv;
-    vy *= inv;
+    const bool finite = std::isfinite(v[2 * i]) && std::isfinite(v[2 * i + 1]);
+    const float vx = finite ? v[2 * i] : 0.f, vy = finite ? v[2 * i + 1] : 0.f;
+    const float len2 = vx * vx + vy * vy;
+    const float inv = normalize && len2 > 1e-20f ? 1.f / std::sqrt(len2) : 1.f;
+    v[2 * i] = vx * inv;
+    v[2 * i + 1] = vy * inv;
   }
 }
 
@@ -41,7 +41,7 @@ inline void PrepareVector(float& vx, float& vy, bool normalize)
  * extra column and row repeat the last ones (Stop) or the first ones (Periodic), so
  * that the four corners of every bilinear cell are at Id, Id + 1, Id + S, Id + S + 1
  * (S = W + 1): no edge cases, and each row pair is one contiguous load. Vectors
- * (components == 2) are prepared on the way (PrepareVector); for scalars, returns
+ * (components == 2) are prepared on the way (PrepareVectors); for scalars, returns
  * whether every value is finite.
  */
 bool PadWindow(const float* src, int W, int H, int components, bool periodic, bool normalize,
@@ -68,10 +68,7 @@ bool PadWindow(const float* src, int W, int H, int components, bool periodic, bo
         std::copy(extra, extra + components, out + static_cast<std::int64_t>(W) * components);
         if (components == 2)
         {
-          for (std::int64_t i = 0; i < S; ++i)
-          {
-            PrepareVector(out[2 * i], out[2 * i + 1], normalize);
-          }
+          PrepareVectors(out, S, normalize);
           continue;
         }
         for (std::int64_t i = 0; i < S * components; ++i)

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Noise.h"
+#include "TargetClones.h"
 
 #include <opencv2/core.hpp>
 
@@ -12,11 +13,8 @@ namespace
 {
 
 // Four 64-bit hashes per pixel, which compilers vectorise only with AVX-512DQ's 64-bit
-// multiply: on x86-64 with GCC the row is also built for x86-64-v4 and picked at load
-// time (the same integer arithmetic, so the same bits).
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__ELF__)
-__attribute__((target_clones("arch=x86-64-v4", "default")))
-#endif
+// multiply.
+ACCENTPENCIL_X86_64_V4_CLONE
 void FillWhiteNoiseRow(
   float* row, int width, std::int64_t i0, std::int64_t j, std::int64_t k, std::uint64_t seed)
 {
