@@ -474,15 +474,8 @@ struct LICPass
           ReuseTile& tile = tiles[slot];
           tile.Reach[side] = tracer.Batch.Steps[l];
           tile.Stopped[side] = tracer.Batch.Stopped[l] != 0;
-          const LICTraceBatch& b = tracer.Batch;
-          b.ForEachSample(l,
-            [&](int k, int r)
-            {
-              const int s = maxSamples + sign * k;
-              tile.Tex[s] = b.Tex[r];
-              tile.Pixel[s] = b.Pixel[r];
-              tile.Distance[s] = b.Distance[r];
-            });
+          tracer.Batch.CopySamples(l, tile.Tex.data() + maxSamples, tile.Pixel.data() + maxSamples,
+            tile.Distance.data() + maxSamples, sign);
           if (--tile.HalvesLeft == 0)
           {
             ServeSeed(f, L, maxSamples, tile, prefix, count);

@@ -343,6 +343,26 @@ struct LICTraceBatch
   int* Pixel = nullptr;
   float* Distance = nullptr;
 
+  /// Copies what samples k = 1..Steps[lane] of `lane` gave to tex[k * step],
+  /// pixel[k * step] and distance[k * step]: the ring in at most two runs of rows.
+  void CopySamples(int lane, float* tex, int* pixel, float* distance, int step) const
+  {
+    for (int k = 1, row = First[lane]; k <= Steps[lane]; row = 0)
+    {
+      const int run = std::min(Steps[lane] - k + 1, MaxSteps - row);
+      const std::int64_t from = static_cast<std::int64_t>(row) * Lanes + lane;
+      const float* t = Tex + from;
+      const int* p = Pixel + from;
+      const float* d = Distance + from;
+      for (int i = 0; i < run; ++i, ++k)
+      {
+        tex[k * step] = t[i * Lanes];
+        pixel[k * step] = p[i * Lanes];
+        distance[k * step] = d[i * Lanes];
+      }
+    }
+  }
+
   /// Calls visit(k, index) for the samples k = 1..Steps[lane] of `lane`, where index is
   /// the sample's place in Tex, Pixel and Distance.
   template <typename Visit>
