@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <memory>
 
@@ -106,6 +108,38 @@ bool ForBlocks(int count, int blocks, double doneBefore, double share, const LIC
   }
   return true;
 }
+
+/// `pick ? a : b` through bit masks: compilers turn the ternary into a branch.
+inline float Select(bool pick, float a, float b)
+{
+  std::uint32_t ia, ib;
+  std::memcpy(&ia, &a, sizeof ia);
+  std::memcpy(&ib, &b, sizeof ib);
+  const std::uint32_t mask = 0u - static_cast<std::uint32_t>(pick);
+  const std::uint32_t bits = (ia & mask) | (ib & ~mask);
+  float out;
+  std::memcpy(&out, &bits, sizeof out);
+  return out;
+}
+
+/// A streamline's running box sums (StreamlineReuse): prefix sums of the texture
+/// samples, running counts of the finite ones, and 1 / n for every count n (0 for 0).
+struct BoxSums
+{
+  explicit BoxSums(int samples)
+    : Prefix(samples + 1)
+    , Count(samples + 1)
+    , Inverse(samples + 1, 0.0)
+  {
+    for (int n = 1; n <= samples; ++n)
+    {
+      Inverse[n] = 1.0 / n;
+    }
+  }
+  std::vector<double> Prefix;
+  std::vector<int> Count;
+  std::vector<double> Inverse;
+};
 
 /// The caller's side of a LICTraceBatch: its ring buffers, and the tracer it runs.
 template <LICVectorMode Mode, LICBoundary Bound, LICIntegrator Integrator>
@@ -275,6 +309,7 @@ struct LICPass
   {
     bool Active = false;
     int X0 = 0, X1 = 0, Y0 = 0, Y1 = 0, TW = 0;
+    int Pixels = 0; ///< TW x height; Best and BestDistance have one more, a sink
     int Cursor = 0; ///< next tile pixel (row-major) that may still need a seed
     int SeedI = 0, SeedJ = 0;
     float SX = 0.f, SY = 0.f; ///< the seed's direction
@@ -357,9 +392,13 @@ struct LICPass
           writeTile(tile);
           continue;
         }
-        tile.Best.assign(static_cast<size_t>(tile.TW) * th, 0.f);
+        // The extra element takes the samples outside the tile: its distance never
+        // improves, so serving needs no branch for them (see ServeSamples).
+        tile.Pixels = tile.TW * th;
+        tile.Best.assign(static_cast<size_t>(tile.Pixels) + 1, 0.f);
         tile.BestDistance.assign(
-          static_cast<size_t>(tile.TW) * th, std::numeric_limits<float>::infinity());
+          static_cast<size_t>(tile.Pixels) + 1, std::numeric_limits<float>::infinity());
+        tile.BestDistance[tile.Pixels] = -1.f;
         tile.Cursor = 0;
         tile.Active = true;
         return true;
@@ -379,8 +418,7 @@ struct LICPass
         tile.Distance.resize(2 * maxSamples + 1);
         tile.Pixel.resize(2 * maxSamples + 1);
       }
-      std::vector<double> prefix(2 * maxSamples + 2);
-      std::vector<int> count(2 * maxSamples + 2);
+      BoxSums sums(2 * maxSamples + 1);
       std::vector<int> pending; // halves waiting for a lane: slot * 2 + side
       size_t pendingHead = 0;
       int laneTask[Lanes];
@@ -396,7 +434,7 @@ struct LICPass
           {
             return false;
           }
-          const int npix = static_cast<int>(tile.Best.size());
+          const int npix = tile.Pixels;
           while (tile.Cursor < npix && tile.BestDistance[tile.Cursor] <= 0.5f)
           {
             ++tile.Cursor;
@@ -418,7 +456,7 @@ struct LICPass
           {
             tile.Reach[0] = tile.Reach[1] = 0;
             tile.Stopped[0] = tile.Stopped[1] = true;
-            ServeSeed(f, L, maxSamples, tile, prefix, count);
+            ServeSeed(f, L, maxSamples, tile, sums);
             continue;
           }
           tile.HalvesLeft = 2;
@@ -478,7 +516,7 @@ struct LICPass
             tile.Distance.data() + maxSamples, sign);
           if (--tile.HalvesLeft == 0)
           {
-            ServeSeed(f, L, maxSamples, tile, prefix, count);
+            ServeSeed(f, L, maxSamples, tile, sums);
             nextSeed(slot);
           }
         }
@@ -504,25 +542,25 @@ struct LICPass
 
   /// Hand the box-kernel value of every sample of `tile`'s current streamline to the
   /// tile pixel it falls in, if it is the nearest to that pixel's centre so far.
-  static void ServeSeed(const Stepper& f, int L, int maxSamples, ReuseTile& tile,
-    std::vector<double>& prefix, std::vector<int>& count)
+  static void ServeSeed(const Stepper& f, int L, int maxSamples, ReuseTile& tile, BoxSums& sums)
   {
     if (f.TextureFinite)
     {
-      ServeSamples<true>(L, maxSamples, tile, prefix, count);
+      ServeSamples<true>(L, maxSamples, tile, sums);
     }
     else
     {
-      ServeSamples<false>(L, maxSamples, tile, prefix, count);
+      ServeSamples<false>(L, maxSamples, tile, sums);
     }
   }
 
   /// ServeSeed; `Finite`: the texture has no NaN or infinity, so no sample is skipped and
   /// the checks and counts go (the same sums, bit for bit).
   template <bool Finite>
-  static void ServeSamples(
-    int L, int maxSamples, ReuseTile& tile, std::vector<double>& prefix, std::vector<int>& count)
+  static void ServeSamples(int L, int maxSamples, ReuseTile& tile, BoxSums& sums)
   {
+    std::vector<double>& prefix = sums.Prefix;
+    std::vector<int>& count = sums.Count;
     const int first = maxSamples - tile.Reach[1], last = maxSamples + tile.Reach[0];
     prefix[first] = 0.0;
     count[first] = 0;
@@ -538,16 +576,19 @@ struct LICPass
     // Only samples whose whole kernel was traced (or cut by a real stop) serve.
     const int lo = tile.Stopped[1] ? first : first + L;
     const int hi = tile.Stopped[0] ? last : last - L;
+    // Whether a sample is nearer than its pixel's best so far is a coin toss for a branch
+    // predictor, so there is no branch: samples outside the tile go to the sink, and the
+    // mean is a multiplication (Inverse[0] = 0 gives the 0 of a pixel with no valid sample).
+    const int sink = tile.Pixels;
     for (int s = lo; s <= hi; ++s)
     {
-      const int q = tile.Pixel[s];
-      if (q >= 0 && tile.Distance[s] < tile.BestDistance[q])
-      {
-        tile.BestDistance[q] = tile.Distance[s];
-        const int a = std::max(first, s - L), b = std::min(last, s + L) + 1;
-        const int nv = Finite ? b - a : count[b] - count[a];
-        tile.Best[q] = nv > 0 ? static_cast<float>((prefix[b] - prefix[a]) / nv) : 0.f;
-      }
+      const int q = tile.Pixel[s] < 0 ? sink : tile.Pixel[s];
+      const int a = std::max(first, s - L), b = std::min(last, s + L) + 1;
+      const int nv = Finite ? b - a : count[b] - count[a];
+      const float mean = static_cast<float>((prefix[b] - prefix[a]) * sums.Inverse[nv]);
+      const float d = tile.Distance[s], before = tile.BestDistance[q];
+      tile.BestDistance[q] = std::min(before, d);
+      tile.Best[q] = Select(d < before, mean, tile.Best[q]);
     }
   }
 };
