@@ -23,14 +23,23 @@ using namespace detail;
 
 /// Make `n` interleaved vectors what the tracers want: zero if not finite, and of unit
 /// length if `normalize` (so that bilinear interpolation weighs directions, not
-/// magnitudes). Written without branches (x * 1 is x), so that it vectorises.
+/// magnitudes), whatever their magnitude: a vector whose squared length would underflow
+/// or overflow a float (|v| below about 1e-10 or above 1e15, e.g. a field in SI units
+/// on a fine grid) is first divided by its larger component. Written without branches
+/// (x / 1 and x * 1 are x), so that it vectorises.
 ACCENTPENCIL_X86_64_V4_CLONE
 void PrepareVectors(float* v, std::int64_t n, bool normalize)
 {
   for (std::int64_t i = 0; i < n; ++i)
   {
     const bool finite = std::isfinite(v[2 * i]) && std::isfinite(v[2 * i + 1]);
-    const float vx = finite ? v[2 * i] : 0.f, vy = finite ? v[2 * i + 1] : 0.f;
+    float vx = finite ? v[2 * i] : 0.f, vy = finite ? v[2 * i + 1] : 0.f;
+    const float larger = std::max(std::fabs(vx), std::fabs(vy));
+    const float raw2 = vx * vx + vy * vy;
+    const bool rescale = normalize && larger > 0.f && !(raw2 > 1e-20f && raw2 < 1e30f);
+    const float divisor = rescale ? larger : 1.f;
+    vx /= divisor;
+    vy /= divisor;
     const float len2 = vx * vx + vy * vy;
     const float inv = normalize && len2 > 1e-20f ? 1.f / std::sqrt(len2) : 1.f;
     v[2 * i] = vx * inv;

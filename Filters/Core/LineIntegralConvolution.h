@@ -14,7 +14,8 @@
  * - Vectors are interleaved (vx, vy) in index units (already divided by the spacing).
  *   Non-finite vectors are treated as zero; a zero vector stops a streamline. With
  *   NormalizeVectors each pixel's vector is made a unit vector before interpolation,
- *   so bilinear lookups weigh directions, not magnitudes.
+ *   so bilinear lookups weigh directions, not magnitudes, and the magnitude does not
+ *   matter at all (1e-15 and 1e25 work like 1).
  * - Texture samples that are not finite are skipped (carry no weight); a pixel whose
  *   samples are all skipped gets 0. No NaN ever reaches the output.
  * - A streamline stops at the window edge (Boundary::Stop) or wraps around it

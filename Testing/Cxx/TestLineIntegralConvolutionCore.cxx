@@ -434,6 +434,31 @@ TEST(LICCore, NaNAndZeroVectorsNeverGiveNaN)
   }
 }
 
+TEST(LICCore, NormalizedVectorsMayHaveAnyMagnitude)
+{
+  // With NormalizeVectors only the direction counts: a circular field in units where
+  // |v|^2 underflows or overflows a float must give the streaks of the unit-scale one
+  // (before the fix, 1e-15 and 1e25 gave no streaks at all: a difference of 0.59).
+  const Field unit = Circular(96);
+  LICParameters p;
+  const std::vector<float> reference = unit.LIC(p);
+  for (float scale : { 1e-15f, 1e-12f, 1e20f, 1e25f })
+  {
+    Field scaled = unit;
+    for (float& c : scaled.V)
+    {
+      c *= scale;
+    }
+    const std::vector<float> out = scaled.LIC(p);
+    double worst = 0.0;
+    for (size_t i = 0; i < out.size(); ++i)
+    {
+      worst = std::max(worst, static_cast<double>(std::fabs(out[i] - reference[i])));
+    }
+    EXPECT_LT(worst, 1e-4) << "scale " << scale;
+  }
+}
+
 TEST(LICCore, PeriodicBoundaryWrapsStreamlines)
 {
   Field f(40, 8, [](float, float, float& vx, float& vy) { vx = 1.f, vy = 0.f; });
