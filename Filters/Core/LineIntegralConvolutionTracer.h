@@ -343,36 +343,32 @@ struct LICTraceBatch
   int* Pixel = nullptr;
   float* Distance = nullptr;
 
-  /// Copies what samples k = 1..Steps[lane] of `lane` gave to tex[k * step],
-  /// pixel[k * step] and distance[k * step]: the ring in at most two runs of rows.
-  void CopySamples(int lane, float* tex, int* pixel, float* distance, int step) const
+  /// Calls visit(k, index) for the samples k = 1..Steps[lane] of `lane`, where index is
+  /// the sample's place in Tex, Pixel and Distance: the ring in at most two runs of rows.
+  template <typename Visit>
+  void ForEachSample(int lane, const Visit& visit) const
   {
     for (int k = 1, row = First[lane]; k <= Steps[lane]; row = 0)
     {
       const int run = std::min(Steps[lane] - k + 1, MaxSteps - row);
-      const std::int64_t from = static_cast<std::int64_t>(row) * Lanes + lane;
-      const float* t = Tex + from;
-      const int* p = Pixel + from;
-      const float* d = Distance + from;
-      for (int i = 0; i < run; ++i, ++k)
+      for (int i = 0, index = row * Lanes + lane; i < run; ++i, ++k, index += Lanes)
       {
-        tex[k * step] = t[i * Lanes];
-        pixel[k * step] = p[i * Lanes];
-        distance[k * step] = d[i * Lanes];
+        visit(k, index);
       }
     }
   }
 
-  /// Calls visit(k, index) for the samples k = 1..Steps[lane] of `lane`, where index is
-  /// the sample's place in Tex, Pixel and Distance.
-  template <typename Visit>
-  void ForEachSample(int lane, const Visit& visit) const
+  /// Copies what samples k = 1..Steps[lane] of `lane` gave to tex[k * step],
+  /// pixel[k * step] and distance[k * step].
+  void CopySamples(int lane, float* tex, int* pixel, float* distance, int step) const
   {
-    for (int k = 1, row = First[lane]; k <= Steps[lane]; ++k)
-    {
-      visit(k, row * Lanes + lane);
-      row = row + 1 == MaxSteps ? 0 : row + 1;
-    }
+    ForEachSample(lane,
+      [&](int k, int index)
+      {
+        tex[k * step] = Tex[index];
+        pixel[k * step] = Pixel[index];
+        distance[k * step] = Distance[index];
+      });
   }
 };
 
