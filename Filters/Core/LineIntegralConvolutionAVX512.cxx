@@ -64,8 +64,8 @@ struct Cell16
 
 inline __mmask16 Inside(const Window16& w, __m512 x, __m512 y, __mmask16 m)
 {
-  // Ordered comparisons: NaN is outside, as in FieldStepper::Inside. Four independent
-  // compares (not chained through a mask operand): they sit on the critical path.
+  // Ordered comparisons: NaN is outside, as in FieldStepper::Inside. (GCC turns the
+  // ands back into a chain of masked compares; written either way, no difference shows.)
   const __mmask16 inx =
     _mm512_cmp_ps_mask(x, w.XMin, _CMP_GE_OQ) & _mm512_cmp_ps_mask(x, w.XMax, _CMP_LE_OQ);
   const __mmask16 iny =
