@@ -185,6 +185,7 @@ struct BatchTracer
     Batch.Sign[lane] = sign;
     Batch.Alive[lane] = alive ? 1 : 0;
     Batch.Steps[lane] = 0;
+    Batch.Idle[lane] = 0;
     Batch.Stopped[lane] = alive ? 0 : 1;
     Batch.First[lane] = Batch.Row;
   }
@@ -329,7 +330,10 @@ struct LICPass
     /// it falls in (-1: outside the tile) and its squared distance to that centre.
     std::vector<float> Tex, Distance;
     std::vector<int> Pixel;
-    std::vector<float> Best, BestDistance;
+    std::vector<float> Best;
+    /// Per pixel the squared distance of its best sample so far, and the sink: a slot
+    /// of the worker's coverage buffer, which the tracer reads (LICTraceBatch::Coverage).
+    float* BestDistance = nullptr;
   };
 
   /// StreamlineReuse (FastLIC) over the global tiles that meet `region`. Within a tile
@@ -405,8 +409,8 @@ struct LICPass
         // improves, so serving needs no branch for them (see ServeSamples).
         tile.Pixels = tile.TW * th;
         tile.Best.assign(static_cast<size_t>(tile.Pixels) + 1, 0.f);
-        tile.BestDistance.assign(
-          static_cast<size_t>(tile.Pixels) + 1, std::numeric_limits<float>::infinity());
+        std::fill(tile.BestDistance, tile.BestDistance + tile.Pixels,
+          std::numeric_limits<float>::infinity());
         tile.BestDistance[tile.Pixels] = -1.f;
         tile.Cursor = 0;
         tile.Active = true;
@@ -420,9 +424,17 @@ struct LICPass
       Tracer tracer(maxSamples, kind);
       tracer.Batch.ReturnAfterStops = 2;
       tracer.Batch.RecordPixels = true;
+      // A half that served no pixel for L + 1 samples in a row ends there: its last
+      // useful sample has its whole kernel, and what follows would only pass pixels that
+      // nearer samples already serve (the benchmark vortex: 12 % fewer steps).
+      tracer.Batch.IdleLimit = L + 1;
+      const int coverageSlot = T * T + 1;
+      std::vector<float> coverage(static_cast<size_t>(Slots) * coverageSlot);
+      tracer.Batch.Coverage = coverage.data();
       std::vector<ReuseTile> tiles(Slots);
       for (ReuseTile& tile : tiles)
       {
+        tile.BestDistance = coverage.data() + (&tile - tiles.data()) * coverageSlot;
         tile.Tex.resize(2 * maxSamples + 1);
         tile.Distance.resize(2 * maxSamples + 1);
         tile.Pixel.resize(2 * maxSamples + 1);
@@ -497,6 +509,7 @@ struct LICPass
             tracer.Batch.PixelY0[l] = tile.Y0 + win.OriginY;
             tracer.Batch.PixelW[l] = tile.TW;
             tracer.Batch.PixelH[l] = tile.Y1 - tile.Y0;
+            tracer.Batch.CoverageOffset[l] = static_cast<int>(tile.BestDistance - coverage.data());
           }
           busy += laneTask[l] >= 0 ? 1 : 0;
         }

@@ -182,13 +182,14 @@ struct Group8
   __m256i Steps, MaxSteps;
   __m256i PixelX0, PixelY0, PixelW, PixelH;
   Cell8 C;
+  __m256i Idle, CoverageOffset, IdleLimit; ///< see LICTraceBatch::IdleLimit
 };
 
 /// FieldStepper::Advance for the live lanes of `g`; the lanes that moved record their
 /// new position and texture sample in the ring row at (px, py, tex).
 template <LICVectorMode Mode, LICIntegrator Integrator>
-inline void Advance(
-  const Window8& w, Group8& g, bool recordPixels, float* tex, int* pixel, float* distance)
+inline void Advance(const Window8& w, Group8& g, bool recordPixels, const float* coverage,
+  float* tex, int* pixel, float* distance)
 {
   const __m256 half = _mm256_set1_ps(0.5f);
   __m256 k1x, k1y;
@@ -255,6 +256,20 @@ inline void Advance(
     const __m256i q = _mm256_add_epi32(_mm256_mullo_epi32(tj, g.PixelW), ti);
     _mm256_maskstore_epi32(pixel, goi, _mm256_blendv_epi8(none, q, inside));
     _mm256_maskstore_ps(distance, goi, d);
+    if (coverage)
+    {
+      // A sample is useful if it is nearer its pixel than that pixel's best so far.
+      const __m256 in = _mm256_castsi256_ps(_mm256_and_si256(goi, inside));
+      const __m256 best = _mm256_mask_i32gather_ps(
+        _mm256_setzero_ps(), coverage, _mm256_add_epi32(g.CoverageOffset, q), in, 4);
+      const __m256i useful =
+        _mm256_castps_si256(_mm256_and_ps(in, _mm256_cmp_ps(d, best, _CMP_LT_OQ)));
+      g.Idle = _mm256_sub_epi32(g.Idle, goi); // a true lane is -1
+      g.Idle = _mm256_andnot_si256(useful, g.Idle);
+      // Ended: moved, and Idle >= IdleLimit, i.e. not IdleLimit > Idle.
+      const __m256i ended = _mm256_andnot_si256(_mm256_cmpgt_epi32(g.IdleLimit, g.Idle), goi);
+      g.Alive = _mm256_andnot_ps(_mm256_castsi256_ps(ended), g.Alive);
+    }
   }
 }
 
@@ -271,6 +286,9 @@ Group8 Load(const LICTraceBatch& b, const Window8& w, int first)
   g.BoxY0 = _mm256_load_ps(b.BoxY0 + first);
   g.BoxY1 = _mm256_load_ps(b.BoxY1 + first);
   g.Steps = _mm256_load_si256(reinterpret_cast<const __m256i*>(b.Steps + first));
+  g.Idle = _mm256_load_si256(reinterpret_cast<const __m256i*>(b.Idle + first));
+  g.CoverageOffset = _mm256_load_si256(reinterpret_cast<const __m256i*>(b.CoverageOffset + first));
+  g.IdleLimit = _mm256_set1_epi32(b.IdleLimit);
   g.MaxSteps = _mm256_set1_epi32(b.MaxSteps);
   g.PixelX0 = _mm256_load_si256(reinterpret_cast<const __m256i*>(b.PixelX0 + first));
   g.PixelY0 = _mm256_load_si256(reinterpret_cast<const __m256i*>(b.PixelY0 + first));
@@ -291,6 +309,7 @@ void Store(const Group8& g, LICTraceBatch& b, int first)
   _mm256_store_ps(b.RX + first, g.RX);
   _mm256_store_ps(b.RY + first, g.RY);
   _mm256_store_si256(reinterpret_cast<__m256i*>(b.Steps + first), g.Steps);
+  _mm256_store_si256(reinterpret_cast<__m256i*>(b.Idle + first), g.Idle);
   const int alive = _mm256_movemask_ps(g.Alive), stopped = _mm256_movemask_ps(g.Stopped);
   for (int l = 0; l < 8; ++l)
   {
@@ -310,6 +329,7 @@ void TraceLICBatchAVX2(const FieldStepper<Mode, LICBoundary::Stop>& f, LICTraceB
     return;
   }
   const Window8 w(f);
+  const float* coverage = b.RecordPixels && b.IdleLimit > 0 ? b.Coverage : nullptr;
   Group8 a = Load(b, w, 0);
   Group8 c = Load(b, w, 8);
   auto alive = [&]
@@ -323,9 +343,10 @@ void TraceLICBatchAVX2(const FieldStepper<Mode, LICBoundary::Stop>& f, LICTraceB
     // Two independent groups per step: while one waits for its gathers, the other runs.
     const int row = b.Row * LICTraceBatch::Lanes;
     b.Row = b.Row + 1 == b.MaxSteps ? 0 : b.Row + 1;
-    Advance<Mode, Integrator>(w, a, b.RecordPixels, b.Tex + row, b.Pixel + row, b.Distance + row);
     Advance<Mode, Integrator>(
-      w, c, b.RecordPixels, b.Tex + row + 8, b.Pixel + row + 8, b.Distance + row + 8);
+      w, a, b.RecordPixels, coverage, b.Tex + row, b.Pixel + row, b.Distance + row);
+    Advance<Mode, Integrator>(
+      w, c, b.RecordPixels, coverage, b.Tex + row + 8, b.Pixel + row + 8, b.Distance + row + 8);
   }
   Store(a, b, 0);
   Store(c, b, 8);

@@ -178,13 +178,14 @@ struct Group16
   __m512i PixelX0, PixelY0, PixelW, PixelH;
   __mmask16 Alive, Stopped;
   Cell16 C;
+  __m512i Idle, CoverageOffset, IdleLimit; ///< see LICTraceBatch::IdleLimit
 };
 
 /// FieldStepper::Advance for the live lanes of `g`; the lanes that moved record their
 /// new position and texture sample in the ring row at (tex, pixel, distance).
 template <LICVectorMode Mode, LICIntegrator Integrator>
-inline void Advance(
-  const Window16& w, Group16& g, bool recordPixels, float* tex, int* pixel, float* distance)
+inline void Advance(const Window16& w, Group16& g, bool recordPixels, const float* coverage,
+  float* tex, int* pixel, float* distance)
 {
   const __m512 half = _mm512_set1_ps(0.5f);
   __m512 k1x, k1y;
@@ -251,6 +252,18 @@ inline void Advance(
     const __m512i q = _mm512_add_epi32(_mm512_mullo_epi32(tj, g.PixelW), ti);
     _mm512_mask_storeu_epi32(pixel, go, _mm512_mask_mov_epi32(_mm512_set1_epi32(-1), inside, q));
     _mm512_mask_storeu_ps(distance, go, d);
+    if (coverage)
+    {
+      // A sample is useful if it is nearer its pixel than that pixel's best so far.
+      const __mmask16 in = go & inside;
+      const __m512 best = _mm512_mask_i32gather_ps(
+        _mm512_setzero_ps(), in, _mm512_add_epi32(g.CoverageOffset, q), coverage, 4);
+      const __mmask16 useful = _mm512_mask_cmp_ps_mask(in, d, best, _CMP_LT_OQ);
+      g.Idle =
+        _mm512_mask_mov_epi32(_mm512_mask_add_epi32(g.Idle, go, g.Idle, _mm512_set1_epi32(1)),
+          useful, _mm512_setzero_si512());
+      g.Alive &= ~_mm512_mask_cmpge_epi32_mask(go, g.Idle, g.IdleLimit);
+    }
   }
 }
 
@@ -267,6 +280,9 @@ Group16 Load(const LICTraceBatch& b, const Window16& w)
   g.BoxY0 = _mm512_load_ps(b.BoxY0);
   g.BoxY1 = _mm512_load_ps(b.BoxY1);
   g.Steps = _mm512_load_si512(b.Steps);
+  g.Idle = _mm512_load_si512(b.Idle);
+  g.CoverageOffset = _mm512_load_si512(b.CoverageOffset);
+  g.IdleLimit = _mm512_set1_epi32(b.IdleLimit);
   g.MaxSteps = _mm512_set1_epi32(b.MaxSteps);
   g.PixelX0 = _mm512_load_si512(b.PixelX0);
   g.PixelY0 = _mm512_load_si512(b.PixelY0);
@@ -287,6 +303,7 @@ void Store(const Group16& g, LICTraceBatch& b)
   _mm512_store_ps(b.RX, g.RX);
   _mm512_store_ps(b.RY, g.RY);
   _mm512_store_si512(b.Steps, g.Steps);
+  _mm512_store_si512(b.Idle, g.Idle);
   for (int l = 0; l < 16; ++l)
   {
     b.Alive[l] = (g.Alive >> l) & 1;
@@ -305,6 +322,7 @@ void TraceLICBatchAVX512(const FieldStepper<Mode, LICBoundary::Stop>& f, LICTrac
   }
   const Window16 w(f);
   Group16 g = Load(b, w);
+  const float* coverage = b.RecordPixels && b.IdleLimit > 0 ? b.Coverage : nullptr;
   const int aliveBefore = __builtin_popcount(g.Alive);
   const int returnAt = b.ReturnAfterStops > 0 && aliveBefore > b.ReturnAfterStops
     ? aliveBefore - b.ReturnAfterStops
@@ -313,7 +331,8 @@ void TraceLICBatchAVX512(const FieldStepper<Mode, LICBoundary::Stop>& f, LICTrac
   {
     const int row = b.Row * LICTraceBatch::Lanes;
     b.Row = b.Row + 1 == b.MaxSteps ? 0 : b.Row + 1;
-    Advance<Mode, Integrator>(w, g, b.RecordPixels, b.Tex + row, b.Pixel + row, b.Distance + row);
+    Advance<Mode, Integrator>(
+      w, g, b.RecordPixels, coverage, b.Tex + row, b.Pixel + row, b.Distance + row);
   }
   Store(g, b);
 }

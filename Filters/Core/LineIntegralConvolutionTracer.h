@@ -338,6 +338,13 @@ struct LICTraceBatch
   alignas(64) int PixelY0[Lanes];
   alignas(64) int PixelW[Lanes];
   alignas(64) int PixelH[Lanes];
+  /// With RecordPixels and IdleLimit > 0, a lane also ends (not as a real stop: Stopped
+  /// stays 0) after IdleLimit samples in a row that improve no pixel: outside the lane's
+  /// block, or not nearer than Coverage[CoverageOffset[l] + pixel]. Idle counts them.
+  int IdleLimit = 0;
+  const float* Coverage = nullptr;
+  alignas(64) int CoverageOffset[Lanes] = {};
+  alignas(64) int Idle[Lanes] = {};
   /// The ring, MaxSteps * Lanes elements each, owned by the caller.
   float* Tex = nullptr;
   int* Pixel = nullptr;
@@ -433,7 +440,16 @@ void TraceLICBatchPortable(const FieldStepper<Mode, Bound>& f, LICTraceBatch& b)
       b.Tex[s] = f.Texture(cell[l]);
       if (b.RecordPixels)
       {
-        b.Pixel[s] = NearestPixel(f, b, l, x, y, b.Distance[s]);
+        const int q = b.Pixel[s] = NearestPixel(f, b, l, x, y, b.Distance[s]);
+        if (b.IdleLimit > 0)
+        {
+          const bool useful = q >= 0 && b.Distance[s] < b.Coverage[b.CoverageOffset[l] + q];
+          b.Idle[l] = useful ? 0 : b.Idle[l] + 1;
+          if (b.Idle[l] >= b.IdleLimit)
+          {
+            continue; // ended, not stopped
+          }
+        }
       }
       if (b.Steps[l] < b.MaxSteps)
       {
