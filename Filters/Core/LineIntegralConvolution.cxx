@@ -331,8 +331,9 @@ struct LICPass
     std::vector<float> Tex, Distance;
     std::vector<int> Pixel;
     std::vector<float> Best;
-    /// Per pixel the squared distance of its best sample so far, and the sink: a slot
-    /// of the worker's coverage buffer, which the tracer reads (LICTraceBatch::Coverage).
+    /// Per pixel (and the sink) the squared distance of its best sample so far. It lives
+    /// in this tile slot's part of the worker's coverage buffer, which the tracer reads
+    /// to end idle halves (LICTraceBatch::Coverage).
     float* BestDistance = nullptr;
   };
 
@@ -509,7 +510,7 @@ struct LICPass
             tracer.Batch.PixelY0[l] = tile.Y0 + win.OriginY;
             tracer.Batch.PixelW[l] = tile.TW;
             tracer.Batch.PixelH[l] = tile.Y1 - tile.Y0;
-            tracer.Batch.CoverageOffset[l] = static_cast<int>(tile.BestDistance - coverage.data());
+            tracer.Batch.CoverageOffset[l] = task / 2 * coverageSlot;
           }
           busy += laneTask[l] >= 0 ? 1 : 0;
         }
