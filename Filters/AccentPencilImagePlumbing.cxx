@@ -29,42 +29,57 @@ namespace plumbing
 namespace
 {
 
+/// Runs copyRow(j) for the rows j of a width x height image, in parallel blocks of rows
+/// where `parallel`.
+template <typename CopyRow>
+void ForImageRows(int width, int height, bool parallel, const CopyRow& copyRow)
+{
+  // About 16384 tuples a block: at 962 x 642 the vector copy alone took 3.4 ms on one
+  // thread.
+  const int rowsPerBlock = std::max(1, 16384 / std::max(width, 1));
+  const int blocks = (height + rowsPerBlock - 1) / rowsPerBlock;
+  auto copy = [&](const cv::Range& r)
+  {
+    for (int j = r.start * rowsPerBlock; j < std::min(height, r.end * rowsPerBlock); ++j)
+    {
+      copyRow(j);
+    }
+  };
+  if (parallel)
+  {
+    cv::parallel_for_(cv::Range(0, blocks), copy);
+  }
+  else
+  {
+    copy(cv::Range(0, blocks));
+  }
+}
+
 struct PlaneVectorsWorker
 {
   template <typename ArrayT>
-  void operator()(
-    ArrayT* array, const ImagePlane& plane, const double spacing[3], float* out, bool parallel)
+  void operator()(ArrayT* array, const ImagePlane& plane, const double spacing[3], int width,
+    int height, float* out, std::int64_t rowStride, bool parallel)
   {
-    const auto tuples = vtk::DataArrayTupleRange(array);
     const int nc = array->GetNumberOfComponents();
     const int ca = nc == 2 ? 0 : plane.Axes[0];
     const int cb = nc == 2 ? 1 : plane.Axes[1];
     const double sa = spacing[plane.Axes[0]] != 0.0 ? 1.0 / spacing[plane.Axes[0]] : 1.0;
     const double sb = spacing[plane.Axes[1]] != 0.0 ? 1.0 / spacing[plane.Axes[1]] : 1.0;
-    // In parallel blocks: at 962 x 642 this copy alone took 3.4 ms on one thread. Only
-    // typed arrays: the generic vtkDataArray API may use a shared tuple buffer.
-    constexpr vtkIdType block = 16384;
-    const vtkIdType n = tuples.size();
-    const int blocks = static_cast<int>((n + block - 1) / block);
-    auto copy = [&](const cv::Range& r)
-    {
-      const vtkIdType end = std::min(n, block * r.end);
-      vtkIdType i = block * r.start;
-      for (const auto tuple : vtk::DataArrayTupleRange(array, i, end))
+    // Only typed arrays in parallel: the generic vtkDataArray API may use a shared tuple
+    // buffer.
+    ForImageRows(width, height, parallel,
+      [&](int j)
       {
-        out[2 * i] = static_cast<float>(static_cast<double>(tuple[ca]) * sa);
-        out[2 * i + 1] = static_cast<float>(static_cast<double>(tuple[cb]) * sb);
-        ++i;
-      }
-    };
-    if (parallel)
-    {
-      cv::parallel_for_(cv::Range(0, blocks), copy);
-    }
-    else
-    {
-      copy(cv::Range(0, blocks));
-    }
+        float* row = out + j * rowStride;
+        const vtkIdType first = static_cast<vtkIdType>(j) * width;
+        for (const auto tuple : vtk::DataArrayTupleRange(array, first, first + width))
+        {
+          row[0] = static_cast<float>(static_cast<double>(tuple[ca]) * sa);
+          row[1] = static_cast<float>(static_cast<double>(tuple[cb]) * sb);
+          row += 2;
+        }
+      });
   }
 };
 
@@ -98,14 +113,19 @@ struct ImageWorker
 struct ComponentWorker
 {
   template <typename ArrayT>
-  void operator()(ArrayT* array, int component, float* out)
+  void operator()(ArrayT* array, int component, int width, int height, float* out,
+    std::int64_t rowStride, bool parallel)
   {
-    const auto tuples = vtk::DataArrayTupleRange(array);
-    vtkIdType i = 0;
-    for (const auto tuple : tuples)
-    {
-      out[i++] = static_cast<float>(tuple[component]);
-    }
+    ForImageRows(width, height, parallel,
+      [&](int j)
+      {
+        float* row = out + j * rowStride;
+        const vtkIdType first = static_cast<vtkIdType>(j) * width;
+        for (const auto tuple : vtk::DataArrayTupleRange(array, first, first + width))
+        {
+          *row++ = static_cast<float>(tuple[component]);
+        }
+      });
   }
 };
 
@@ -160,25 +180,36 @@ void PadExtent(int extent[6], const ImagePlane& plane, int pad, const int whole[
   }
 }
 
-void ExtractPlaneVectors(
-  vtkDataArray* array, const ImagePlane& plane, const double spacing[3], FloatBuffer& vectors)
+bool ExtractPlaneVectors(vtkDataArray* array, const ImagePlane& plane, const double spacing[3],
+  int width, int height, float* out, std::int64_t rowStride)
 {
-  vectors.resize(2 * static_cast<size_t>(array->GetNumberOfTuples()));
-  PlaneVectorsWorker worker;
-  if (!vtkArrayDispatch::Dispatch::Execute(array, worker, plane, spacing, vectors.data(), true))
+  if (array->GetNumberOfTuples() != static_cast<vtkIdType>(width) * height)
   {
-    worker(array, plane, spacing, vectors.data(), false); // generic vtkDataArray API fallback
+    return false;
   }
+  PlaneVectorsWorker worker;
+  if (!vtkArrayDispatch::Dispatch::Execute(
+        array, worker, plane, spacing, width, height, out, rowStride, true))
+  {
+    worker(array, plane, spacing, width, height, out, rowStride, false); // generic API
+  }
+  return true;
 }
 
-void ExtractComponent(vtkDataArray* array, int component, FloatBuffer& values)
+bool ExtractComponent(
+  vtkDataArray* array, int component, int width, int height, float* out, std::int64_t rowStride)
 {
-  values.resize(static_cast<size_t>(array->GetNumberOfTuples()));
-  ComponentWorker worker;
-  if (!vtkArrayDispatch::Dispatch::Execute(array, worker, component, values.data()))
+  if (array->GetNumberOfTuples() != static_cast<vtkIdType>(width) * height)
   {
-    worker(array, component, values.data());
+    return false;
   }
+  ComponentWorker worker;
+  if (!vtkArrayDispatch::Dispatch::Execute(
+        array, worker, component, width, height, out, rowStride, true))
+  {
+    worker(array, component, width, height, out, rowStride, false);
+  }
+  return true;
 }
 
 cv::Mat ArrayToImage(
@@ -238,12 +269,15 @@ ImagePlane PlaneOf(vtkImageData* image)
 
 cv::Mat ArrayToMap(vtkDataArray* array, int width, int height, int component)
 {
-  FloatBuffer values;
-  ExtractComponent(array, component, values);
   cv::Mat map(height, width, CV_32F);
-  for (size_t i = 0; i < values.size() && i < map.total(); ++i)
+  if (!ExtractComponent(array, component, width, height, map.ptr<float>(), width))
   {
-    map.ptr<float>()[i] = std::isfinite(values[i]) ? values[i] : 0.f;
+    map = 0.f;
+  }
+  for (size_t i = 0; i < map.total(); ++i)
+  {
+    float& v = map.ptr<float>()[i];
+    v = std::isfinite(v) ? v : 0.f;
   }
   return map;
 }
@@ -420,10 +454,11 @@ cv::Mat ArrayToField(vtkDataArray* array, vtkImageData* image)
   image->GetExtent(extent);
   FindImagePlane(extent, plane, error);
   PlaneSize(extent, plane, w, h);
-  FloatBuffer vectors;
-  ExtractPlaneVectors(array, plane, image->GetSpacing(), vectors);
   cv::Mat field(h, w, CV_32FC2);
-  std::copy(vectors.begin(), vectors.end(), field.ptr<float>());
+  if (!ExtractPlaneVectors(array, plane, image->GetSpacing(), w, h, field.ptr<float>(), 2 * w))
+  {
+    field = cv::Scalar(0, 0);
+  }
   for (size_t i = 0; i < 2 * field.total(); ++i)
   {
     float& v = field.ptr<float>()[i];

@@ -15,10 +15,8 @@
 
 #include <opencv2/core.hpp>
 
-#include <memory>
-#include <new>
+#include <cstdint>
 #include <string>
-#include <utility>
 #include <vector>
 
 class vtkAlgorithm;
@@ -32,36 +30,6 @@ namespace accentpencil
 {
 namespace plumbing
 {
-
-/// An allocator whose value-initialisation does nothing, for FloatBuffer.
-template <typename T>
-struct UninitializedAllocator : std::allocator<T>
-{
-  template <typename U>
-  struct rebind
-  {
-    using other = UninitializedAllocator<U>;
-  };
-  UninitializedAllocator() = default;
-  template <typename U>
-  UninitializedAllocator(const UninitializedAllocator<U>&) noexcept
-  {
-  }
-  template <typename U>
-  void construct(U* p) noexcept
-  {
-    ::new (static_cast<void*>(p)) U;
-  }
-  template <typename U, typename... Args>
-  void construct(U* p, Args&&... args)
-  {
-    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
-  }
-};
-
-/// Floats whose resize() leaves them unset: for window buffers that are filled at once,
-/// in parallel, where zeroing megabytes first would be a serial pass (and its page faults).
-using FloatBuffer = std::vector<float, UninitializedAllocator<float>>;
 
 /// The two in-plane axes of a 2D image and the collapsed one.
 struct ImagePlane
@@ -86,15 +54,20 @@ void ImageSize(vtkImageData* image, int& width, int& height);
 void PadExtent(int extent[6], const ImagePlane& plane, int pad, const int whole[6]);
 
 /**
- * Copy the in-plane components of a 2- or 3-component vector array into interleaved
- * floats in index units (each component divided by the spacing along its axis).
- * 2-component arrays are taken as (in-plane axis 0, in-plane axis 1).
+ * Copy the in-plane components of a 2- or 3-component vector array covering a width x
+ * height image into interleaved floats in index units (each component divided by the
+ * spacing along its axis), row j at out + j * rowStride (rowStride >= 2 * width).
+ * 2-component arrays are taken as (in-plane axis 0, in-plane axis 1). False (nothing
+ * written) if the array does not have width x height tuples.
  */
-void ExtractPlaneVectors(
-  vtkDataArray* array, const ImagePlane& plane, const double spacing[3], FloatBuffer& vectors);
+bool ExtractPlaneVectors(vtkDataArray* array, const ImagePlane& plane, const double spacing[3],
+  int width, int height, float* out, std::int64_t rowStride);
 
-/// Copy component `component` of any array into floats (scalar type converted).
-void ExtractComponent(vtkDataArray* array, int component, FloatBuffer& values);
+/// Copy component `component` of an array covering a width x height image into floats
+/// (scalar type converted), row j at out + j * rowStride; false (nothing written) if the
+/// array does not have width x height tuples.
+bool ExtractComponent(
+  vtkDataArray* array, int component, int width, int height, float* out, std::int64_t rowStride);
 
 /**
  * Give `output` (whose extent is already set) the input's point, cell and field

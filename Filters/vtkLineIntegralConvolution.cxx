@@ -159,10 +159,14 @@ int vtkLineIntegralConvolution::RequestData(
   window.OriginX = inExt[2 * plane.Axes[0]];
   window.OriginY = inExt[2 * plane.Axes[1]];
 
-  plumbing::FloatBuffer field;
-  plumbing::ExtractPlaneVectors(vectors, plane, input->GetSpacing(), field);
-
-  plumbing::FloatBuffer texture;
+  // The arrays go straight into the layout the LIC reads (no intermediate copies).
+  core::LICInput licInput(window.Width, window.Height);
+  if (!plumbing::ExtractPlaneVectors(vectors, plane, input->GetSpacing(), window.Width,
+        window.Height, licInput.VectorRow(0), licInput.VectorStride()))
+  {
+    vtkErrorMacro("Cannot compute a LIC: the vector array does not cover the image.");
+    return 0;
+  }
   if (this->GetNumberOfInputConnections(1) > 0)
   {
     vtkImageData* texImage = vtkImageData::GetData(inputVector[1]);
@@ -195,13 +199,14 @@ int vtkLineIntegralConvolution::RequestData(
                                           << " components; it must be a scalar.");
       return 0;
     }
-    plumbing::ExtractComponent(tex, 0, texture);
+    plumbing::ExtractComponent(
+      tex, 0, window.Width, window.Height, licInput.TextureRow(0), licInput.TextureStride());
   }
   else
   {
-    texture.resize(field.size() / 2);
-    core::FillWhiteNoise(texture.data(), window.Width, window.Height, window.OriginX,
-      window.OriginY, inExt[2 * plane.Normal], static_cast<std::uint64_t>(this->Seed));
+    core::FillWhiteNoise(licInput.TextureRow(0), window.Width, window.Height, window.OriginX,
+      window.OriginY, inExt[2 * plane.Normal], static_cast<std::uint64_t>(this->Seed),
+      licInput.TextureStride());
   }
 
   core::LICRegion region;
@@ -217,29 +222,29 @@ int vtkLineIntegralConvolution::RequestData(
   // (padded) input window.
   const char* name = this->OutputArrayName ? this->OutputArrayName : "LIC";
   const bool crop = !std::equal(inExt, inExt + 6, outExt);
+  const vtkIdType pixels = static_cast<vtkIdType>(window.Width) * window.Height;
   vtkSmartPointer<vtkFloatArray> result;
   std::vector<float> padded;
   float* lic = nullptr;
   if (crop)
   {
-    padded.assign(texture.size(), 0.f);
+    padded.assign(static_cast<size_t>(pixels), 0.f);
     lic = padded.data();
   }
   else
   {
     result = vtkSmartPointer<vtkFloatArray>::New();
     result->SetName(name);
-    result->SetNumberOfTuples(static_cast<vtkIdType>(texture.size()));
+    result->SetNumberOfTuples(pixels);
     lic = result->GetPointer(0);
   }
   this->UpdateProgress(0.0);
-  const bool done =
-    core::ComputeLineIntegralConvolution(window, field.data(), texture.data(), p, region, lic,
-      [this](double f)
-      {
-        this->UpdateProgress(f);
-        return !this->GetAbortExecute();
-      });
+  const bool done = core::ComputeLineIntegralConvolution(window, licInput, p, region, lic,
+    [this](double f)
+    {
+      this->UpdateProgress(f);
+      return !this->GetAbortExecute();
+    });
   if (!done)
   {
     if (!this->GetAbortExecute())
@@ -252,8 +257,8 @@ int vtkLineIntegralConvolution::RequestData(
   if (this->ContrastEnhancement != NO_ENHANCEMENT)
   {
     // Statistics of the whole image (RequestUpdateExtent asked for it), not the piece.
-    core::EnhanceContrast(lic, static_cast<std::int64_t>(texture.size()),
-      static_cast<core::ContrastEnhancement>(this->ContrastEnhancement));
+    core::EnhanceContrast(
+      lic, pixels, static_cast<core::ContrastEnhancement>(this->ContrastEnhancement));
   }
   if (crop)
   {

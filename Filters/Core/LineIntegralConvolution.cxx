@@ -48,51 +48,63 @@ void PrepareVectors(float* v, std::int64_t n, bool normalize)
 }
 
 /**
- * Copy a W x H window of `components`-vectors into a (W + 1) x (H + 1) buffer whose
- * extra column and row repeat the last ones (Stop) or the first ones (Periodic), so
- * that the four corners of every bilinear cell are at Id, Id + 1, Id + S, Id + S + 1
- * (S = W + 1): no edge cases, and each row pair is one contiguous load. Vectors
- * (components == 2) are prepared on the way (PrepareVectors); for scalars, returns
- * whether every value is finite.
+ * Finish a (W + 1) x (H + 1) buffer of `components`-vectors whose first W columns of
+ * the first H rows hold a window: the extra column and row repeat the last ones (Stop)
+ * or the first ones (Periodic), so that the four corners of every bilinear cell are at
+ * Id, Id + 1, Id + S, Id + S + 1 (S = W + 1): no edge cases, and each row pair is one
+ * contiguous load. Vectors (components == 2) are prepared on the way (PrepareVectors);
+ * for scalars, returns whether every value is finite.
  */
-bool PadWindow(const float* src, int W, int H, int components, bool periodic, bool normalize,
-  std::unique_ptr<float[]>& dst)
+bool FinishPadding(float* buffer, int W, int H, int components, bool periodic, bool normalize)
 {
   const std::int64_t S = W + 1;
-  if (!dst)
-  {
-    // Every element is written below: no zeroing (std::vector would) of a buffer this big.
-    dst.reset(new float[static_cast<size_t>(S) * (H + 1) * components]);
-  }
   std::atomic<bool> finite{ true };
-  cv::parallel_for_(cv::Range(0, H + 1),
+  cv::parallel_for_(cv::Range(0, H),
     [&](const cv::Range& rows)
     {
       bool rowsFinite = true;
       for (int j = rows.start; j < rows.end; ++j)
       {
-        const int sj = j < H ? j : (periodic ? 0 : H - 1);
-        const float* in = src + static_cast<std::int64_t>(sj) * W * components;
-        float* out = dst.get() + j * S * components;
-        std::copy(in, in + static_cast<std::int64_t>(W) * components, out);
-        const float* extra = in + (periodic ? 0 : static_cast<std::int64_t>(W - 1) * components);
-        std::copy(extra, extra + components, out + static_cast<std::int64_t>(W) * components);
+        float* row = buffer + j * S * components;
         if (components == 2)
         {
-          PrepareVectors(out, S, normalize);
-          continue;
+          PrepareVectors(row, W, normalize);
         }
-        for (std::int64_t i = 0; i < S * components; ++i)
+        else
         {
-          rowsFinite &= out[i] - out[i] == 0.f; // false for NaN and infinities
+          for (std::int64_t i = 0; i < std::int64_t{ W } * components; ++i)
+          {
+            rowsFinite &= row[i] - row[i] == 0.f; // false for NaN and infinities
+          }
         }
+        const float* extra = row + (periodic ? 0 : std::int64_t{ W - 1 } * components);
+        std::copy(extra, extra + components, row + std::int64_t{ W } * components);
       }
       if (!rowsFinite)
       {
         finite = false;
       }
     });
+  // Copies of prepared values: the bits of preparing the same values again.
+  const float* last = buffer + (periodic ? 0 : (H - 1) * S * components);
+  std::copy(last, last + S * components, buffer + H * S * components);
   return finite;
+}
+
+/// Copy a W x H window of `components`-vectors into the first W columns of the first H
+/// rows of a (W + 1) x (H + 1) buffer (see FinishPadding).
+void CopyIntoPadded(const float* src, int W, int H, int components, float* dst)
+{
+  const std::int64_t S = W + 1;
+  cv::parallel_for_(cv::Range(0, H),
+    [&](const cv::Range& rows)
+    {
+      for (int j = rows.start; j < rows.end; ++j)
+      {
+        const float* in = src + std::int64_t{ j } * W * components;
+        std::copy(in, in + std::int64_t{ W } * components, dst + j * S * components);
+      }
+    });
 }
 
 /// Runs runBlock(begin, end) on `blocks` consecutive blocks of [0, count), reporting
@@ -368,11 +380,8 @@ struct LICPass
       const int ry0 = std::max(tile.Y0, region.Y0), ry1 = std::min(tile.Y1, region.Y1);
       for (int j = ry0; j < ry1; ++j)
       {
-        for (int i = rx0; i < rx1; ++i)
-        {
-          out[static_cast<std::int64_t>(j) * win.Width + i] =
-            tile.Best[(j - tile.Y0) * tile.TW + (i - tile.X0)];
-        }
+        const float* best = tile.Best.data() + (j - tile.Y0) * tile.TW - tile.X0;
+        std::copy(best + rx0, best + rx1, out + static_cast<std::int64_t>(j) * win.Width + rx0);
       }
     };
     // Give `tile` the next tile that needs tracing; false if none is left. Tiles whose
@@ -623,7 +632,7 @@ LICTracer ResolveTracer(LICTracer requested)
                                                                     : LICFastestTracer();
 }
 
-/// A pass's input: the padded window (see PadWindow).
+/// A pass's input: the padded window (see FinishPadding).
 struct PaddedInput
 {
   const float* Vectors;
@@ -685,6 +694,14 @@ bool Dispatch(const LICWindow& win, const PaddedInput& in, const LICParameters& 
                       p.Integrator, win, in, p, w, reuse, region, out, done, share, progress)
                   : DispatchIntegrator<LICVectorMode::Velocity, LICBoundary::Stop>(
                       p.Integrator, win, in, p, w, reuse, region, out, done, share, progress);
+}
+
+bool ValidArguments(
+  const LICWindow& win, const LICParameters& p, const LICRegion& region, const float* output)
+{
+  return win.Width > 0 && win.Height > 0 && output && region.X0 >= 0 && region.Y0 >= 0 &&
+    region.X1 <= win.Width && region.Y1 <= win.Height && p.StepSize > 0.0 &&
+    p.KernelHalfLength >= 0 && p.StreamlineExtension >= 0;
 }
 
 bool UsesReuse(const LICParameters& p)
@@ -775,13 +792,22 @@ LICTracer LICFastestTracer()
   return fastest;
 }
 
+LICInput::LICInput(int width, int height)
+  : W(std::max(width, 0))
+  , H(std::max(height, 0))
+{
+  // Every element the tracers read is written (by the caller, or the padding): no
+  // zeroing, which std::vector would do, of buffers this big.
+  const size_t cells = (static_cast<size_t>(this->W) + 1) * (static_cast<size_t>(this->H) + 1);
+  this->Vectors.reset(new float[2 * cells]);
+  this->Texture.reset(new float[cells]);
+}
+
 bool ComputeLineIntegralConvolution(const LICWindow& win, const float* vectors,
   const float* texture, const LICParameters& p, const LICRegion& region, float* output,
   const LICProgress& progress)
 {
-  if (win.Width <= 0 || win.Height <= 0 || !vectors || !texture || !output || region.X0 < 0 ||
-    region.Y0 < 0 || region.X1 > win.Width || region.Y1 > win.Height || !(p.StepSize > 0.0) ||
-    p.KernelHalfLength < 0 || p.StreamlineExtension < 0)
+  if (!vectors || !texture || !ValidArguments(win, p, region, output))
   {
     return false;
   }
@@ -789,15 +815,32 @@ bool ComputeLineIntegralConvolution(const LICWindow& win, const float* vectors,
   {
     return true;
   }
+  LICInput input(win.Width, win.Height);
+  CopyIntoPadded(vectors, win.Width, win.Height, 2, input.VectorRow(0));
+  CopyIntoPadded(texture, win.Width, win.Height, 1, input.TextureRow(0));
+  return ComputeLineIntegralConvolution(win, input, p, region, output, progress);
+}
+
+bool ComputeLineIntegralConvolution(const LICWindow& win, LICInput& input, const LICParameters& p,
+  const LICRegion& region, float* output, const LICProgress& progress)
+{
+  if (input.W != win.Width || input.H != win.Height || input.Finished ||
+    !ValidArguments(win, p, region, output))
+  {
+    return false;
+  }
+  if (region.X1 <= region.X0 || region.Y1 <= region.Y0)
+  {
+    return true;
+  }
+  input.Finished = true;
   const std::vector<float> w = LICKernelWeights(p.KernelShape, p.KernelHalfLength);
   const bool reuse = UsesReuse(p);
   const int iterations = std::max(1, p.Iterations);
   const LICRegion all{ 0, win.Width, 0, win.Height };
   const bool periodic = p.Boundary == LICBoundary::Periodic;
-  std::unique_ptr<float[]> paddedVectors, paddedTexture;
-  PadWindow(vectors, win.Width, win.Height, 2, periodic, p.NormalizeVectors, paddedVectors);
-  std::vector<float> current, next;
-  const float* src = texture;
+  FinishPadding(input.Vectors.get(), win.Width, win.Height, 2, periodic, p.NormalizeVectors);
+  std::vector<float> next;
   for (int it = 0; it < iterations; ++it)
   {
     const bool lastPass = it + 1 == iterations;
@@ -807,17 +850,17 @@ bool ComputeLineIntegralConvolution(const LICWindow& win, const float* vectors,
       next.resize(static_cast<size_t>(win.Width) * win.Height);
       dst = next.data();
     }
-    const bool finite = PadWindow(src, win.Width, win.Height, 1, periodic, false, paddedTexture);
-    const PaddedInput in{ paddedVectors.get(), paddedTexture.get(), finite };
+    if (it > 0) // this pass convolves the last one's result
+    {
+      CopyIntoPadded(next.data(), win.Width, win.Height, 1, input.Texture.get());
+    }
+    const bool finite =
+      FinishPadding(input.Texture.get(), win.Width, win.Height, 1, periodic, false);
+    const PaddedInput in{ input.Vectors.get(), input.Texture.get(), finite };
     if (!Dispatch(win, in, p, w, reuse, lastPass ? region : all, dst,
           static_cast<double>(it) / iterations, 1.0 / iterations, progress))
     {
       return false;
-    }
-    if (!lastPass)
-    {
-      current.swap(next);
-      src = current.data();
     }
   }
   return true;

@@ -28,6 +28,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <vector>
 
 namespace accentpencil
@@ -144,6 +145,36 @@ struct LICRegion
 using LICProgress = std::function<bool(double)>;
 
 /**
+ * The input of a LIC in the layout its tracers read, for a caller that can write it in
+ * place: one copy of the vectors and of the texture less than passing plain arrays (at
+ * 4096 x 4096 that is 200 MB less at the peak). Write row j (j in [0, Height)) of the
+ * window's vectors to VectorRow(j) (2 * Width floats: vx, vy interleaved, index units)
+ * and of its texture to TextureRow(j) (Width floats), then hand the input to
+ * ComputeLineIntegralConvolution, which finishes it in place (the padding, and the
+ * vectors prepared as the conventions above say): it is spent afterwards.
+ */
+class LICInput
+{
+public:
+  LICInput(int width, int height);
+  int Width() const { return this->W; }
+  int Height() const { return this->H; }
+  /// Floats from one vector row to the next, and from one texture row to the next.
+  std::int64_t VectorStride() const { return 2 * this->TextureStride(); }
+  std::int64_t TextureStride() const { return std::int64_t{ this->W } + 1; }
+  float* VectorRow(int j) { return this->Vectors.get() + j * this->VectorStride(); }
+  float* TextureRow(int j) { return this->Texture.get() + j * this->TextureStride(); }
+
+private:
+  friend bool ComputeLineIntegralConvolution(const LICWindow&, LICInput&, const LICParameters&,
+    const LICRegion&, float*, const LICProgress&);
+  int W = 0, H = 0;
+  /// (W + 1) x (H + 1): the last column and row are the padding the tracers read.
+  std::unique_ptr<float[]> Vectors, Texture;
+  bool Finished = false;
+};
+
+/**
  * Line integral convolution of `texture` along `vectors` over `region` of `window`.
  *
  * @param vectors 2 * W * H floats (vx, vy interleaved), index units.
@@ -157,6 +188,12 @@ using LICProgress = std::function<bool(double)>;
  */
 bool ComputeLineIntegralConvolution(const LICWindow& window, const float* vectors,
   const float* texture, const LICParameters& parameters, const LICRegion& region, float* output,
+  const LICProgress& progress = LICProgress());
+
+/// The same from an LICInput of the window's size, which it finishes and spends; false
+/// also if the input does not match the window or was spent already.
+bool ComputeLineIntegralConvolution(const LICWindow& window, LICInput& input,
+  const LICParameters& parameters, const LICRegion& region, float* output,
   const LICProgress& progress = LICProgress());
 
 /// True if this CPU and build can run `tracer` (Fastest and Portable always can).

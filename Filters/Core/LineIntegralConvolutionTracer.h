@@ -90,7 +90,7 @@ struct FieldStepper
   }
 
   int W, H;
-  std::int64_t S; ///< row stride of the padded buffers (see PadWindow)
+  std::int64_t S; ///< row stride of the padded buffers (see FinishPadding)
   const float* V; ///< padded vectors, interleaved
   const float* T; ///< padded texture
   float Step;

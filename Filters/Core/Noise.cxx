@@ -27,15 +27,15 @@ void FillWhiteNoiseRow(
 } // namespace
 
 void FillWhiteNoise(float* out, int width, int height, std::int64_t originX, std::int64_t originY,
-  std::int64_t k, std::uint64_t seed)
+  std::int64_t k, std::uint64_t seed, std::int64_t rowStride)
 {
+  const std::int64_t stride = rowStride > 0 ? rowStride : width;
   cv::parallel_for_(cv::Range(0, height),
     [&](const cv::Range& rows)
     {
       for (int j = rows.start; j < rows.end; ++j)
       {
-        FillWhiteNoiseRow(
-          out + static_cast<std::int64_t>(j) * width, width, originX, originY + j, k, seed);
+        FillWhiteNoiseRow(out + j * stride, width, originX, originY + j, k, seed);
       }
     });
 }

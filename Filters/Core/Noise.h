@@ -39,10 +39,11 @@ inline float WhiteNoise(std::uint64_t seed, std::int64_t i, std::int64_t j, std:
 
 /**
  * Fill a W x H window whose pixel (0, 0) is global pixel (originX, originY) with
- * white noise; `k` is the global index along the collapsed third axis.
+ * white noise; `k` is the global index along the collapsed third axis. Row j starts at
+ * out + j * rowStride (rowStride 0: width).
  */
 void FillWhiteNoise(float* out, int width, int height, std::int64_t originX, std::int64_t originY,
-  std::int64_t k, std::uint64_t seed);
+  std::int64_t k, std::uint64_t seed, std::int64_t rowStride = 0);
 
 } // namespace core
 } // namespace accentpencil

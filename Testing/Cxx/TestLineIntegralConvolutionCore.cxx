@@ -7,7 +7,9 @@
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <functional>
 #include <limits>
 #include <vector>
@@ -554,10 +556,70 @@ TEST(LICCore, NoiseIsAFunctionOfGlobalIndexAndSeed)
     }
   }
   EXPECT_NE(WhiteNoise(3, 1, 2), WhiteNoise(4, 1, 2));
+  // Rows at a stride: the same values, the gaps untouched.
+  std::vector<float> strided(8 * 11, -1.f);
+  FillWhiteNoise(strided.data(), 8, 8, 10, 20, 0, 3, 11);
+  for (int j = 0; j < 8; ++j)
+  {
+    for (int i = 0; i < 11; ++i)
+    {
+      ASSERT_EQ(strided[j * 11 + i], i < 8 ? part[j * 8 + i] : -1.f);
+    }
+  }
   double mean = 0;
   for (float v : whole)
   {
     mean += v;
   }
   EXPECT_NEAR(mean / whole.size(), 0.5, 0.03);
+}
+
+TEST(LICCore, AnInputFilledInPlaceGivesTheSameBitsAsPlainArrays)
+{
+  // LICInput is what the VTK filter fills: every mode must give what the plain arrays
+  // give, bit for bit, since the filter's pieces and the tests of the plain API rely on it.
+  Field f = Circular(83);
+  f.V[2 * (40 * 83 + 17)] = std::numeric_limits<float>::quiet_NaN(); // prepared in place too
+  f.T[3] = std::numeric_limits<float>::infinity();
+  for (LICAlgorithm algorithm : { LICAlgorithm::PerPixel, LICAlgorithm::StreamlineReuse })
+  {
+    for (LICBoundary boundary : { LICBoundary::Stop, LICBoundary::Periodic })
+    {
+      for (int iterations : { 1, 2 })
+      {
+        for (LICVectorMode mode : { LICVectorMode::Velocity, LICVectorMode::Orientation })
+        {
+          LICParameters p;
+          p.Algorithm = algorithm;
+          p.Boundary = boundary;
+          p.Iterations = iterations;
+          p.VectorMode = mode;
+          const std::vector<float> plain = f.LIC(p);
+          LICInput input(f.W, f.H);
+          for (int j = 0; j < f.H; ++j)
+          {
+            std::copy_n(f.V.data() + 2 * j * f.W, 2 * f.W, input.VectorRow(j));
+            std::copy_n(f.T.data() + j * f.W, f.W, input.TextureRow(j));
+          }
+          std::vector<float> inPlace(f.W * f.H, -1.f);
+          const LICWindow window{ f.W, f.H, 0, 0 };
+          const LICRegion all{ 0, f.W, 0, f.H };
+          ASSERT_TRUE(ComputeLineIntegralConvolution(window, input, p, all, inPlace.data()));
+          for (int i = 0; i < f.W * f.H; ++i)
+          {
+            ASSERT_EQ(std::memcmp(&plain[i], &inPlace[i], sizeof(float)), 0)
+              << "algorithm " << int(algorithm) << " boundary " << int(boundary) << " iterations "
+              << iterations << " mode " << int(mode) << " pixel " << i;
+          }
+          // The input is spent (its vectors were prepared in place): a second run is
+          // refused rather than convolving prepared data.
+          EXPECT_FALSE(ComputeLineIntegralConvolution(window, input, p, all, inPlace.data()));
+        }
+      }
+    }
+  }
+  LICInput other(10, 10);
+  std::vector<float> out(f.W * f.H);
+  EXPECT_FALSE(ComputeLineIntegralConvolution(
+    LICWindow{ f.W, f.H, 0, 0 }, other, LICParameters(), LICRegion{ 0, f.W, 0, f.H }, out.data()));
 }
