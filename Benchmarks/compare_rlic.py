@@ -20,6 +20,12 @@ This host's speed drifts by tens of percent within minutes, so `--rounds R` repe
 whole comparison R times, each of ours right after its rlic run, and ends with the
 ratios rlic / ours (of the medians) per configuration over the rounds: lowest, median,
 highest. `--sizes 962x642 --kernels 21` restricts it to the issue's case.
+
+`--pairs N` instead times single runs in turn, N times over: rlic, then ours (RK2 reuse
+on two threads and on one, Euler reuse on two), so each ratio compares runs a fraction of
+a second apart. It prints the median ratio, how many pairs reach 4x, the ratio of the
+best runs, and ours two threads / one thread: near 2 when the host gives this process
+both cores, near 1 when another guest is using one.
 """
 import argparse
 import statistics
@@ -54,6 +60,57 @@ def median_ms(repeat, run):
     return 1e3 * statistics.median(times), 1e3 * min(times)
 
 
+def vortex_image(width, height):
+    """The vortex as numpy arrays (for rlic) and as a vtkImageData (for ours)."""
+    u, v = vortex(width, height)
+    image = vtkImageData()
+    image.SetDimensions(width, height, 1)
+    vectors = numpy_support.numpy_to_vtk(
+        np.stack([u.ravel(), v.ravel(), np.zeros(u.size, np.float32)], axis=1), deep=1)
+    vectors.SetName("Velocity")
+    image.GetPointData().SetVectors(vectors)
+    return u, v, image
+
+
+def pairs(count, width, height, kernel):
+    """--pairs: rlic and ours in turn, one run each, `count` times."""
+    u, v, image = vortex_image(width, height)
+    texture = np.random.default_rng(0).random((height, width), dtype=np.float32)
+    weights = np.ones(kernel, dtype=np.float32)
+    runs = {"rlic": lambda: rlic.convolve(texture, u, v, kernel=weights)}
+    for name, integrator, threads in (("RK2 2 th", 1, 2), ("RK2 1 th", 1, 1), ("Euler 2 th", 0, 2)):
+        lic = vtkLineIntegralConvolution()
+        lic.SetInputData(image)
+        lic.SetKernelHalfLength(kernel // 2)
+        lic.SetIntegrator(integrator)
+        lic.SetAlgorithm(1)
+        lic.SetNumberOfThreads(threads)
+        runs[name] = lambda lic=lic: (lic.Modified(), lic.Update())
+    times = {name: [] for name in runs}
+    for name, run in runs.items():
+        run()  # warm-up
+    for _ in range(count):
+        for name, run in runs.items():
+            start = time.perf_counter()
+            run()
+            times[name].append(1e3 * (time.perf_counter() - start))
+    print(f"{count} pairs at {width}x{height}, box {kernel}: milliseconds (median, best) "
+          f"and rlic / ours per pair")
+    print(f"  {'rlic 0.5 (1 thread, nearest pixel)':44s} {statistics.median(times['rlic']):7.1f}"
+          f" {min(times['rlic']):7.1f}")
+    for name in ("RK2 2 th", "RK2 1 th", "Euler 2 th"):
+        r = [a / b for a, b in zip(times["rlic"], times[name])]
+        print(f"  {'AccentPencil ' + name + ' bilinear, reuse':44s} "
+              f"{statistics.median(times[name]):7.1f} {min(times[name]):7.1f}   ratio median "
+              f"{statistics.median(r):4.2f}x, {sum(x >= 4 for x in r)}/{count} pairs >= 4x, "
+              f"best / best {min(times['rlic']) / min(times[name]):4.2f}x")
+    scaling = [a / b for a, b in zip(times["RK2 1 th"], times["RK2 2 th"])]
+    both = [a / b for a, b, s in zip(times["rlic"], times["RK2 2 th"], scaling) if s >= 1.6]
+    print(f"  ours 2 th / 1 th per pair: median {statistics.median(scaling):4.2f}x; pairs with "
+          f">= 1.6x (both cores free): {len(both)}/{count}"
+          + (f", their RK2 2 th ratio median {statistics.median(both):4.2f}x" if both else ""))
+
+
 def row(what, width, height, kernel, timing, ratio=None):
     ms, best = timing
     against = f"  {ratio:4.2f}x rlic" if ratio else ""
@@ -68,23 +125,26 @@ def main():
     parser.add_argument("--rounds", type=int, default=1, help="repeats of the whole comparison")
     parser.add_argument("--sizes", default="962x642,1024x1024")
     parser.add_argument("--kernels", default="11,21,41,81")
+    parser.add_argument("--pairs", type=int, default=0, help="single runs in turn, see above")
     args = parser.parse_args()
     sizes = [tuple(int(n) for n in size.split("x")) for size in args.sizes.split(",")]
     kernels = [int(k) for k in args.kernels.split(",")]
     print(f"vtkLineIntegralConvolution tracer on this CPU: "
           f"{vtkLineIntegralConvolution.GetTracerName()}")
+    if args.pairs:
+        if rlic is None:
+            print("rlic is not installed: see the instructions at the top of this file")
+            return
+        for width, height in sizes:
+            for kernel in kernels:
+                pairs(args.pairs, width, height, kernel)
+        return
     ratios = {}  # (size, kernel, configuration) -> rlic / ours per round
     for _ in range(args.rounds):
         rng = np.random.default_rng(0)
         for width, height in sizes:
-            u, v = vortex(width, height)
+            u, v, image = vortex_image(width, height)
             texture = rng.random((height, width), dtype=np.float32)
-            image = vtkImageData()
-            image.SetDimensions(width, height, 1)
-            vectors = numpy_support.numpy_to_vtk(
-                np.stack([u.ravel(), v.ravel(), np.zeros(u.size, np.float32)], axis=1), deep=1)
-            vectors.SetName("Velocity")
-            image.GetPointData().SetVectors(vectors)
             for kernel in kernels:
                 theirs = None
                 if rlic is not None:
