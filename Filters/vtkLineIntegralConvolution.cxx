@@ -199,8 +199,13 @@ int vtkLineIntegralConvolution::RequestData(
                                           << " components; it must be a scalar.");
       return 0;
     }
-    plumbing::ExtractComponent(
-      tex, 0, window.Width, window.Height, licInput.TextureRow(0), licInput.TextureStride());
+    if (!plumbing::ExtractComponent(
+          tex, 0, window.Width, window.Height, licInput.TextureRow(0), licInput.TextureStride()))
+    {
+      vtkErrorMacro("The texture array '" << (tex->GetName() ? tex->GetName() : "")
+                                          << "' does not cover the image.");
+      return 0;
+    }
   }
   else
   {

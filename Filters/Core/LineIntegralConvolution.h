@@ -146,12 +146,12 @@ using LICProgress = std::function<bool(double)>;
 
 /**
  * The input of a LIC in the layout its tracers read, for a caller that can write it in
- * place: one copy of the vectors and of the texture less than passing plain arrays (at
- * 4096 x 4096 that is 200 MB less at the peak). Write row j (j in [0, Height)) of the
- * window's vectors to VectorRow(j) (2 * Width floats: vx, vy interleaved, index units)
- * and of its texture to TextureRow(j) (Width floats), then hand the input to
- * ComputeLineIntegralConvolution, which finishes it in place (the padding, and the
- * vectors prepared as the conventions above say): it is spent afterwards.
+ * place: one copy of the vectors and of the texture less than passing plain arrays
+ * (for the VTK filter at 4096 x 4096, 190 MB less at the peak). Write row j (j in
+ * [0, Height)) of the window's vectors to VectorRow(j) (2 * Width floats: vx, vy
+ * interleaved, index units) and of its texture to TextureRow(j) (Width floats), then
+ * hand the input to ComputeLineIntegralConvolution, which finishes it in place (the
+ * padding, and the vectors prepared as the conventions above say): it is spent afterwards.
  */
 class LICInput
 {
