@@ -148,19 +148,6 @@ bool ForBlocks(int count, int blocks, double doneBefore, double share, const LIC
   return true;
 }
 
-/// `pick ? a : b` through bit masks: compilers turn the ternary into a branch.
-inline float Select(bool pick, float a, float b)
-{
-  std::uint32_t ia, ib;
-  std::memcpy(&ia, &a, sizeof ia);
-  std::memcpy(&ib, &b, sizeof ib);
-  const std::uint32_t mask = 0u - static_cast<std::uint32_t>(pick);
-  const std::uint32_t bits = (ia & mask) | (ib & ~mask);
-  float out;
-  std::memcpy(&out, &bits, sizeof out);
-  return out;
-}
-
 /// A streamline's running box sums (StreamlineReuse): prefix sums of the texture
 /// samples, running counts of the finite ones, and 1 / n for every count n (0 for 0).
 struct BoxSums
@@ -627,8 +614,9 @@ struct LICPass
     const int lo = tile.Stopped[1] ? first : first + L;
     const int hi = tile.Stopped[0] ? last : last - L;
     // Whether a sample is nearer than its pixel's best so far is a coin toss for a branch
-    // predictor, so there is no branch: samples outside the tile go to the sink, and the
-    // mean is a multiplication (Inverse[0] = 0 gives the 0 of a pixel with no valid sample).
+    // predictor, so there is no branch: samples outside the tile, and samples that lose,
+    // write to the sink (so the pixel's value is never loaded), and the mean is a
+    // multiplication (Inverse[0] = 0 gives the 0 of a pixel with no valid sample).
     const int sink = tile.Pixels;
     for (int s = lo; s <= hi; ++s)
     {
@@ -638,7 +626,7 @@ struct LICPass
       const float mean = static_cast<float>((prefix[b] - prefix[a]) * sums.Inverse[nv]);
       const float d = tile.Distance[s], before = tile.BestDistance[q];
       tile.BestDistance[q] = std::min(before, d);
-      tile.Best[q] = Select(d < before, mean, tile.Best[q]);
+      tile.Best[d < before ? q : sink] = mean;
     }
   }
 };
