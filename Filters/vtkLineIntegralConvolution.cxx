@@ -4,7 +4,6 @@
 #include "AccentPencilImagePlumbing.h"
 #include "Core/ContrastEnhancement.h"
 #include "Core/LineIntegralConvolution.h"
-#include "Core/Noise.h"
 
 #include "vtkDataArray.h"
 #include "vtkDataSetAttributes.h"
@@ -209,9 +208,8 @@ int vtkLineIntegralConvolution::RequestData(
   }
   else
   {
-    core::FillWhiteNoise(licInput.TextureRow(0), window.Width, window.Height, window.OriginX,
-      window.OriginY, inExt[2 * plane.Normal], static_cast<std::uint64_t>(this->Seed),
-      licInput.TextureStride());
+    licInput.FillTextureWithWhiteNoise(window.OriginX, window.OriginY, inExt[2 * plane.Normal],
+      static_cast<std::uint64_t>(this->Seed));
   }
 
   core::LICRegion region;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "LineIntegralConvolution.h"
 #include "LineIntegralConvolutionTracer.h"
+#include "Noise.h"
 #include "TargetClones.h"
 
 #include <opencv2/core.hpp>
@@ -71,9 +72,10 @@ void PrepareVectors(float* v, std::int64_t n, bool normalize)
  * or the first ones (Periodic), so that the four corners of every bilinear cell are at
  * Id, Id + 1, Id + S, Id + S + 1 (S = W + 1): no edge cases, and each row pair is one
  * contiguous load. Vectors (components == 2) are prepared on the way (PrepareVectors);
- * for scalars, returns whether every value is finite.
+ * for scalars, returns whether every value is finite (true at once if `knownFinite`).
  */
-bool FinishPadding(float* buffer, int W, int H, int components, bool periodic, bool normalize)
+bool FinishPadding(float* buffer, int W, int H, int components, bool periodic, bool normalize,
+  bool knownFinite = false)
 {
   const std::int64_t S = W + 1;
   std::atomic<bool> finite{ true };
@@ -88,7 +90,7 @@ bool FinishPadding(float* buffer, int W, int H, int components, bool periodic, b
         {
           PrepareVectors(row, W, normalize);
         }
-        else
+        else if (!knownFinite)
         {
           for (std::int64_t i = 0; i < std::int64_t{ W } * components; ++i)
           {
@@ -809,6 +811,14 @@ LICInput::LICInput(int width, int height)
   this->Texture.reset(new float[cells]);
 }
 
+void LICInput::FillTextureWithWhiteNoise(
+  std::int64_t originX, std::int64_t originY, std::int64_t k, std::uint64_t seed)
+{
+  FillWhiteNoise(
+    this->TextureRow(0), this->W, this->H, originX, originY, k, seed, this->TextureStride());
+  this->TextureFinite = true;
+}
+
 bool ComputeLineIntegralConvolution(const LICWindow& win, const float* vectors,
   const float* texture, const LICParameters& p, const LICRegion& region, float* output,
   const LICProgress& progress)
@@ -860,8 +870,9 @@ bool ComputeLineIntegralConvolution(const LICWindow& win, LICInput& input, const
     {
       CopyIntoPadded(next.data(), win.Width, win.Height, 1, input.Texture.get());
     }
-    const bool finite =
-      FinishPadding(input.Texture.get(), win.Width, win.Height, 1, periodic, false);
+    // A LIC's result is always finite, so only the caller's texture needs the check.
+    const bool finite = FinishPadding(input.Texture.get(), win.Width, win.Height, 1, periodic,
+      false, it > 0 || input.TextureFinite);
     const PaddedInput in{ input.Vectors.get(), input.Texture.get(), finite };
     if (!Dispatch(win, in, p, w, reuse, lastPass ? region : all, dst,
           static_cast<double>(it) / iterations, 1.0 / iterations, progress))

@@ -164,6 +164,11 @@ public:
   std::int64_t TextureStride() const { return std::int64_t{ this->W } + 1; }
   float* VectorRow(int j) { return this->Vectors.get() + j * this->VectorStride(); }
   float* TextureRow(int j) { return this->Texture.get() + j * this->TextureStride(); }
+  /// Write the texture as FillWhiteNoise (Noise.h) would for this window, whose pixel
+  /// (0, 0) is global pixel (originX, originY); the LIC then knows it is finite and need
+  /// not check it.
+  void FillTextureWithWhiteNoise(
+    std::int64_t originX, std::int64_t originY, std::int64_t k, std::uint64_t seed);
 
 private:
   friend bool ComputeLineIntegralConvolution(const LICWindow&, LICInput&, const LICParameters&,
@@ -171,6 +176,7 @@ private:
   int W = 0, H = 0;
   /// (W + 1) x (H + 1): the last column and row are the padding the tracers read.
   std::unique_ptr<float[]> Vectors, Texture;
+  bool TextureFinite = false; ///< known to hold no NaN or infinity
   bool Finished = false;
 };
 

@@ -618,6 +618,28 @@ TEST(LICCore, AnInputFilledInPlaceGivesTheSameBitsAsPlainArrays)
       }
     }
   }
+  // The noise written into the input is the noise FillWhiteNoise makes for the same
+  // window (here at global origin (5, -7)), and needs no finiteness check.
+  std::vector<float> noise(f.W * f.H), plain(f.W * f.H), inPlace(f.W * f.H);
+  FillWhiteNoise(noise.data(), f.W, f.H, 5, -7, 2, 11);
+  const LICWindow shifted{ f.W, f.H, 5, -7 };
+  const LICRegion all{ 0, f.W, 0, f.H };
+  for (LICAlgorithm algorithm : { LICAlgorithm::PerPixel, LICAlgorithm::StreamlineReuse })
+  {
+    LICParameters p;
+    p.Algorithm = algorithm;
+    ASSERT_TRUE(
+      ComputeLineIntegralConvolution(shifted, f.V.data(), noise.data(), p, all, plain.data()));
+    LICInput input(f.W, f.H);
+    for (int j = 0; j < f.H; ++j)
+    {
+      std::copy_n(f.V.data() + 2 * j * f.W, 2 * f.W, input.VectorRow(j));
+    }
+    input.FillTextureWithWhiteNoise(5, -7, 2, 11);
+    ASSERT_TRUE(ComputeLineIntegralConvolution(shifted, input, p, all, inPlace.data()));
+    EXPECT_EQ(std::memcmp(plain.data(), inPlace.data(), plain.size() * sizeof(float)), 0)
+      << "algorithm " << int(algorithm);
+  }
   LICInput other(10, 10);
   std::vector<float> out(f.W * f.H);
   EXPECT_FALSE(ComputeLineIntegralConvolution(
