@@ -364,7 +364,10 @@ struct LICPass
   static bool Reuse(const Stepper& f, const LICWindow& win, int L, int M, const LICRegion& region,
     LICTracer kind, float* out, double doneBefore, double share, const LICProgress& progress)
   {
-    constexpr int Slots = 24;
+    // Tiles in flight per worker. Each offers at most its two halves to the lanes; as many
+    // tiles as lanes keep 90 % of the lanes busy on the benchmark vortex (1.5x as many:
+    // the same, with more memory in the caches; 0.75x: 84 %).
+    constexpr int Slots = Lanes;
     const int T = LICReuseTileSize;
     const int tx0 = FloorDiv(win.OriginX + region.X0, T);
     const int tx1 = FloorDiv(win.OriginX + region.X1 - 1, T) + 1;

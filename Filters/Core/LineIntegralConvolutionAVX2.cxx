@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The AVX2 batch tracer of LineIntegralConvolution: 16 half-streamlines as two groups of
-// eight lanes, every lookup a gather of float pairs (a vector, two texels of a row).
+// The AVX2 batch tracer of LineIntegralConvolution: the 32 half-streamlines of a batch as
+// four groups of eight lanes, every lookup a gather of float pairs (a vector, two texels
+// of a row).
 // Only this file is compiled with -mavx2 (and, like the portable tracer, with
 // -ffp-contract=off), and the library picks it at run time, so it still runs on any
 // x86-64. Each float operation is the one TraceLICBatchPortable does, in the same order
@@ -323,33 +324,47 @@ void Store(const Group8& g, LICTraceBatch& b, int first)
 template <LICVectorMode Mode, LICIntegrator Integrator>
 void TraceLICBatchAVX2(const FieldStepper<Mode, LICBoundary::Stop>& f, LICTraceBatch& b)
 {
-  static_assert(LICTraceBatch::Lanes == 16, "two groups of eight lanes");
+  static_assert(LICTraceBatch::Lanes == 32, "four groups of eight lanes");
+  constexpr int Groups = 4;
   if (b.MaxSteps <= 0)
   {
     return;
   }
   const Window8 w(f);
   const float* coverage = b.RecordPixels && b.IdleLimit > 0 ? b.Coverage : nullptr;
-  Group8 a = Load(b, w, 0);
-  Group8 c = Load(b, w, 8);
+  Group8 g[Groups];
+  for (int i = 0; i < Groups; ++i)
+  {
+    g[i] = Load(b, w, 8 * i);
+  }
   auto alive = [&]
-  { return __builtin_popcount(_mm256_movemask_ps(a.Alive) | (_mm256_movemask_ps(c.Alive) << 8)); };
+  {
+    int n = 0;
+    for (int i = 0; i < Groups; ++i)
+    {
+      n += __builtin_popcount(_mm256_movemask_ps(g[i].Alive));
+    }
+    return n;
+  };
   const int aliveBefore = alive();
   const int returnAt = b.ReturnAfterStops > 0 && aliveBefore > b.ReturnAfterStops
     ? aliveBefore - b.ReturnAfterStops
     : 0;
   for (int n = aliveBefore; n > returnAt; n = alive())
   {
-    // Two independent groups per step: while one waits for its gathers, the other runs.
+    // Independent groups per step: while one waits for its gathers, the others run.
     const int row = b.Row * LICTraceBatch::Lanes;
     b.Row = b.Row + 1 == b.MaxSteps ? 0 : b.Row + 1;
-    Advance<Mode, Integrator>(
-      w, a, b.RecordPixels, coverage, b.Tex + row, b.Pixel + row, b.Distance + row);
-    Advance<Mode, Integrator>(
-      w, c, b.RecordPixels, coverage, b.Tex + row + 8, b.Pixel + row + 8, b.Distance + row + 8);
+    for (int i = 0; i < Groups; ++i)
+    {
+      Advance<Mode, Integrator>(w, g[i], b.RecordPixels, coverage, b.Tex + row + 8 * i,
+        b.Pixel + row + 8 * i, b.Distance + row + 8 * i);
+    }
   }
-  Store(a, b, 0);
-  Store(c, b, 8);
+  for (int i = 0; i < Groups; ++i)
+  {
+    Store(g[i], b, 8 * i);
+  }
 }
 
 #define ACCENTPENCIL_LIC_AVX2(mode, integrator)                                                    \

@@ -1,9 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The AVX-512 batch tracer of LineIntegralConvolution: the 16 half-streamlines of a batch
-// in one group of 16-float vectors. The tracer is bound by how many instructions the core
-// can retire, not by latency (a second group of lanes gains nothing: measured), so what
-// counts is work per lane: 16 lanes per instruction, compares into mask registers instead
-// of 3-uop blends, floor and conversion in one rounding-mode conversion.
+// The AVX-512 batch tracer of LineIntegralConvolution: the 32 half-streamlines of a batch
+// in two groups of 16-float vectors. A step is a chain of dependent lookups (position,
+// gathers, interpolation, square root and division, midpoint, gathers again), so one group
+// mostly waits; two groups stepped one after the other wait as much, since one group's
+// step alone nearly fills the out-of-order window. So each phase of a step (the first
+// direction, each further lookup, the move and the samples) runs for both groups before
+// the next: the two chains are in flight together (the benchmark vortex: about 35 %
+// fewer cycles per lane step than one group). Masks instead of 3-uop blends, floor and
+// conversion in one rounding-mode conversion.
 // Only this file is compiled with -mavx512f -mavx512dq (and, like the portable tracer,
 // with -ffp-contract=off), and the library picks it at run time. Each float operation is
 // the one TraceLICBatchPortable does, in the same order (no FMA; IEEE sqrt and division),
@@ -23,7 +27,7 @@ namespace detail
 namespace
 {
 
-static_assert(LICTraceBatch::Lanes == 16, "one group of sixteen lanes");
+static_assert(LICTraceBatch::Lanes == 32, "two groups of sixteen lanes");
 
 /// The window's constants as 16-lane vectors.
 struct Window16
@@ -181,42 +185,25 @@ struct Group16
   __m512i Idle, CoverageOffset, IdleLimit; ///< see LICTraceBatch::IdleLimit
 };
 
-/// FieldStepper::Advance for the live lanes of `g`; the lanes that moved record their
-/// new position and texture sample in the ring row at (tex, pixel, distance).
-template <LICVectorMode Mode, LICIntegrator Integrator>
-inline void Advance(const Window16& w, Group16& g, bool recordPixels, const float* coverage,
-  float* tex, int* pixel, float* distance)
+/// A direction lookup at x + f * k for the lanes of `g` where `ok` still holds and the
+/// point is inside; `ok` loses the others.
+template <LICVectorMode Mode>
+inline void Lookup(const Window16& w, const Group16& g, __m512 f, __m512 kx, __m512 ky,
+  __mmask16& ok, __m512& outx, __m512& outy)
 {
-  const __m512 half = _mm512_set1_ps(0.5f);
-  __m512 k1x, k1y;
-  __mmask16 ok = g.Alive & Direction<Mode>(w, g.C, g.Sign, g.RX, g.RY, k1x, k1y);
-  __m512 dx = k1x, dy = k1y;
-  // A lookup at x + f * k, valid where `ok` still holds and the point is inside.
-  auto lookup = [&](__m512 f, __m512 kx, __m512 ky, __m512& outx, __m512& outy)
-  {
-    const __m512 mx = _mm512_add_ps(g.X, _mm512_mul_ps(f, kx));
-    const __m512 my = _mm512_add_ps(g.Y, _mm512_mul_ps(f, ky));
-    ok = Inside(w, mx, my, ok);
-    const Cell16 c = Locate(w, mx, my, ok);
-    ok &= Direction<Mode>(w, c, g.Sign, kx, ky, outx, outy);
-  };
-  if (Integrator == LICIntegrator::RungeKutta2)
-  {
-    lookup(half, k1x, k1y, dx, dy);
-  }
-  else if (Integrator == LICIntegrator::RungeKutta4)
-  {
-    __m512 k2x, k2y, k3x, k3y, k4x, k4y;
-    lookup(half, k1x, k1y, k2x, k2y);
-    lookup(half, k2x, k2y, k3x, k3y);
-    // x + k3, written as x + 1 * k3: the same rounding (1 * k is exact).
-    lookup(_mm512_set1_ps(1.f), k3x, k3y, k4x, k4y);
-    const __m512 two = _mm512_set1_ps(2.f), six = _mm512_set1_ps(6.f);
-    dx = _mm512_div_ps(
-      _mm512_add_ps(_mm512_add_ps(k1x, _mm512_mul_ps(two, _mm512_add_ps(k2x, k3x))), k4x), six);
-    dy = _mm512_div_ps(
-      _mm512_add_ps(_mm512_add_ps(k1y, _mm512_mul_ps(two, _mm512_add_ps(k2y, k3y))), k4y), six);
-  }
+  const __m512 mx = _mm512_add_ps(g.X, _mm512_mul_ps(f, kx));
+  const __m512 my = _mm512_add_ps(g.Y, _mm512_mul_ps(f, ky));
+  ok = Inside(w, mx, my, ok);
+  const Cell16 c = Locate(w, mx, my, ok);
+  ok &= Direction<Mode>(w, c, g.Sign, kx, ky, outx, outy);
+}
+
+/// The end of FieldStepper::Advance for the lanes of `g`: those where `ok` holds and the
+/// step (dx, dy) stays in their box move and record their new position and texture sample
+/// in the ring row at (tex, pixel, distance).
+inline void Move(const Window16& w, Group16& g, __mmask16 ok, __m512 dx, __m512 dy,
+  bool recordPixels, const float* coverage, float* tex, int* pixel, float* distance)
+{
   const __m512 nx = _mm512_add_ps(g.X, dx), ny = _mm512_add_ps(g.Y, dy);
   ok = Inside(w, nx, ny, ok);
   // A lane that was alive and failed a lookup or left the window stopped for real.
@@ -267,47 +254,107 @@ inline void Advance(const Window16& w, Group16& g, bool recordPixels, const floa
   }
 }
 
-Group16 Load(const LICTraceBatch& b, const Window16& w)
+/// FieldStepper::Advance for the live lanes of both groups, each phase for both before
+/// the next (see the top of this file); group i records in the ring row at + 16 i.
+template <LICVectorMode Mode, LICIntegrator Integrator>
+inline void Advance(const Window16& w, Group16 (&g)[2], bool recordPixels, const float* coverage,
+  float* tex, int* pixel, float* distance)
+{
+  __m512 k1x[2], k1y[2], dx[2], dy[2];
+  __mmask16 ok[2];
+  for (int i = 0; i < 2; ++i)
+  {
+    ok[i] = g[i].Alive & Direction<Mode>(w, g[i].C, g[i].Sign, g[i].RX, g[i].RY, k1x[i], k1y[i]);
+    dx[i] = k1x[i];
+    dy[i] = k1y[i];
+  }
+  if (Integrator == LICIntegrator::RungeKutta2)
+  {
+    const __m512 half = _mm512_set1_ps(0.5f);
+    for (int i = 0; i < 2; ++i)
+    {
+      Lookup<Mode>(w, g[i], half, k1x[i], k1y[i], ok[i], dx[i], dy[i]);
+    }
+  }
+  else if (Integrator == LICIntegrator::RungeKutta4)
+  {
+    const __m512 half = _mm512_set1_ps(0.5f);
+    __m512 k2x[2], k2y[2], k3x[2], k3y[2], k4x[2], k4y[2];
+    for (int i = 0; i < 2; ++i)
+    {
+      Lookup<Mode>(w, g[i], half, k1x[i], k1y[i], ok[i], k2x[i], k2y[i]);
+    }
+    for (int i = 0; i < 2; ++i)
+    {
+      Lookup<Mode>(w, g[i], half, k2x[i], k2y[i], ok[i], k3x[i], k3y[i]);
+    }
+    for (int i = 0; i < 2; ++i)
+    {
+      // x + k3, written as x + 1 * k3: the same rounding (1 * k is exact).
+      Lookup<Mode>(w, g[i], _mm512_set1_ps(1.f), k3x[i], k3y[i], ok[i], k4x[i], k4y[i]);
+    }
+    const __m512 two = _mm512_set1_ps(2.f), six = _mm512_set1_ps(6.f);
+    for (int i = 0; i < 2; ++i)
+    {
+      dx[i] = _mm512_div_ps(
+        _mm512_add_ps(
+          _mm512_add_ps(k1x[i], _mm512_mul_ps(two, _mm512_add_ps(k2x[i], k3x[i]))), k4x[i]),
+        six);
+      dy[i] = _mm512_div_ps(
+        _mm512_add_ps(
+          _mm512_add_ps(k1y[i], _mm512_mul_ps(two, _mm512_add_ps(k2y[i], k3y[i]))), k4y[i]),
+        six);
+    }
+  }
+  for (int i = 0; i < 2; ++i)
+  {
+    Move(w, g[i], ok[i], dx[i], dy[i], recordPixels, coverage, tex + 16 * i, pixel + 16 * i,
+      distance + 16 * i);
+  }
+}
+
+/// Lanes first .. first + 15 of `b`.
+Group16 Load(const LICTraceBatch& b, const Window16& w, int first)
 {
   Group16 g;
-  g.X = _mm512_load_ps(b.X);
-  g.Y = _mm512_load_ps(b.Y);
-  g.RX = _mm512_load_ps(b.RX);
-  g.RY = _mm512_load_ps(b.RY);
-  g.Sign = _mm512_load_ps(b.Sign);
-  g.BoxX0 = _mm512_load_ps(b.BoxX0);
-  g.BoxX1 = _mm512_load_ps(b.BoxX1);
-  g.BoxY0 = _mm512_load_ps(b.BoxY0);
-  g.BoxY1 = _mm512_load_ps(b.BoxY1);
-  g.Steps = _mm512_load_si512(b.Steps);
-  g.Idle = _mm512_load_si512(b.Idle);
-  g.CoverageOffset = _mm512_load_si512(b.CoverageOffset);
+  g.X = _mm512_load_ps(b.X + first);
+  g.Y = _mm512_load_ps(b.Y + first);
+  g.RX = _mm512_load_ps(b.RX + first);
+  g.RY = _mm512_load_ps(b.RY + first);
+  g.Sign = _mm512_load_ps(b.Sign + first);
+  g.BoxX0 = _mm512_load_ps(b.BoxX0 + first);
+  g.BoxX1 = _mm512_load_ps(b.BoxX1 + first);
+  g.BoxY0 = _mm512_load_ps(b.BoxY0 + first);
+  g.BoxY1 = _mm512_load_ps(b.BoxY1 + first);
+  g.Steps = _mm512_load_si512(b.Steps + first);
+  g.Idle = _mm512_load_si512(b.Idle + first);
+  g.CoverageOffset = _mm512_load_si512(b.CoverageOffset + first);
   g.IdleLimit = _mm512_set1_epi32(b.IdleLimit);
   g.MaxSteps = _mm512_set1_epi32(b.MaxSteps);
-  g.PixelX0 = _mm512_load_si512(b.PixelX0);
-  g.PixelY0 = _mm512_load_si512(b.PixelY0);
-  g.PixelW = _mm512_load_si512(b.PixelW);
-  g.PixelH = _mm512_load_si512(b.PixelH);
+  g.PixelX0 = _mm512_load_si512(b.PixelX0 + first);
+  g.PixelY0 = _mm512_load_si512(b.PixelY0 + first);
+  g.PixelW = _mm512_load_si512(b.PixelW + first);
+  g.PixelH = _mm512_load_si512(b.PixelH + first);
   const __mmask16 alive =
-    _mm512_cmpgt_epi32_mask(_mm512_load_si512(b.Alive), _mm512_setzero_si512());
+    _mm512_cmpgt_epi32_mask(_mm512_load_si512(b.Alive + first), _mm512_setzero_si512());
   g.Alive = _mm512_mask_cmpgt_epi32_mask(alive, g.MaxSteps, g.Steps);
   g.Stopped = 0;
   g.C = Locate(w, g.X, g.Y, g.Alive);
   return g;
 }
 
-void Store(const Group16& g, LICTraceBatch& b)
+void Store(const Group16& g, LICTraceBatch& b, int first)
 {
-  _mm512_store_ps(b.X, g.X);
-  _mm512_store_ps(b.Y, g.Y);
-  _mm512_store_ps(b.RX, g.RX);
-  _mm512_store_ps(b.RY, g.RY);
-  _mm512_store_si512(b.Steps, g.Steps);
-  _mm512_store_si512(b.Idle, g.Idle);
+  _mm512_store_ps(b.X + first, g.X);
+  _mm512_store_ps(b.Y + first, g.Y);
+  _mm512_store_ps(b.RX + first, g.RX);
+  _mm512_store_ps(b.RY + first, g.RY);
+  _mm512_store_si512(b.Steps + first, g.Steps);
+  _mm512_store_si512(b.Idle + first, g.Idle);
   for (int l = 0; l < 16; ++l)
   {
-    b.Alive[l] = (g.Alive >> l) & 1;
-    b.Stopped[l] |= (g.Stopped >> l) & 1;
+    b.Alive[first + l] = (g.Alive >> l) & 1;
+    b.Stopped[first + l] |= (g.Stopped >> l) & 1;
   }
 }
 
@@ -321,20 +368,22 @@ void TraceLICBatchAVX512(const FieldStepper<Mode, LICBoundary::Stop>& f, LICTrac
     return;
   }
   const Window16 w(f);
-  Group16 g = Load(b, w);
+  Group16 g[2] = { Load(b, w, 0), Load(b, w, 16) };
   const float* coverage = b.RecordPixels && b.IdleLimit > 0 ? b.Coverage : nullptr;
-  const int aliveBefore = __builtin_popcount(g.Alive);
+  auto alive = [&] { return __builtin_popcount(g[0].Alive) + __builtin_popcount(g[1].Alive); };
+  const int aliveBefore = alive();
   const int returnAt = b.ReturnAfterStops > 0 && aliveBefore > b.ReturnAfterStops
     ? aliveBefore - b.ReturnAfterStops
     : 0;
-  while (__builtin_popcount(g.Alive) > returnAt)
+  while (alive() > returnAt)
   {
     const int row = b.Row * LICTraceBatch::Lanes;
     b.Row = b.Row + 1 == b.MaxSteps ? 0 : b.Row + 1;
     Advance<Mode, Integrator>(
       w, g, b.RecordPixels, coverage, b.Tex + row, b.Pixel + row, b.Distance + row);
   }
-  Store(g, b);
+  Store(g[0], b, 0);
+  Store(g[1], b, 16);
 }
 
 #define ACCENTPENCIL_LIC_AVX512(mode, integrator)                                                  \

@@ -315,7 +315,9 @@ struct FieldStepper
  */
 struct LICTraceBatch
 {
-  static constexpr int Lanes = 16; ///< one AVX-512 vector, or two AVX2 ones interleaved
+  /// Two groups of 16 AVX-512 lanes stepped together, or four groups of 8 AVX2 lanes: a
+  /// step is a chain of dependent lookups, so one group alone mostly waits.
+  static constexpr int Lanes = 32;
   int MaxSteps = 0;
   /// Return once this many lanes ended in the call (0: only when every lane has).
   int ReturnAfterStops = 0;
