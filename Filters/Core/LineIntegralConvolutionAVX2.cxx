@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The AVX2 batch tracer of LineIntegralConvolution: the 32 half-streamlines of a batch as
 // four groups of eight lanes, every lookup a gather of float pairs (a vector, two texels
-// of a row).
+// of a row). As in the AVX-512 tracer, each phase of a step runs for all four groups
+// before the next, so that their chains of dependent lookups are in flight together:
+// 305-312 TSC ticks per 16 lane steps (RK2, best of 20000 batches) against 538-557 with
+// the groups stepped one after the other.
 // Only this file is compiled with -mavx2 (and, like the portable tracer, with
 // -ffp-contract=off), and the library picks it at run time, so it still runs on any
 // x86-64. Each float operation is the one TraceLICBatchPortable does, in the same order
@@ -186,42 +189,25 @@ struct Group8
   __m256i Idle, CoverageOffset, IdleLimit; ///< see LICTraceBatch::IdleLimit
 };
 
-/// FieldStepper::Advance for the live lanes of `g`; the lanes that moved record their
-/// new position and texture sample in the ring row at (px, py, tex).
-template <LICVectorMode Mode, LICIntegrator Integrator>
-inline void Advance(const Window8& w, Group8& g, bool recordPixels, const float* coverage,
-  float* tex, int* pixel, float* distance)
+/// A direction lookup at x + f * k for the lanes of `g` where `ok` still holds and the
+/// point is inside; `ok` loses the others.
+template <LICVectorMode Mode>
+inline void Lookup(const Window8& w, const Group8& g, __m256 f, __m256 kx, __m256 ky, __m256& ok,
+  __m256& outx, __m256& outy)
 {
-  const __m256 half = _mm256_set1_ps(0.5f);
-  __m256 k1x, k1y;
-  __m256 ok = _mm256_and_ps(g.Alive, Direction<Mode>(w, g.C, g.Sign, g.RX, g.RY, k1x, k1y));
-  __m256 dx = k1x, dy = k1y;
-  // A lookup at x + f * k, valid where `ok` still holds and the point is inside.
-  auto lookup = [&](__m256 f, __m256 kx, __m256 ky, __m256& outx, __m256& outy)
-  {
-    const __m256 mx = _mm256_add_ps(g.X, _mm256_mul_ps(f, kx));
-    const __m256 my = _mm256_add_ps(g.Y, _mm256_mul_ps(f, ky));
-    ok = _mm256_and_ps(ok, Inside(w, mx, my));
-    const Cell8 c = Locate(w, mx, my, ok);
-    ok = _mm256_and_ps(ok, Direction<Mode>(w, c, g.Sign, kx, ky, outx, outy));
-  };
-  if (Integrator == LICIntegrator::RungeKutta2)
-  {
-    lookup(half, k1x, k1y, dx, dy);
-  }
-  else if (Integrator == LICIntegrator::RungeKutta4)
-  {
-    __m256 k2x, k2y, k3x, k3y, k4x, k4y;
-    lookup(half, k1x, k1y, k2x, k2y);
-    lookup(half, k2x, k2y, k3x, k3y);
-    // x + k3, written as x + 1 * k3: the same rounding (1 * k is exact).
-    lookup(_mm256_set1_ps(1.f), k3x, k3y, k4x, k4y);
-    const __m256 two = _mm256_set1_ps(2.f), six = _mm256_set1_ps(6.f);
-    dx = _mm256_div_ps(
-      _mm256_add_ps(_mm256_add_ps(k1x, _mm256_mul_ps(two, _mm256_add_ps(k2x, k3x))), k4x), six);
-    dy = _mm256_div_ps(
-      _mm256_add_ps(_mm256_add_ps(k1y, _mm256_mul_ps(two, _mm256_add_ps(k2y, k3y))), k4y), six);
-  }
+  const __m256 mx = _mm256_add_ps(g.X, _mm256_mul_ps(f, kx));
+  const __m256 my = _mm256_add_ps(g.Y, _mm256_mul_ps(f, ky));
+  ok = _mm256_and_ps(ok, Inside(w, mx, my));
+  const Cell8 c = Locate(w, mx, my, ok);
+  ok = _mm256_and_ps(ok, Direction<Mode>(w, c, g.Sign, kx, ky, outx, outy));
+}
+
+/// The end of FieldStepper::Advance for the lanes of `g`: those where `ok` holds and the
+/// step (dx, dy) stays in their box move and record their new position and texture sample
+/// in the ring row at (tex, pixel, distance).
+inline void Move(const Window8& w, Group8& g, __m256 ok, __m256 dx, __m256 dy, bool recordPixels,
+  const float* coverage, float* tex, int* pixel, float* distance)
+{
   const __m256 nx = _mm256_add_ps(g.X, dx), ny = _mm256_add_ps(g.Y, dy);
   ok = _mm256_and_ps(ok, Inside(w, nx, ny));
   // A lane that was alive and failed a lookup or left the window stopped for real.
@@ -271,6 +257,66 @@ inline void Advance(const Window8& w, Group8& g, bool recordPixels, const float*
       const __m256i ended = _mm256_andnot_si256(_mm256_cmpgt_epi32(g.IdleLimit, g.Idle), goi);
       g.Alive = _mm256_andnot_ps(_mm256_castsi256_ps(ended), g.Alive);
     }
+  }
+}
+
+/// FieldStepper::Advance for the live lanes of G groups, each phase for every group before
+/// the next, so that their chains of dependent lookups are in flight together (see
+/// LineIntegralConvolutionAVX512.cxx); group i records in the ring row at + 8 i.
+template <LICVectorMode Mode, LICIntegrator Integrator, int G>
+inline void Advance(const Window8& w, Group8* g, bool recordPixels, const float* coverage,
+  float* tex, int* pixel, float* distance)
+{
+  __m256 k1x[G], k1y[G], dx[G], dy[G], ok[G];
+  for (int i = 0; i < G; ++i)
+  {
+    ok[i] = _mm256_and_ps(
+      g[i].Alive, Direction<Mode>(w, g[i].C, g[i].Sign, g[i].RX, g[i].RY, k1x[i], k1y[i]));
+    dx[i] = k1x[i];
+    dy[i] = k1y[i];
+  }
+  if (Integrator == LICIntegrator::RungeKutta2)
+  {
+    const __m256 half = _mm256_set1_ps(0.5f);
+    for (int i = 0; i < G; ++i)
+    {
+      Lookup<Mode>(w, g[i], half, k1x[i], k1y[i], ok[i], dx[i], dy[i]);
+    }
+  }
+  else if (Integrator == LICIntegrator::RungeKutta4)
+  {
+    const __m256 half = _mm256_set1_ps(0.5f);
+    __m256 k2x[G], k2y[G], k3x[G], k3y[G], k4x[G], k4y[G];
+    for (int i = 0; i < G; ++i)
+    {
+      Lookup<Mode>(w, g[i], half, k1x[i], k1y[i], ok[i], k2x[i], k2y[i]);
+    }
+    for (int i = 0; i < G; ++i)
+    {
+      Lookup<Mode>(w, g[i], half, k2x[i], k2y[i], ok[i], k3x[i], k3y[i]);
+    }
+    for (int i = 0; i < G; ++i)
+    {
+      // x + k3, written as x + 1 * k3: the same rounding (1 * k is exact).
+      Lookup<Mode>(w, g[i], _mm256_set1_ps(1.f), k3x[i], k3y[i], ok[i], k4x[i], k4y[i]);
+    }
+    const __m256 two = _mm256_set1_ps(2.f), six = _mm256_set1_ps(6.f);
+    for (int i = 0; i < G; ++i)
+    {
+      dx[i] = _mm256_div_ps(
+        _mm256_add_ps(
+          _mm256_add_ps(k1x[i], _mm256_mul_ps(two, _mm256_add_ps(k2x[i], k3x[i]))), k4x[i]),
+        six);
+      dy[i] = _mm256_div_ps(
+        _mm256_add_ps(
+          _mm256_add_ps(k1y[i], _mm256_mul_ps(two, _mm256_add_ps(k2y[i], k3y[i]))), k4y[i]),
+        six);
+    }
+  }
+  for (int i = 0; i < G; ++i)
+  {
+    Move(w, g[i], ok[i], dx[i], dy[i], recordPixels, coverage, tex + 8 * i, pixel + 8 * i,
+      distance + 8 * i);
   }
 }
 
@@ -352,14 +398,10 @@ void TraceLICBatchAVX2(const FieldStepper<Mode, LICBoundary::Stop>& f, LICTraceB
     : 0;
   for (int n = aliveBefore; n > returnAt; n = alive())
   {
-    // Independent groups per step: while one waits for its gathers, the others run.
     const int row = b.Row * LICTraceBatch::Lanes;
     b.Row = b.Row + 1 == b.MaxSteps ? 0 : b.Row + 1;
-    for (int i = 0; i < Groups; ++i)
-    {
-      Advance<Mode, Integrator>(w, g[i], b.RecordPixels, coverage, b.Tex + row + 8 * i,
-        b.Pixel + row + 8 * i, b.Distance + row + 8 * i);
-    }
+    Advance<Mode, Integrator, Groups>(
+      w, g, b.RecordPixels, coverage, b.Tex + row, b.Pixel + row, b.Distance + row);
   }
   for (int i = 0; i < Groups; ++i)
   {
