@@ -149,6 +149,22 @@ bool ForBlocks(int count, int blocks, double doneBefore, double share, const LIC
   return true;
 }
 
+/// The index of the lowest set bit of a non-zero mask.
+inline int LowestBit(std::uint32_t mask)
+{
+#if defined(__GNUC__) || defined(__clang__)
+  return __builtin_ctz(mask);
+#else
+  int i = 0;
+  while (!(mask & 1u))
+  {
+    mask >>= 1;
+    ++i;
+  }
+  return i;
+#endif
+}
+
 /// A streamline's running box sums (StreamlineReuse): prefix sums of the texture
 /// samples, running counts of the finite ones, and 1 / n for every count n (0 for 0).
 struct BoxSums
@@ -244,6 +260,9 @@ struct LICPass
   static constexpr int Lanes = LICTraceBatch::Lanes;
   /// Pixels per batch: each traces a forward (lane l) and a backward (lane l + Half) half.
   static constexpr int Half = Lanes / 2;
+  /// Every lane's bit.
+  static constexpr std::uint32_t LaneMask =
+    Lanes >= 32 ? ~std::uint32_t{ 0 } : (std::uint32_t{ 1 } << (Lanes % 32)) - 1;
 
   /// PerPixel: every pixel of `region` integrates its own streamline.
   static bool PerPixel(const Stepper& f, const std::vector<float>& w, const LICRegion& region,
@@ -462,7 +481,6 @@ struct LICPass
       std::vector<int> pending; // halves waiting for a lane: slot * 2 + side
       size_t pendingHead = 0;
       int laneTask[Lanes];
-      std::fill(laneTask, laneTask + Lanes, -1);
       // Move the tile in `slot` on to its next seed with a streamline to trace, serving
       // seeds with nothing to trace at once; false once the slot has no tile left.
       auto nextSeed = [&](int slot)
@@ -509,28 +527,30 @@ struct LICPass
       {
         nextSeed(slot);
       }
+      // Bit l: lane l has a task. Lanes are visited through masks, lowest first: a call
+      // ends only a few of them.
+      static_assert(Lanes <= 32, "lane masks are 32 bits");
+      std::uint32_t busy = 0;
       for (;;)
       {
-        int busy = 0;
-        for (int l = 0; l < Lanes; ++l)
+        for (std::uint32_t free = ~busy & LaneMask; free && pendingHead < pending.size();
+             free &= free - 1)
         {
-          if (laneTask[l] < 0 && pendingHead < pending.size())
-          {
-            const int task = laneTask[l] = pending[pendingHead++];
-            const ReuseTile& tile = tiles[task / 2];
-            tracer.Start(l, static_cast<float>(f.OX + tile.SeedI),
-              static_cast<float>(f.OY + tile.SeedJ), task % 2 ? -1.f : 1.f, tile.SX, tile.SY, true);
-            tracer.Batch.BoxX0[l] = static_cast<float>(tile.X0 + win.OriginX) - margin;
-            tracer.Batch.BoxX1[l] = static_cast<float>(tile.X1 + win.OriginX) + margin;
-            tracer.Batch.BoxY0[l] = static_cast<float>(tile.Y0 + win.OriginY) - margin;
-            tracer.Batch.BoxY1[l] = static_cast<float>(tile.Y1 + win.OriginY) + margin;
-            tracer.Batch.PixelX0[l] = tile.X0 + win.OriginX;
-            tracer.Batch.PixelY0[l] = tile.Y0 + win.OriginY;
-            tracer.Batch.PixelW[l] = tile.TW;
-            tracer.Batch.PixelH[l] = tile.Y1 - tile.Y0;
-            tracer.Batch.CoverageOffset[l] = task / 2 * coverageSlot;
-          }
-          busy += laneTask[l] >= 0 ? 1 : 0;
+          const int l = LowestBit(free);
+          const int task = laneTask[l] = pending[pendingHead++];
+          const ReuseTile& tile = tiles[task / 2];
+          tracer.Start(l, static_cast<float>(f.OX + tile.SeedI),
+            static_cast<float>(f.OY + tile.SeedJ), task % 2 ? -1.f : 1.f, tile.SX, tile.SY, true);
+          tracer.Batch.BoxX0[l] = static_cast<float>(tile.X0 + win.OriginX) - margin;
+          tracer.Batch.BoxX1[l] = static_cast<float>(tile.X1 + win.OriginX) + margin;
+          tracer.Batch.BoxY0[l] = static_cast<float>(tile.Y0 + win.OriginY) - margin;
+          tracer.Batch.BoxY1[l] = static_cast<float>(tile.Y1 + win.OriginY) + margin;
+          tracer.Batch.PixelX0[l] = tile.X0 + win.OriginX;
+          tracer.Batch.PixelY0[l] = tile.Y0 + win.OriginY;
+          tracer.Batch.PixelW[l] = tile.TW;
+          tracer.Batch.PixelH[l] = tile.Y1 - tile.Y0;
+          tracer.Batch.CoverageOffset[l] = task / 2 * coverageSlot;
+          busy |= std::uint32_t{ 1 } << l;
         }
         if (pendingHead == pending.size())
         {
@@ -542,14 +562,16 @@ struct LICPass
           break;
         }
         tracer.Trace(f);
+        std::uint32_t alive = 0;
         for (int l = 0; l < Lanes; ++l)
         {
-          if (laneTask[l] < 0 || tracer.Batch.Alive[l])
-          {
-            continue;
-          }
+          alive |= static_cast<std::uint32_t>(tracer.Batch.Alive[l] != 0) << l;
+        }
+        for (std::uint32_t ended = busy & ~alive; ended; ended &= ended - 1)
+        {
+          const int l = LowestBit(ended);
+          busy &= ~(std::uint32_t{ 1 } << l);
           const int slot = laneTask[l] / 2, side = laneTask[l] % 2, sign = side ? -1 : 1;
-          laneTask[l] = -1;
           ReuseTile& tile = tiles[slot];
           tile.Reach[side] = tracer.Batch.Steps[l];
           tile.Stopped[side] = tracer.Batch.Stopped[l] != 0;
