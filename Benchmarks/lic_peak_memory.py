@@ -14,11 +14,9 @@ import gc
 import sys
 import time
 
-import numpy as np
-from vtkmodules.util import numpy_support
-from vtkmodules.vtkCommonDataModel import vtkImageData
-
 from accentpencil import vtkLineIntegralConvolution
+
+from compare_rlic import vortex_image  # the same vortex as the rlic comparison
 
 
 def status_mb(key):
@@ -29,22 +27,9 @@ def status_mb(key):
     raise KeyError(key)
 
 
-def vortex_image(n):
-    j, i = np.mgrid[0:n, 0:n].astype(np.float32)
-    x, y = i - 0.5 * n, j - 0.5 * n
-    vectors = numpy_support.numpy_to_vtk(
-        np.stack([(-y - 0.2 * x).ravel(), (x - 0.2 * y).ravel(), np.zeros(n * n, np.float32)],
-                 axis=1), deep=1)
-    vectors.SetName("Velocity")
-    image = vtkImageData()
-    image.SetDimensions(n, n, 1)
-    image.GetPointData().SetVectors(vectors)
-    return image
-
-
 def main():
     for n in [int(a) for a in sys.argv[1:]] or [4096]:
-        image = vortex_image(n)
+        image = vortex_image(n, n)[2]
         gc.collect()
         before = status_mb("VmRSS")
         with open("/proc/self/clear_refs", "w") as clear:

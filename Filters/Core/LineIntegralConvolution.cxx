@@ -260,9 +260,9 @@ struct LICPass
   static constexpr int Lanes = LICTraceBatch::Lanes;
   /// Pixels per batch: each traces a forward (lane l) and a backward (lane l + Half) half.
   static constexpr int Half = Lanes / 2;
-  /// Every lane's bit.
-  static constexpr std::uint32_t LaneMask =
-    Lanes >= 32 ? ~std::uint32_t{ 0 } : (std::uint32_t{ 1 } << (Lanes % 32)) - 1;
+  /// Every lane's bit (the lane masks of Reuse are 32 bits).
+  static_assert(Lanes >= 1 && Lanes <= 32, "lane masks are 32 bits");
+  static constexpr std::uint32_t LaneMask = ~std::uint32_t{ 0 } >> (32 - Lanes);
 
   /// PerPixel: every pixel of `region` integrates its own streamline.
   static bool PerPixel(const Stepper& f, const std::vector<float>& w, const LICRegion& region,
@@ -529,7 +529,6 @@ struct LICPass
       }
       // Bit l: lane l has a task. Lanes are visited through masks, lowest first: a call
       // ends only a few of them.
-      static_assert(Lanes <= 32, "lane masks are 32 bits");
       std::uint32_t busy = 0;
       for (;;)
       {

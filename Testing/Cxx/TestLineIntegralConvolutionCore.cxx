@@ -581,6 +581,13 @@ TEST(LICCore, AnInputFilledInPlaceGivesTheSameBitsAsPlainArrays)
   Field f = Circular(83);
   f.V[2 * (40 * 83 + 17)] = std::numeric_limits<float>::quiet_NaN(); // prepared in place too
   f.T[3] = std::numeric_limits<float>::infinity();
+  auto fillVectors = [&f](LICInput& input)
+  {
+    for (int j = 0; j < f.H; ++j)
+    {
+      std::copy_n(f.V.data() + 2 * j * f.W, 2 * f.W, input.VectorRow(j));
+    }
+  };
   for (LICAlgorithm algorithm : { LICAlgorithm::PerPixel, LICAlgorithm::StreamlineReuse })
   {
     for (LICBoundary boundary : { LICBoundary::Stop, LICBoundary::Periodic })
@@ -596,9 +603,9 @@ TEST(LICCore, AnInputFilledInPlaceGivesTheSameBitsAsPlainArrays)
           p.VectorMode = mode;
           const std::vector<float> plain = f.LIC(p);
           LICInput input(f.W, f.H);
+          fillVectors(input);
           for (int j = 0; j < f.H; ++j)
           {
-            std::copy_n(f.V.data() + 2 * j * f.W, 2 * f.W, input.VectorRow(j));
             std::copy_n(f.T.data() + j * f.W, f.W, input.TextureRow(j));
           }
           std::vector<float> inPlace(f.W * f.H, -1.f);
@@ -631,10 +638,7 @@ TEST(LICCore, AnInputFilledInPlaceGivesTheSameBitsAsPlainArrays)
     ASSERT_TRUE(
       ComputeLineIntegralConvolution(shifted, f.V.data(), noise.data(), p, all, plain.data()));
     LICInput input(f.W, f.H);
-    for (int j = 0; j < f.H; ++j)
-    {
-      std::copy_n(f.V.data() + 2 * j * f.W, 2 * f.W, input.VectorRow(j));
-    }
+    fillVectors(input);
     input.FillTextureWithWhiteNoise(5, -7, 2, 11);
     ASSERT_TRUE(ComputeLineIntegralConvolution(shifted, input, p, all, inPlace.data()));
     EXPECT_EQ(std::memcmp(plain.data(), inPlace.data(), plain.size() * sizeof(float)), 0)
