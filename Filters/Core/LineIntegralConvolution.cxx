@@ -165,6 +165,18 @@ inline int LowestBit(std::uint32_t mask)
 #endif
 }
 
+/// `condition ? a : b` computed with a mask the compiler cannot see through: left as a
+/// select, GCC turns the two stores that depend on one comparison back into a branch,
+/// which the serve loop mispredicts for about one sample in four.
+inline int SelectIndex(bool condition, int a, int b)
+{
+  int mask = -static_cast<int>(condition);
+#if defined(__GNUC__) || defined(__clang__)
+  __asm__("" : "+r"(mask));
+#endif
+  return b ^ ((a ^ b) & mask);
+}
+
 /// A streamline's running box sums (StreamlineReuse): prefix sums of the texture
 /// samples, running counts of the finite ones, and 1 / n for every count n (0 for 0).
 struct BoxSums
@@ -364,7 +376,7 @@ struct LICPass
     int Reach[2] = { 0, 0 };  ///< samples traced forward, backward
     bool Stopped[2] = { true, true };
     /// The streamline, the seed at index L + M: per sample the texture, the tile pixel
-    /// it falls in (-1: outside the tile) and its squared distance to that centre.
+    /// it falls in (the sink: outside the tile) and its squared distance to that centre.
     std::vector<float> Tex, Distance;
     std::vector<int> Pixel;
     std::vector<float> Best;
@@ -621,15 +633,21 @@ struct LICPass
   template <bool Finite>
   static void ServeSamples(int L, int maxSamples, ReuseTile& tile, BoxSums& sums)
   {
-    std::vector<double>& prefix = sums.Prefix;
-    std::vector<int>& count = sums.Count;
+    double* prefix = sums.Prefix.data();
+    int* count = sums.Count.data();
+    const double* inverse = sums.Inverse.data();
+    const float* tex = tile.Tex.data();
+    const float* distance = tile.Distance.data();
+    const int* pixel = tile.Pixel.data();
+    float* best = tile.Best.data();
+    float* bestDistance = tile.BestDistance;
     const int first = maxSamples - tile.Reach[1], last = maxSamples + tile.Reach[0];
     prefix[first] = 0.0;
     count[first] = 0;
     for (int s = first; s <= last; ++s)
     {
-      const bool ok = Finite || std::isfinite(tile.Tex[s]);
-      prefix[s + 1] = prefix[s] + (ok ? tile.Tex[s] : 0.f);
+      const bool ok = Finite || std::isfinite(tex[s]);
+      prefix[s + 1] = prefix[s] + (ok ? tex[s] : 0.f);
       if (!Finite)
       {
         count[s + 1] = count[s] + (ok ? 1 : 0);
@@ -645,13 +663,14 @@ struct LICPass
     const int sink = tile.Pixels;
     for (int s = lo; s <= hi; ++s)
     {
-      const int q = tile.Pixel[s] < 0 ? sink : tile.Pixel[s];
+      const int q = pixel[s];
       const int a = std::max(first, s - L), b = std::min(last, s + L) + 1;
       const int nv = Finite ? b - a : count[b] - count[a];
-      const float mean = static_cast<float>((prefix[b] - prefix[a]) * sums.Inverse[nv]);
-      const float d = tile.Distance[s], before = tile.BestDistance[q];
-      tile.BestDistance[q] = std::min(before, d);
-      tile.Best[d < before ? q : sink] = mean;
+      const float mean = static_cast<float>((prefix[b] - prefix[a]) * inverse[nv]);
+      const float d = distance[s], before = bestDistance[q];
+      const bool nearer = d < before;
+      bestDistance[q] = nearer ? d : before;
+      best[SelectIndex(nearer, q, sink)] = mean;
     }
   }
 };

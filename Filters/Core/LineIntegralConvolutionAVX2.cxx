@@ -184,7 +184,7 @@ struct Group8
   __m256 X, Y, RX, RY, Sign, Alive, Stopped;
   __m256 BoxX0, BoxX1, BoxY0, BoxY1;
   __m256i Steps, MaxSteps;
-  __m256i PixelX0, PixelY0, PixelW, PixelH;
+  __m256i PixelX0, PixelY0, PixelW, PixelH, PixelSink;
   Cell8 C;
   __m256i Idle, CoverageOffset, IdleLimit; ///< see LICTraceBatch::IdleLimit
 };
@@ -241,7 +241,7 @@ inline void Move(const Window8& w, Group8& g, __m256 ok, __m256 dx, __m256 dy, b
       _mm256_and_si256(_mm256_cmpgt_epi32(ti, none), _mm256_cmpgt_epi32(g.PixelW, ti)),
       _mm256_and_si256(_mm256_cmpgt_epi32(tj, none), _mm256_cmpgt_epi32(g.PixelH, tj)));
     const __m256i q = _mm256_add_epi32(_mm256_mullo_epi32(tj, g.PixelW), ti);
-    _mm256_maskstore_epi32(pixel, goi, _mm256_blendv_epi8(none, q, inside));
+    _mm256_maskstore_epi32(pixel, goi, _mm256_blendv_epi8(g.PixelSink, q, inside));
     _mm256_maskstore_ps(distance, goi, d);
     if (coverage)
     {
@@ -341,6 +341,7 @@ Group8 Load(const LICTraceBatch& b, const Window8& w, int first)
   g.PixelY0 = _mm256_load_si256(reinterpret_cast<const __m256i*>(b.PixelY0 + first));
   g.PixelW = _mm256_load_si256(reinterpret_cast<const __m256i*>(b.PixelW + first));
   g.PixelH = _mm256_load_si256(reinterpret_cast<const __m256i*>(b.PixelH + first));
+  g.PixelSink = _mm256_mullo_epi32(g.PixelW, g.PixelH);
   const __m256i alive = _mm256_load_si256(reinterpret_cast<const __m256i*>(b.Alive + first));
   g.Alive = _mm256_castsi256_ps(_mm256_and_si256(
     _mm256_cmpgt_epi32(alive, _mm256_setzero_si256()), _mm256_cmpgt_epi32(g.MaxSteps, g.Steps)));

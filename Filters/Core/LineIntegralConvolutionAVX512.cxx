@@ -179,7 +179,7 @@ struct Group16
   __m512 X, Y, RX, RY, Sign;
   __m512 BoxX0, BoxX1, BoxY0, BoxY1;
   __m512i Steps, MaxSteps;
-  __m512i PixelX0, PixelY0, PixelW, PixelH;
+  __m512i PixelX0, PixelY0, PixelW, PixelH, PixelSink;
   __mmask16 Alive, Stopped;
   Cell16 C;
   __m512i Idle, CoverageOffset, IdleLimit; ///< see LICTraceBatch::IdleLimit
@@ -237,7 +237,7 @@ inline void Move(const Window16& w, Group16& g, __mmask16 ok, __m512 dx, __m512 
     const __mmask16 inside =
       _mm512_cmplt_epu32_mask(ti, g.PixelW) & _mm512_cmplt_epu32_mask(tj, g.PixelH);
     const __m512i q = _mm512_add_epi32(_mm512_mullo_epi32(tj, g.PixelW), ti);
-    _mm512_mask_storeu_epi32(pixel, go, _mm512_mask_mov_epi32(_mm512_set1_epi32(-1), inside, q));
+    _mm512_mask_storeu_epi32(pixel, go, _mm512_mask_mov_epi32(g.PixelSink, inside, q));
     _mm512_mask_storeu_ps(distance, go, d);
     if (coverage)
     {
@@ -335,6 +335,7 @@ Group16 Load(const LICTraceBatch& b, const Window16& w, int first)
   g.PixelY0 = _mm512_load_si512(b.PixelY0 + first);
   g.PixelW = _mm512_load_si512(b.PixelW + first);
   g.PixelH = _mm512_load_si512(b.PixelH + first);
+  g.PixelSink = _mm512_mullo_epi32(g.PixelW, g.PixelH);
   const __mmask16 alive =
     _mm512_cmpgt_epi32_mask(_mm512_load_si512(b.Alive + first), _mm512_setzero_si512());
   g.Alive = _mm512_mask_cmpgt_epi32_mask(alive, g.MaxSteps, g.Steps);

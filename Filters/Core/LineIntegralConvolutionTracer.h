@@ -310,8 +310,9 @@ struct FieldStepper
  * Steps[l]) of lane l gave is in row (First[l] + k - 1) % MaxSteps, column l: the texture
  * there and, with RecordPixels, the pixel nearest to it (its row-major index in the lane's
  * block of PixelW[l] x PixelH[l] pixels whose first is global pixel (PixelX0[l],
- * PixelY0[l]), or -1 outside that block) and the squared distance to that pixel's centre.
- * A caller starting a lane sets First[l] = Row, the ring row written next.
+ * PixelY0[l]), or PixelW[l] * PixelH[l], the block's sink, outside it) and the squared
+ * distance to that pixel's centre. A caller starting a lane sets First[l] = Row, the ring
+ * row written next.
  */
 struct LICTraceBatch
 {
@@ -341,8 +342,9 @@ struct LICTraceBatch
   alignas(64) int PixelW[Lanes];
   alignas(64) int PixelH[Lanes];
   /// With RecordPixels and IdleLimit > 0, a lane also ends (not as a real stop: Stopped
-  /// stays 0) after IdleLimit samples in a row that improve no pixel: outside the lane's
-  /// block, or not nearer than Coverage[CoverageOffset[l] + pixel]. Idle counts them.
+  /// stays 0) after IdleLimit samples in a row that improve no pixel: not nearer than
+  /// Coverage[CoverageOffset[l] + pixel]. Idle counts them. The sink's coverage must be
+  /// negative, so that the samples outside the block never improve it.
   int IdleLimit = 0;
   const float* Coverage = nullptr;
   alignas(64) int CoverageOffset[Lanes] = {};
@@ -382,7 +384,7 @@ struct LICTraceBatch
 };
 
 /// The pixel of lane l's block nearest the global position (x, y) and the squared
-/// distance to its centre (see LICTraceBatch); -1 if that pixel is not in the block.
+/// distance to its centre (see LICTraceBatch); the block's sink if that pixel is not in it.
 template <LICVectorMode Mode, LICBoundary Bound>
 inline int NearestPixel(
   const FieldStepper<Mode, Bound>& f, const LICTraceBatch& b, int l, float x, float y, float& d)
@@ -400,7 +402,7 @@ inline int NearestPixel(
   const unsigned tj = static_cast<unsigned>(gj - b.PixelY0[l]);
   const bool inside =
     ti < static_cast<unsigned>(b.PixelW[l]) && tj < static_cast<unsigned>(b.PixelH[l]);
-  return inside ? static_cast<int>(tj) * b.PixelW[l] + static_cast<int>(ti) : -1;
+  return static_cast<int>(inside ? tj * b.PixelW[l] + ti : b.PixelW[l] * b.PixelH[l]);
 }
 
 /// Trace every live lane of `batch` to its end (any mode, boundary and integrator). The
@@ -445,7 +447,7 @@ void TraceLICBatchPortable(const FieldStepper<Mode, Bound>& f, LICTraceBatch& b)
         const int q = b.Pixel[s] = NearestPixel(f, b, l, x, y, b.Distance[s]);
         if (b.IdleLimit > 0)
         {
-          const bool useful = q >= 0 && b.Distance[s] < b.Coverage[b.CoverageOffset[l] + q];
+          const bool useful = b.Distance[s] < b.Coverage[b.CoverageOffset[l] + q];
           b.Idle[l] = useful ? 0 : b.Idle[l] + 1;
           if (b.Idle[l] >= b.IdleLimit)
           {
