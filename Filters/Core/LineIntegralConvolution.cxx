@@ -177,25 +177,6 @@ inline int SelectIndex(bool condition, int a, int b)
   return b ^ ((a ^ b) & mask);
 }
 
-/// A streamline's running box sums (StreamlineReuse): prefix sums of the texture
-/// samples, running counts of the finite ones, and 1 / n for every count n (0 for 0).
-struct BoxSums
-{
-  explicit BoxSums(int samples)
-    : Prefix(samples + 1)
-    , Count(samples + 1)
-    , Inverse(samples + 1, 0.0)
-  {
-    for (int n = 1; n <= samples; ++n)
-    {
-      Inverse[n] = 1.0 / n;
-    }
-  }
-  std::vector<double> Prefix;
-  std::vector<int> Count;
-  std::vector<double> Inverse;
-};
-
 /// The caller's side of a LICTraceBatch: its ring buffers, and the tracer it runs.
 template <LICVectorMode Mode, LICBoundary Bound, LICIntegrator Integrator>
 struct BatchTracer
@@ -379,6 +360,12 @@ struct LICPass
     /// it falls in (the sink: outside the tile) and its squared distance to that centre.
     std::vector<float> Tex, Distance;
     std::vector<int> Pixel;
+    /// Running box sums from the seed outward, so that each half's are summed as it is
+    /// collected: the samples [a, b) add up to Sum[b] - Sum[a], where Sum[c] = 0 at the
+    /// seed c, Sum[c + k + 1] = Sum[c + k] + sample c + k, Sum[c - k] = Sum[c - k + 1] -
+    /// sample c - k. Count likewise counts the finite samples (a non-finite one adds 0).
+    std::vector<double> Sum;
+    std::vector<int> Count;
     std::vector<float> Best;
     /// Per pixel (and the sink) the squared distance of its best sample so far. It lives
     /// in this tile slot's part of the worker's coverage buffer, which the tracer reads
@@ -414,6 +401,12 @@ struct LICPass
     const int blocks = std::min(16, std::max(1, ntiles / (workers * Slots * 4)));
     std::atomic<int> nextTile{ 0 };
     int end = 0;
+    // 1 / n for every count of samples a box can hold (0 for 0: see ServeSamples).
+    std::vector<double> inverse(2 * static_cast<size_t>(maxSamples) + 2, 0.0);
+    for (size_t n = 1; n < inverse.size(); ++n)
+    {
+      inverse[n] = 1.0 / static_cast<double>(n);
+    }
     auto writeTile = [&](const ReuseTile& tile)
     {
       const int rx0 = std::max(tile.X0, region.X0), rx1 = std::min(tile.X1, region.X1);
@@ -488,8 +481,9 @@ struct LICPass
         tile.Tex.resize(2 * maxSamples + 1);
         tile.Distance.resize(2 * maxSamples + 1);
         tile.Pixel.resize(2 * maxSamples + 1);
+        tile.Sum.resize(2 * maxSamples + 2);
+        tile.Count.resize(2 * maxSamples + 2);
       }
-      BoxSums sums(2 * maxSamples + 1);
       std::vector<int> pending; // halves waiting for a lane: slot * 2 + side
       size_t pendingHead = 0;
       int laneTask[Lanes];
@@ -519,14 +513,20 @@ struct LICPass
           tile.SeedJ = tile.Y0 + tile.Cursor / tile.TW;
           ++tile.Cursor;
           const int c = maxSamples;
-          tile.Tex[c] = f.TextureAt(tile.SeedI, tile.SeedJ);
+          const float tc = f.TextureAt(tile.SeedI, tile.SeedJ);
+          const bool finite = f.TextureFinite || std::isfinite(tc);
+          tile.Tex[c] = tc;
           tile.Pixel[c] = tile.Cursor - 1;
           tile.Distance[c] = 0.f;
+          tile.Sum[c] = 0.0;
+          tile.Sum[c + 1] = finite ? tc : 0.f;
+          tile.Count[c] = 0;
+          tile.Count[c + 1] = finite ? 1 : 0;
           if (!f.Seed(tile.SeedI, tile.SeedJ, tile.SX, tile.SY))
           {
             tile.Reach[0] = tile.Reach[1] = 0;
             tile.Stopped[0] = tile.Stopped[1] = true;
-            ServeSeed(f, L, maxSamples, tile, sums);
+            ServeSeed(f, L, maxSamples, tile, inverse);
             continue;
           }
           tile.HalvesLeft = 2;
@@ -582,15 +582,21 @@ struct LICPass
         {
           const int l = LowestBit(ended);
           busy &= ~(std::uint32_t{ 1 } << l);
-          const int slot = laneTask[l] / 2, side = laneTask[l] % 2, sign = side ? -1 : 1;
+          const int slot = laneTask[l] / 2, side = laneTask[l] % 2;
           ReuseTile& tile = tiles[slot];
           tile.Reach[side] = tracer.Batch.Steps[l];
           tile.Stopped[side] = tracer.Batch.Stopped[l] != 0;
-          tracer.Batch.CopySamples(l, tile.Tex.data() + maxSamples, tile.Pixel.data() + maxSamples,
-            tile.Distance.data() + maxSamples, sign);
+          if (f.TextureFinite)
+          {
+            CollectHalf<true>(tracer.Batch, l, side, maxSamples, tile);
+          }
+          else
+          {
+            CollectHalf<false>(tracer.Batch, l, side, maxSamples, tile);
+          }
           if (--tile.HalvesLeft == 0)
           {
-            ServeSeed(f, L, maxSamples, tile, sums);
+            ServeSeed(f, L, maxSamples, tile, inverse);
             nextSeed(slot);
           }
         }
@@ -614,59 +620,84 @@ struct LICPass
       });
   }
 
-  /// Hand the box-kernel value of every sample of `tile`'s current streamline to the
-  /// tile pixel it falls in, if it is the nearest to that pixel's centre so far.
-  static void ServeSeed(const Stepper& f, int L, int maxSamples, ReuseTile& tile, BoxSums& sums)
+  /// Take the half `side` (0 forward, 1 backward) of `tile`'s streamline from lane `lane`
+  /// of the batch: its samples go next to the seed, at index c (= L + M) + k or c - k for
+  /// the k-th, and its running sums go on from the seed (see ReuseTile::Sum). Summing
+  /// while copying keeps the chain of dependent additions off the serve loop's path.
+  /// `Finite`: the texture has no NaN or infinity, so nothing needs checking or counting.
+  template <bool Finite>
+  static void CollectHalf(const LICTraceBatch& batch, int lane, int side, int c, ReuseTile& tile)
+  {
+    const int step = side ? -1 : 1;
+    float* tex = tile.Tex.data() + c;
+    float* distance = tile.Distance.data() + c;
+    int* pixel = tile.Pixel.data() + c;
+    // Sample k forward ends the sum at c + k + 1, backward the one at c - k.
+    double* sum = tile.Sum.data() + c + (side ? 0 : 1);
+    int* count = tile.Count.data() + c + (side ? 0 : 1);
+    double running = sum[0];
+    int n = count[0];
+    batch.ForEachSample(lane,
+      [&](int k, int index)
+      {
+        const float t = batch.Tex[index];
+        tex[k * step] = t;
+        pixel[k * step] = batch.Pixel[index];
+        distance[k * step] = batch.Distance[index];
+        const bool ok = Finite || std::isfinite(t);
+        // + (-t) is - t exactly: both halves round as a sum outward from the seed.
+        running += static_cast<double>(step) * (ok ? t : 0.f);
+        sum[k * step] = running;
+        if (!Finite)
+        {
+          n += ok ? step : 0;
+          count[k * step] = n;
+        }
+      });
+  }
+
+  /// Hand the box-kernel value of every sample of `tile`'s current streamline, both
+  /// halves collected, to the tile pixel it falls in, if it is the nearest to that
+  /// pixel's centre so far. `inverse[n]` is 1 / n (0 for 0).
+  static void ServeSeed(
+    const Stepper& f, int L, int maxSamples, ReuseTile& tile, const std::vector<double>& inverse)
   {
     if (f.TextureFinite)
     {
-      ServeSamples<true>(L, maxSamples, tile, sums);
+      ServeSamples<true>(L, maxSamples, tile, inverse.data());
     }
     else
     {
-      ServeSamples<false>(L, maxSamples, tile, sums);
+      ServeSamples<false>(L, maxSamples, tile, inverse.data());
     }
   }
 
-  /// ServeSeed; `Finite`: the texture has no NaN or infinity, so no sample is skipped and
-  /// the checks and counts go (the same sums, bit for bit).
+  /// ServeSeed; `Finite` as in CollectHalf (the counts are then the lengths).
   template <bool Finite>
-  static void ServeSamples(int L, int maxSamples, ReuseTile& tile, BoxSums& sums)
+  static void ServeSamples(int L, int c, ReuseTile& tile, const double* inverse)
   {
-    double* prefix = sums.Prefix.data();
-    int* count = sums.Count.data();
-    const double* inverse = sums.Inverse.data();
-    const float* tex = tile.Tex.data();
+    const double* sum = tile.Sum.data();
+    const int* count = tile.Count.data();
     const float* distance = tile.Distance.data();
     const int* pixel = tile.Pixel.data();
     float* best = tile.Best.data();
     float* bestDistance = tile.BestDistance;
-    const int first = maxSamples - tile.Reach[1], last = maxSamples + tile.Reach[0];
-    prefix[first] = 0.0;
-    count[first] = 0;
-    for (int s = first; s <= last; ++s)
-    {
-      const bool ok = Finite || std::isfinite(tex[s]);
-      prefix[s + 1] = prefix[s] + (ok ? tex[s] : 0.f);
-      if (!Finite)
-      {
-        count[s + 1] = count[s] + (ok ? 1 : 0);
-      }
-    }
+    const int first = c - tile.Reach[1], last = c + tile.Reach[0];
     // Only samples whose whole kernel was traced (or cut by a real stop) serve.
     const int lo = tile.Stopped[1] ? first : first + L;
     const int hi = tile.Stopped[0] ? last : last - L;
     // Whether a sample is nearer than its pixel's best so far is a coin toss for a branch
-    // predictor, so there is no branch: samples outside the tile, and samples that lose,
-    // write to the sink (so the pixel's value is never loaded), and the mean is a
-    // multiplication (Inverse[0] = 0 gives the 0 of a pixel with no valid sample).
+    // predictor, so there is no branch: samples outside the tile (whose pixel is the
+    // sink), and samples that lose, write to the sink (so the pixel's value is never
+    // loaded), and the mean is a multiplication (inverse[0] = 0 gives the 0 of a pixel
+    // with no valid sample).
     const int sink = tile.Pixels;
     for (int s = lo; s <= hi; ++s)
     {
       const int q = pixel[s];
       const int a = std::max(first, s - L), b = std::min(last, s + L) + 1;
       const int nv = Finite ? b - a : count[b] - count[a];
-      const float mean = static_cast<float>((prefix[b] - prefix[a]) * inverse[nv]);
+      const float mean = static_cast<float>((sum[b] - sum[a]) * inverse[nv]);
       const float d = distance[s], before = bestDistance[q];
       const bool nearer = d < before;
       bestDistance[q] = nearer ? d : before;

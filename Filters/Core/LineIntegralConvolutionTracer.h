@@ -368,19 +368,6 @@ struct LICTraceBatch
       }
     }
   }
-
-  /// Copies what samples k = 1..Steps[lane] of `lane` gave to tex[k * step],
-  /// pixel[k * step] and distance[k * step].
-  void CopySamples(int lane, float* tex, int* pixel, float* distance, int step) const
-  {
-    ForEachSample(lane,
-      [&](int k, int index)
-      {
-        tex[k * step] = Tex[index];
-        pixel[k * step] = Pixel[index];
-        distance[k * step] = Distance[index];
-      });
-  }
 };
 
 /// The pixel of lane l's block nearest the global position (x, y) and the squared
