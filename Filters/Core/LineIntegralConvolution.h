@@ -16,8 +16,10 @@
  *   NormalizeVectors each pixel's vector is made a unit vector before interpolation,
  *   so bilinear lookups weigh directions, not magnitudes, and the magnitude does not
  *   matter at all (1e-15 and 1e25 work like 1).
- * - Texture samples that are not finite are skipped (carry no weight); a pixel whose
- *   samples are all skipped gets 0. No NaN ever reaches the output.
+ * - Texture samples are bilinear; one that is not finite (a corner of its cell with a
+ *   weight above 0 is NaN or infinite) is skipped (carries no weight), and a pixel whose
+ *   samples are all skipped gets 0. A corner of weight 0 takes no part, so a sample at
+ *   a pixel centre is that pixel's value. No NaN ever reaches the output.
  * - A streamline stops at the window edge (Boundary::Stop) or wraps around it
  *   (Boundary::Periodic, where the window must be the whole domain).
  * - The convolution is normalised by the weights of the samples actually taken, so a

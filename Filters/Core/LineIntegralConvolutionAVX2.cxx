@@ -42,6 +42,7 @@ struct Window8
     , YMax(_mm256_set1_ps(f.YMax))
     , Step(_mm256_set1_ps(f.Step))
     , Normalize(f.Normalize)
+    , TextureFinite(f.TextureFinite)
     , RowFloats(static_cast<int>(2 * f.S))
     , Stride(static_cast<int>(f.S))
   {
@@ -51,6 +52,7 @@ struct Window8
   __m256i S, OX, OY, IMax, JMax;
   __m256 XMin, YMin, XMax, YMax, Step;
   bool Normalize;
+  bool TextureFinite;
   int RowFloats; ///< floats per padded vector row
   int Stride;    ///< floats per padded texture row
 };
@@ -118,13 +120,24 @@ inline void GatherPair(const float* base, const PairIndex& ix, __m256& first, __
   second = _mm256_shuffle_ps(a, b, _MM_SHUFFLE(3, 1, 3, 1));
 }
 
+/// FieldStepper::Texture.
 inline __m256 Texture(const Window8& w, const Cell8& c)
 {
   const PairIndex ix(c.Id);
   __m256 t00, t10, t01, t11;
   GatherPair<4>(w.T, ix, t00, t10);
   GatherPair<4>(w.T + w.Stride, ix, t01, t11);
-  return Lerp(Lerp(t00, t10, c.Fx), Lerp(t01, t11, c.Fx), c.Fy);
+  __m256 a = Lerp(t00, t10, c.Fx), b = Lerp(t01, t11, c.Fx);
+  const __m256 t = Lerp(a, b, c.Fy);
+  if (w.TextureFinite)
+  {
+    return t;
+  }
+  const __m256 noFx = _mm256_cmp_ps(c.Fx, _mm256_setzero_ps(), _CMP_EQ_OQ);
+  a = _mm256_blendv_ps(a, t00, noFx);
+  b = _mm256_blendv_ps(b, t01, noFx);
+  const __m256 noFy = _mm256_cmp_ps(c.Fy, _mm256_setzero_ps(), _CMP_EQ_OQ);
+  return _mm256_blendv_ps(Lerp(a, b, c.Fy), a, noFy);
 }
 
 /// FieldStepper::Direction: the step (dx, dy) in cell `c`, and the lanes where the

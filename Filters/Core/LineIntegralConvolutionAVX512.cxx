@@ -47,6 +47,7 @@ struct Window16
     , YMax(_mm512_set1_ps(f.YMax))
     , Step(_mm512_set1_ps(f.Step))
     , Normalize(f.Normalize)
+    , TextureFinite(f.TextureFinite)
     , RowFloats(static_cast<int>(2 * f.S))
     , Stride(static_cast<int>(f.S))
   {
@@ -56,6 +57,7 @@ struct Window16
   __m512i S, OX, OY, IMax, JMax;
   __m512 XMin, YMin, XMax, YMax, Step;
   bool Normalize;
+  bool TextureFinite;
   int RowFloats; ///< floats per padded vector row
   int Stride;    ///< floats per padded texture row
 };
@@ -115,12 +117,23 @@ inline void GatherPair(const float* base, __m512i id, __m512& first, __m512& sec
   second = _mm512_permutex2var_ps(a, odd, b);
 }
 
+/// FieldStepper::Texture.
 inline __m512 Texture(const Window16& w, const Cell16& c)
 {
   __m512 t00, t10, t01, t11;
   GatherPair<4>(w.T, c.Id, t00, t10);
   GatherPair<4>(w.T + w.Stride, c.Id, t01, t11);
-  return Lerp(Lerp(t00, t10, c.Fx), Lerp(t01, t11, c.Fx), c.Fy);
+  __m512 a = Lerp(t00, t10, c.Fx), b = Lerp(t01, t11, c.Fx);
+  const __m512 t = Lerp(a, b, c.Fy);
+  if (w.TextureFinite)
+  {
+    return t;
+  }
+  const __mmask16 noFx = _mm512_cmp_ps_mask(c.Fx, _mm512_setzero_ps(), _CMP_EQ_OQ);
+  a = _mm512_mask_mov_ps(a, noFx, t00);
+  b = _mm512_mask_mov_ps(b, noFx, t01);
+  const __mmask16 noFy = _mm512_cmp_ps_mask(c.Fy, _mm512_setzero_ps(), _CMP_EQ_OQ);
+  return _mm512_mask_mov_ps(Lerp(a, b, c.Fy), noFy, a);
 }
 
 /// FieldStepper::Direction: the step (dx, dy) in cell `c`, and the lanes where the

@@ -133,13 +133,22 @@ struct FieldStepper
     return c;
   }
 
+  /// The bilinear texture sample in cell `c`. A corner whose weight is 0 takes no part
+  /// even if it is not finite (0 * NaN is NaN), so that a sample at a pixel centre is that
+  /// pixel's value; for a finite texture that changes nothing, so only the other needs it.
   inline float Texture(const Cell& c) const
   {
     const float* r0 = T + c.Id;
     const float* r1 = r0 + S;
-    const float a = r0[0] + c.Fx * (r0[1] - r0[0]);
-    const float b = r1[0] + c.Fx * (r1[1] - r1[0]);
-    return a + c.Fy * (b - a);
+    float a = r0[0] + c.Fx * (r0[1] - r0[0]);
+    float b = r1[0] + c.Fx * (r1[1] - r1[0]);
+    if (!TextureFinite && c.Fx == 0.f)
+    {
+      a = r0[0];
+      b = r1[0];
+    }
+    const float t = a + c.Fy * (b - a);
+    return !TextureFinite && c.Fy == 0.f ? a : t;
   }
 
   /// The texture at window pixel (i, j).

@@ -132,6 +132,55 @@ TEST(LICCore, StreamlineStoppedByTheEdgeIsNotDarkened)
   EXPECT_NEAR(out[64], sum / 6, 1e-5);
 }
 
+TEST(LICCore, NonFiniteTextureSamplesCarryNoWeight)
+{
+  // Along a uniform field every sample is a pixel centre, so each pixel is the mean of
+  // the finite texture values in its window on its row, in both algorithms (streamline
+  // reuse keeps sums and counts of the finite samples per half: the rows cross tiles).
+  // A corner of weight 0 takes no part in a sample: the NaN rows and pixels next to a
+  // row or pixel do not spoil it (before that fix, row 1 here was 0.006 off at i = 10).
+  const int w = 150, h = 6, L = 10;
+  Field f(w, h, [](float, float, float& vx, float& vy) { vx = 1.f, vy = 0.f; });
+  for (int i = 0; i < w; ++i)
+  {
+    if (i % 5 == 0)
+    {
+      f.T[2 * w + i] = std::numeric_limits<float>::quiet_NaN();
+    }
+    if (i % 7 == 3)
+    {
+      f.T[2 * w + i] = -std::numeric_limits<float>::infinity();
+    }
+    f.T[5 * w + i] = std::numeric_limits<float>::quiet_NaN(); // its pixels get 0
+  }
+  for (LICAlgorithm algorithm : { LICAlgorithm::PerPixel, LICAlgorithm::StreamlineReuse })
+  {
+    LICParameters p;
+    p.KernelHalfLength = L;
+    p.Algorithm = algorithm;
+    const std::vector<float> out = f.LIC(p);
+    for (int j = 0; j < h; ++j)
+    {
+      for (int i = L; i < w - L; ++i)
+      {
+        double sum = 0.0;
+        int n = 0;
+        for (int k = -L; k <= L; ++k)
+        {
+          const float t = f.T[j * w + i + k];
+          if (std::isfinite(t))
+          {
+            sum += t;
+            ++n;
+          }
+        }
+        ASSERT_NEAR(out[j * w + i], n > 0 ? sum / n : 0.0, 1e-5)
+          << "algorithm " << int(algorithm) << " at " << i << ", " << j;
+      }
+    }
+  }
+}
+
 TEST(LICCore, CircularFieldGivesStreaksAlongCircles)
 {
   const int n = 160;
@@ -212,12 +261,19 @@ TEST(LICCore, VectorTracersGiveTheSameBitsAsThePortableOne)
 {
   // The AVX2 and AVX-512 tracers (where the CPU has them) must round exactly like the
   // portable one, in every mode, integrator and algorithm, with stops inside the field
-  // (a NaN patch, a zero patch, a sink) and a window whose origin is not 0.
+  // (a NaN patch, a zero patch, a sink) and a window whose origin is not 0, on a texture
+  // with and without NaN texels. Bands of flow along x and along y keep samples on rows
+  // and columns of pixels, where some corners weigh 0 (see FieldStepper::Texture).
   Field f(150, 110,
     [](float x, float y, float& vx, float& vy)
     {
       vx = -(y - 50.f) - 0.3f * (x - 70.f);
       vy = (x - 70.f) - 0.3f * (y - 50.f);
+      if (y < 12 || x > 135)
+      {
+        vx = y < 12 ? 1.f : 0.f;
+        vy = y < 12 ? 0.f : -1.f;
+      }
       if (x > 20 && x < 26 && y > 30 && y < 37)
       {
         vx = std::numeric_limits<float>::quiet_NaN();
@@ -240,51 +296,59 @@ TEST(LICCore, VectorTracersGiveTheSameBitsAsThePortableOne)
       vectorTracers.push_back(t);
     }
   }
-  int compared = 0;
-  for (LICVectorMode mode : { LICVectorMode::Velocity, LICVectorMode::Orientation })
+  std::vector<float> holes = f.T;
+  for (size_t i = 0; i < holes.size(); i += 9)
   {
-    for (LICIntegrator integrator :
-      { LICIntegrator::Euler, LICIntegrator::RungeKutta2, LICIntegrator::RungeKutta4 })
+    holes[i] = std::numeric_limits<float>::quiet_NaN();
+  }
+  int compared = 0;
+  for (const std::vector<float>* texture : { &f.T, &holes })
+  {
+    for (LICVectorMode mode : { LICVectorMode::Velocity, LICVectorMode::Orientation })
     {
-      for (LICAlgorithm algorithm : { LICAlgorithm::PerPixel, LICAlgorithm::StreamlineReuse })
+      for (LICIntegrator integrator :
+        { LICIntegrator::Euler, LICIntegrator::RungeKutta2, LICIntegrator::RungeKutta4 })
       {
-        for (bool normalize : { true, false })
+        for (LICAlgorithm algorithm : { LICAlgorithm::PerPixel, LICAlgorithm::StreamlineReuse })
         {
-          LICParameters p;
-          p.VectorMode = mode;
-          p.Integrator = integrator;
-          p.Algorithm = algorithm;
-          p.NormalizeVectors = normalize;
-          p.KernelHalfLength = 12;
-          p.StepSize = 0.7;
-          const std::vector<float>& v = f.V;
-          const LICWindow window{ f.W, f.H, 37, -21 };
-          const LICRegion region{ 3, f.W - 5, 2, f.H - 1 };
-          std::vector<float> portable(f.W * f.H, -1.f);
-          p.Tracer = LICTracer::Portable;
-          ASSERT_TRUE(ComputeLineIntegralConvolution(
-            window, v.data(), f.T.data(), p, region, portable.data()));
-          for (LICTracer tracer : vectorTracers)
+          for (bool normalize : { true, false })
           {
-            std::vector<float> simd(f.W * f.H, -1.f);
-            p.Tracer = tracer;
-            ASSERT_TRUE(
-              ComputeLineIntegralConvolution(window, v.data(), f.T.data(), p, region, simd.data()));
-            for (size_t i = 0; i < simd.size(); ++i)
+            LICParameters p;
+            p.VectorMode = mode;
+            p.Integrator = integrator;
+            p.Algorithm = algorithm;
+            p.NormalizeVectors = normalize;
+            p.KernelHalfLength = 12;
+            p.StepSize = 0.7;
+            const std::vector<float>& v = f.V;
+            const LICWindow window{ f.W, f.H, 37, -21 };
+            const LICRegion region{ 3, f.W - 5, 2, f.H - 1 };
+            std::vector<float> portable(f.W * f.H, -1.f);
+            p.Tracer = LICTracer::Portable;
+            ASSERT_TRUE(ComputeLineIntegralConvolution(
+              window, v.data(), texture->data(), p, region, portable.data()));
+            for (LICTracer tracer : vectorTracers)
             {
-              ASSERT_EQ(simd[i], portable[i])
-                << "pixel " << i << ", tracer " << int(tracer) << ", mode " << int(mode)
-                << ", integrator " << int(integrator) << ", algorithm " << int(algorithm)
-                << ", normalize " << normalize;
-              ASSERT_FALSE(std::isnan(simd[i]));
+              std::vector<float> simd(f.W * f.H, -1.f);
+              p.Tracer = tracer;
+              ASSERT_TRUE(ComputeLineIntegralConvolution(
+                window, v.data(), texture->data(), p, region, simd.data()));
+              for (size_t i = 0; i < simd.size(); ++i)
+              {
+                ASSERT_EQ(simd[i], portable[i])
+                  << "pixel " << i << ", tracer " << int(tracer) << ", mode " << int(mode)
+                  << ", integrator " << int(integrator) << ", algorithm " << int(algorithm)
+                  << ", normalize " << normalize << ", holes " << (texture == &holes);
+                ASSERT_FALSE(std::isnan(simd[i]));
+              }
+              ++compared;
             }
-            ++compared;
           }
         }
       }
     }
   }
-  EXPECT_EQ(compared, 24 * static_cast<int>(vectorTracers.size()));
+  EXPECT_EQ(compared, 48 * static_cast<int>(vectorTracers.size()));
   const char* names[] = { "fastest", "portable", "AVX2", "AVX-512" };
   std::cout << "tracers on this CPU compared with the portable one:";
   for (LICTracer t : vectorTracers)
