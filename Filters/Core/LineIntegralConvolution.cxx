@@ -210,10 +210,11 @@ struct BatchTracer
     Batch.RX[lane] = sign * sx;
     Batch.RY[lane] = sign * sy;
     Batch.Sign[lane] = sign;
-    Batch.Alive[lane] = alive ? 1 : 0;
+    const std::uint32_t bit = std::uint32_t{ 1 } << lane;
+    Batch.Alive = alive ? Batch.Alive | bit : Batch.Alive & ~bit;
     Batch.Steps[lane] = 0;
     Batch.Idle[lane] = 0;
-    Batch.Stopped[lane] = alive ? 0 : 1;
+    Batch.Stopped = alive ? Batch.Stopped & ~bit : Batch.Stopped | bit;
     Batch.First[lane] = Batch.Row;
   }
 
@@ -573,19 +574,14 @@ struct LICPass
           break;
         }
         tracer.Trace(f);
-        std::uint32_t alive = 0;
-        for (int l = 0; l < Lanes; ++l)
-        {
-          alive |= static_cast<std::uint32_t>(tracer.Batch.Alive[l] != 0) << l;
-        }
-        for (std::uint32_t ended = busy & ~alive; ended; ended &= ended - 1)
+        for (std::uint32_t ended = busy & ~tracer.Batch.Alive; ended; ended &= ended - 1)
         {
           const int l = LowestBit(ended);
           busy &= ~(std::uint32_t{ 1 } << l);
           const int slot = laneTask[l] / 2, side = laneTask[l] % 2;
           ReuseTile& tile = tiles[slot];
           tile.Reach[side] = tracer.Batch.Steps[l];
-          tile.Stopped[side] = tracer.Batch.Stopped[l] != 0;
+          tile.Stopped[side] = (tracer.Batch.Stopped >> l & 1u) != 0;
           if (f.TextureFinite)
           {
             CollectHalf<true>(tracer.Batch, l, side, maxSamples, tile);

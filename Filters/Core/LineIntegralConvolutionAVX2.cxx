@@ -355,9 +355,11 @@ Group8 Load(const LICTraceBatch& b, const Window8& w, int first)
   g.PixelW = _mm256_load_si256(reinterpret_cast<const __m256i*>(b.PixelW + first));
   g.PixelH = _mm256_load_si256(reinterpret_cast<const __m256i*>(b.PixelH + first));
   g.PixelSink = _mm256_mullo_epi32(g.PixelW, g.PixelH);
-  const __m256i alive = _mm256_load_si256(reinterpret_cast<const __m256i*>(b.Alive + first));
-  g.Alive = _mm256_castsi256_ps(_mm256_and_si256(
-    _mm256_cmpgt_epi32(alive, _mm256_setzero_si256()), _mm256_cmpgt_epi32(g.MaxSteps, g.Steps)));
+  // Lane l's bit of Alive, as a lane mask.
+  const __m256i bits = _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128);
+  const __m256i alive = _mm256_cmpeq_epi32(
+    _mm256_and_si256(_mm256_set1_epi32(static_cast<int>(b.Alive >> first)), bits), bits);
+  g.Alive = _mm256_castsi256_ps(_mm256_and_si256(alive, _mm256_cmpgt_epi32(g.MaxSteps, g.Steps)));
   g.Stopped = _mm256_setzero_ps();
   g.C = Locate(w, g.X, g.Y, g.Alive);
   return g;
@@ -371,12 +373,10 @@ void Store(const Group8& g, LICTraceBatch& b, int first)
   _mm256_store_ps(b.RY + first, g.RY);
   _mm256_store_si256(reinterpret_cast<__m256i*>(b.Steps + first), g.Steps);
   _mm256_store_si256(reinterpret_cast<__m256i*>(b.Idle + first), g.Idle);
-  const int alive = _mm256_movemask_ps(g.Alive), stopped = _mm256_movemask_ps(g.Stopped);
-  for (int l = 0; l < 8; ++l)
-  {
-    b.Alive[first + l] = (alive >> l) & 1;
-    b.Stopped[first + l] |= (stopped >> l) & 1;
-  }
+  const auto alive = static_cast<std::uint32_t>(_mm256_movemask_ps(g.Alive));
+  const auto stopped = static_cast<std::uint32_t>(_mm256_movemask_ps(g.Stopped));
+  b.Alive = (b.Alive & ~(std::uint32_t{ 0xFF } << first)) | alive << first;
+  b.Stopped |= stopped << first;
 }
 
 } // namespace

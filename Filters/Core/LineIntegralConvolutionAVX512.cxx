@@ -349,8 +349,7 @@ Group16 Load(const LICTraceBatch& b, const Window16& w, int first)
   g.PixelW = _mm512_load_si512(b.PixelW + first);
   g.PixelH = _mm512_load_si512(b.PixelH + first);
   g.PixelSink = _mm512_mullo_epi32(g.PixelW, g.PixelH);
-  const __mmask16 alive =
-    _mm512_cmpgt_epi32_mask(_mm512_load_si512(b.Alive + first), _mm512_setzero_si512());
+  const __mmask16 alive = static_cast<__mmask16>(b.Alive >> first);
   g.Alive = _mm512_mask_cmpgt_epi32_mask(alive, g.MaxSteps, g.Steps);
   g.Stopped = 0;
   g.C = Locate(w, g.X, g.Y, g.Alive);
@@ -365,11 +364,8 @@ void Store(const Group16& g, LICTraceBatch& b, int first)
   _mm512_store_ps(b.RY + first, g.RY);
   _mm512_store_si512(b.Steps + first, g.Steps);
   _mm512_store_si512(b.Idle + first, g.Idle);
-  for (int l = 0; l < 16; ++l)
-  {
-    b.Alive[first + l] = (g.Alive >> l) & 1;
-    b.Stopped[first + l] |= (g.Stopped >> l) & 1;
-  }
+  b.Alive = (b.Alive & ~(std::uint32_t{ 0xFFFF } << first)) | std::uint32_t{ g.Alive } << first;
+  b.Stopped |= std::uint32_t{ g.Stopped } << first;
 }
 
 } // namespace

@@ -310,9 +310,10 @@ struct FieldStepper
  *
  * Lane l runs from (X[l], Y[l]), a position inside the window, with previous direction
  * (RX[l], RY[l]) (what an orientation field is aligned with) and orientation Sign[l]
- * (+1 forward, -1 backward), while Alive[l]. It ends at a real stop (zero or NaN vector,
- * the window edge: Stopped[l] = 1), when it leaves its box [BoxX0, BoxX1] x [BoxY0,
- * BoxY1] (that position is not recorded; Stopped stays 0) or after MaxSteps steps. The
+ * (+1 forward, -1 backward), while bit l of Alive is set. It ends at a real stop (zero or
+ * NaN vector, the window edge: bit l of Stopped set), when it leaves its box [BoxX0,
+ * BoxX1] x [BoxY0, BoxY1] (that position is not recorded; Stopped is left) or after
+ * MaxSteps steps. The
  * tracer changes only lanes that are alive: X, Y, RX, RY continue, Steps counts.
  *
  * Samples go to a ring of MaxSteps rows of Lanes columns: what the k-th position (k = 1..
@@ -341,9 +342,9 @@ struct LICTraceBatch
   alignas(64) float BoxX1[Lanes];
   alignas(64) float BoxY0[Lanes];
   alignas(64) float BoxY1[Lanes];
-  alignas(64) int Alive[Lanes];
+  std::uint32_t Alive = 0; ///< bit l: lane l is alive
   alignas(64) int Steps[Lanes];
-  alignas(64) int Stopped[Lanes];
+  std::uint32_t Stopped = 0; ///< bit l: lane l stopped for real
   int First[Lanes];
   bool RecordPixels = false;
   alignas(64) int PixelX0[Lanes];
@@ -411,13 +412,13 @@ void TraceLICBatchPortable(const FieldStepper<Mode, Bound>& f, LICTraceBatch& b)
   int live[Lanes], n = 0;
   for (int l = 0; l < Lanes; ++l)
   {
-    if (b.Alive[l] && b.Steps[l] < b.MaxSteps)
+    if ((b.Alive >> l & 1u) && b.Steps[l] < b.MaxSteps)
     {
       cell[l] = f.Locate(b.X[l], b.Y[l]);
       live[n++] = l;
     }
-    b.Alive[l] = 0;
   }
+  b.Alive = 0;
   while (n > 0)
   {
     int kept = 0;
@@ -427,7 +428,7 @@ void TraceLICBatchPortable(const FieldStepper<Mode, Bound>& f, LICTraceBatch& b)
       float x = b.X[l], y = b.Y[l];
       if (!f.template Advance<Integrator>(x, y, cell[l], b.Sign[l], b.RX[l], b.RY[l]))
       {
-        b.Stopped[l] = 1;
+        b.Stopped |= std::uint32_t{ 1 } << l;
         continue;
       }
       if (x < b.BoxX0[l] || x > b.BoxX1[l] || y < b.BoxY0[l] || y > b.BoxY1[l])
