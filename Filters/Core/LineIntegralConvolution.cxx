@@ -688,16 +688,31 @@ struct LICPass
     // loaded), and the mean is a multiplication (inverse[0] = 0 gives the 0 of a pixel
     // with no valid sample).
     const int sink = tile.Pixels;
-    for (int s = lo; s <= hi; ++s)
+    // Sample s's box is [a, b), cut at the ends of the streamline.
+    auto serve = [&](int s, int a, int b)
     {
       const int q = pixel[s];
-      const int a = std::max(first, s - L), b = std::min(last, s + L) + 1;
       const int nv = Finite ? b - a : count[b] - count[a];
       const float mean = static_cast<float>((sum[b] - sum[a]) * inverse[nv]);
       const float d = distance[s], before = bestDistance[q];
       const bool nearer = d < before;
       bestDistance[q] = nearer ? d : before;
       best[SelectIndex(nearer, q, sink)] = mean;
+    };
+    // Most boxes are whole: those need no cutting (the same a and b).
+    const int wholeLo = std::max(lo, first + L), wholeHi = std::min(hi, last - L);
+    int s = lo;
+    for (; s <= hi && s < wholeLo; ++s)
+    {
+      serve(s, first, std::min(last, s + L) + 1);
+    }
+    for (; s <= wholeHi; ++s)
+    {
+      serve(s, s - L, s + L + 1);
+    }
+    for (; s <= hi; ++s)
+    {
+      serve(s, std::max(first, s - L), last + 1);
     }
   }
 };
