@@ -357,14 +357,14 @@ struct LICPass
     int HalvesLeft = 0;       ///< halves of the streamline still being traced
     int Reach[2] = { 0, 0 };  ///< samples traced forward, backward
     bool Stopped[2] = { true, true };
-    /// The streamline, the seed at index L + M: per sample the texture, the tile pixel
-    /// it falls in (the sink: outside the tile) and its squared distance to that centre.
-    std::vector<float> Tex, Distance;
+    /// The streamline, the seed at index c = L + M: per sample the tile pixel it falls in
+    /// (the sink: outside the tile) and its squared distance to that centre; its texture
+    /// only goes into running box sums, taken from the seed outward so that each half's
+    /// are summed as it is collected: the samples [a, b) add up to Sum[b] - Sum[a], where
+    /// Sum[c] = 0, Sum[c + k + 1] = Sum[c + k] + sample c + k, Sum[c - k] = Sum[c - k + 1]
+    /// - sample c - k. Count likewise counts the finite samples (a non-finite one adds 0).
+    std::vector<float> Distance;
     std::vector<int> Pixel;
-    /// Running box sums from the seed outward, so that each half's are summed as it is
-    /// collected: the samples [a, b) add up to Sum[b] - Sum[a], where Sum[c] = 0 at the
-    /// seed c, Sum[c + k + 1] = Sum[c + k] + sample c + k, Sum[c - k] = Sum[c - k + 1] -
-    /// sample c - k. Count likewise counts the finite samples (a non-finite one adds 0).
     std::vector<double> Sum;
     std::vector<int> Count;
     std::vector<float> Best;
@@ -479,7 +479,6 @@ struct LICPass
       for (ReuseTile& tile : tiles)
       {
         tile.BestDistance = coverage.data() + (&tile - tiles.data()) * coverageSlot;
-        tile.Tex.resize(2 * maxSamples + 1);
         tile.Distance.resize(2 * maxSamples + 1);
         tile.Pixel.resize(2 * maxSamples + 1);
         tile.Sum.resize(2 * maxSamples + 2);
@@ -516,7 +515,6 @@ struct LICPass
           const int c = maxSamples;
           const float tc = f.TextureAt(tile.SeedI, tile.SeedJ);
           const bool finite = f.TextureFinite || std::isfinite(tc);
-          tile.Tex[c] = tc;
           tile.Pixel[c] = tile.Cursor - 1;
           tile.Distance[c] = 0.f;
           tile.Sum[c] = 0.0;
@@ -617,15 +615,14 @@ struct LICPass
   }
 
   /// Take the half `side` (0 forward, 1 backward) of `tile`'s streamline from lane `lane`
-  /// of the batch: its samples go next to the seed, at index c (= L + M) + k or c - k for
-  /// the k-th, and its running sums go on from the seed (see ReuseTile::Sum). Summing
+  /// of the batch: its pixels and distances go next to the seed, at index c (= L + M) + k
+  /// or c - k for the k-th, and its running sums go on from the seed (see ReuseTile::Sum). Summing
   /// while copying keeps the chain of dependent additions off the serve loop's path.
   /// `Finite`: the texture has no NaN or infinity, so nothing needs checking or counting.
   template <bool Finite>
   static void CollectHalf(const LICTraceBatch& batch, int lane, int side, int c, ReuseTile& tile)
   {
     const int step = side ? -1 : 1;
-    float* tex = tile.Tex.data() + c;
     float* distance = tile.Distance.data() + c;
     int* pixel = tile.Pixel.data() + c;
     // Sample k forward ends the sum at c + k + 1, backward the one at c - k.
@@ -637,7 +634,6 @@ struct LICPass
       [&](int k, int index)
       {
         const float t = batch.Tex[index];
-        tex[k * step] = t;
         pixel[k * step] = batch.Pixel[index];
         distance[k * step] = batch.Distance[index];
         const bool ok = Finite || std::isfinite(t);
