@@ -414,8 +414,24 @@ void TraceLICBatchAVX2(const FieldStepper<Mode, LICBoundary::Stop>& f, LICTraceB
   {
     const int row = b.Row * LICTraceBatch::Lanes;
     b.Row = b.Row + 1 == b.MaxSteps ? 0 : b.Row + 1;
-    Advance<Mode, Integrator, Groups>(
-      w, g, b.RecordPixels, coverage, b.Tex + row, b.Pixel + row, b.Distance + row);
+    // Near the end of a pass few lanes are left, the new ones in the first groups (lanes
+    // are handed out lowest first): step only the half of the groups that has some.
+    int live = 0;
+    for (int i = 0; i < Groups; ++i)
+    {
+      live |= (_mm256_movemask_ps(g[i].Alive) != 0) << i;
+    }
+    if ((live & 0b1100) == 0 || (live & 0b0011) == 0)
+    {
+      const int k = (live & 0b0011) == 0 ? 2 : 0;
+      Advance<Mode, Integrator, Groups / 2>(w, g + k, b.RecordPixels, coverage, b.Tex + row + 8 * k,
+        b.Pixel + row + 8 * k, b.Distance + row + 8 * k);
+    }
+    else
+    {
+      Advance<Mode, Integrator, Groups>(
+        w, g, b.RecordPixels, coverage, b.Tex + row, b.Pixel + row, b.Distance + row);
+    }
   }
   for (int i = 0; i < Groups; ++i)
   {

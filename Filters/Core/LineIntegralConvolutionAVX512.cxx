@@ -267,15 +267,15 @@ inline void Move(const Window16& w, Group16& g, __mmask16 ok, __m512 dx, __m512 
   }
 }
 
-/// FieldStepper::Advance for the live lanes of both groups, each phase for both before
-/// the next (see the top of this file); group i records in the ring row at + 16 i.
-template <LICVectorMode Mode, LICIntegrator Integrator>
-inline void Advance(const Window16& w, Group16 (&g)[2], bool recordPixels, const float* coverage,
+/// FieldStepper::Advance for the live lanes of G groups, each phase for all before the
+/// next (see the top of this file); group i records in the ring row at + 16 i.
+template <LICVectorMode Mode, LICIntegrator Integrator, int G>
+inline void Advance(const Window16& w, Group16* g, bool recordPixels, const float* coverage,
   float* tex, int* pixel, float* distance)
 {
-  __m512 k1x[2], k1y[2], dx[2], dy[2];
-  __mmask16 ok[2];
-  for (int i = 0; i < 2; ++i)
+  __m512 k1x[G], k1y[G], dx[G], dy[G];
+  __mmask16 ok[G];
+  for (int i = 0; i < G; ++i)
   {
     ok[i] = g[i].Alive & Direction<Mode>(w, g[i].C, g[i].Sign, g[i].RX, g[i].RY, k1x[i], k1y[i]);
     dx[i] = k1x[i];
@@ -284,7 +284,7 @@ inline void Advance(const Window16& w, Group16 (&g)[2], bool recordPixels, const
   if (Integrator == LICIntegrator::RungeKutta2)
   {
     const __m512 half = _mm512_set1_ps(0.5f);
-    for (int i = 0; i < 2; ++i)
+    for (int i = 0; i < G; ++i)
     {
       Lookup<Mode>(w, g[i], half, k1x[i], k1y[i], ok[i], dx[i], dy[i]);
     }
@@ -292,22 +292,22 @@ inline void Advance(const Window16& w, Group16 (&g)[2], bool recordPixels, const
   else if (Integrator == LICIntegrator::RungeKutta4)
   {
     const __m512 half = _mm512_set1_ps(0.5f);
-    __m512 k2x[2], k2y[2], k3x[2], k3y[2], k4x[2], k4y[2];
-    for (int i = 0; i < 2; ++i)
+    __m512 k2x[G], k2y[G], k3x[G], k3y[G], k4x[G], k4y[G];
+    for (int i = 0; i < G; ++i)
     {
       Lookup<Mode>(w, g[i], half, k1x[i], k1y[i], ok[i], k2x[i], k2y[i]);
     }
-    for (int i = 0; i < 2; ++i)
+    for (int i = 0; i < G; ++i)
     {
       Lookup<Mode>(w, g[i], half, k2x[i], k2y[i], ok[i], k3x[i], k3y[i]);
     }
-    for (int i = 0; i < 2; ++i)
+    for (int i = 0; i < G; ++i)
     {
       // x + k3, written as x + 1 * k3: the same rounding (1 * k is exact).
       Lookup<Mode>(w, g[i], _mm512_set1_ps(1.f), k3x[i], k3y[i], ok[i], k4x[i], k4y[i]);
     }
     const __m512 two = _mm512_set1_ps(2.f), six = _mm512_set1_ps(6.f);
-    for (int i = 0; i < 2; ++i)
+    for (int i = 0; i < G; ++i)
     {
       dx[i] = _mm512_div_ps(
         _mm512_add_ps(
@@ -319,7 +319,7 @@ inline void Advance(const Window16& w, Group16 (&g)[2], bool recordPixels, const
         six);
     }
   }
-  for (int i = 0; i < 2; ++i)
+  for (int i = 0; i < G; ++i)
   {
     Move(w, g[i], ok[i], dx[i], dy[i], recordPixels, coverage, tex + 16 * i, pixel + 16 * i,
       distance + 16 * i);
@@ -389,8 +389,19 @@ void TraceLICBatchAVX512(const FieldStepper<Mode, LICBoundary::Stop>& f, LICTrac
   {
     const int row = b.Row * LICTraceBatch::Lanes;
     b.Row = b.Row + 1 == b.MaxSteps ? 0 : b.Row + 1;
-    Advance<Mode, Integrator>(
-      w, g, b.RecordPixels, coverage, b.Tex + row, b.Pixel + row, b.Distance + row);
+    // Near the end of a pass few lanes are left, the new ones in the first group (lanes
+    // are handed out lowest first): step only a group that has some.
+    if (g[1].Alive == 0 || g[0].Alive == 0)
+    {
+      const int k = g[0].Alive == 0 ? 1 : 0;
+      Advance<Mode, Integrator, 1>(w, g + k, b.RecordPixels, coverage, b.Tex + row + 16 * k,
+        b.Pixel + row + 16 * k, b.Distance + row + 16 * k);
+    }
+    else
+    {
+      Advance<Mode, Integrator, 2>(
+        w, g, b.RecordPixels, coverage, b.Tex + row, b.Pixel + row, b.Distance + row);
+    }
   }
   Store(g[0], b, 0);
   Store(g[1], b, 16);
