@@ -167,7 +167,7 @@ inline int LowestBit(std::uint32_t mask)
 
 /// `condition ? a : b` computed with a mask the compiler cannot see through: left as a
 /// select, GCC turns the two stores that depend on one comparison back into a branch,
-/// which the serve loop mispredicts for about one sample in four.
+/// which the serve loop would mispredict for about one sample in five.
 inline int SelectIndex(bool condition, int a, int b)
 {
   int mask = -static_cast<int>(condition);
