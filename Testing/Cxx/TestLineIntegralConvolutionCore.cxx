@@ -135,8 +135,9 @@ TEST(LICCore, StreamlineStoppedByTheEdgeIsNotDarkened)
 TEST(LICCore, NonFiniteTextureSamplesCarryNoWeight)
 {
   // Along a uniform field every sample is a pixel centre, so each pixel is the mean of
-  // the finite texture values in its window on its row, in both algorithms (streamline
-  // reuse keeps sums and counts of the finite samples per half: the rows cross tiles).
+  // the finite texture values in its window on its row (cut at the ends of the row), in
+  // both algorithms (streamline reuse keeps sums and counts of the finite samples per
+  // half: the rows cross tiles).
   // A corner of weight 0 takes no part in a sample: the NaN rows and pixels next to a
   // row or pixel do not spoil it (before that fix, row 1 here was 0.006 off at i = 10).
   const int w = 150, h = 6, L = 10;
@@ -161,11 +162,12 @@ TEST(LICCore, NonFiniteTextureSamplesCarryNoWeight)
     const std::vector<float> out = f.LIC(p);
     for (int j = 0; j < h; ++j)
     {
-      for (int i = L; i < w - L; ++i)
+      for (int i = 0; i < w; ++i)
       {
+        // Near the left and right edges the streamline stops there: its box is cut.
         double sum = 0.0;
         int n = 0;
-        for (int k = -L; k <= L; ++k)
+        for (int k = std::max(-L, -i); k <= std::min(L, w - 1 - i); ++k)
         {
           const float t = f.T[j * w + i + k];
           if (std::isfinite(t))
