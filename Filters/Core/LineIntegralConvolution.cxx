@@ -616,9 +616,9 @@ struct LICPass
 
   /// Take the half `side` (0 forward, 1 backward) of `tile`'s streamline from lane `lane`
   /// of the batch: its pixels and distances go next to the seed, at index c (= L + M) + k
-  /// or c - k for the k-th, and its running sums go on from the seed (see ReuseTile::Sum). Summing
-  /// while copying keeps the chain of dependent additions off the serve loop's path.
-  /// `Finite`: the texture has no NaN or infinity, so nothing needs checking or counting.
+  /// or c - k for the k-th, and its running sums go on from the seed (ReuseTile::Sum).
+  /// Summing while copying keeps the chain of dependent additions off the serve loop's
+  /// path. `Finite`: the texture has no NaN or infinity: nothing to check or count.
   template <bool Finite>
   static void CollectHalf(const LICTraceBatch& batch, int lane, int side, int c, ReuseTile& tile)
   {

@@ -313,8 +313,8 @@ struct FieldStepper
  * (+1 forward, -1 backward), while bit l of Alive is set. It ends at a real stop (zero or
  * NaN vector, the window edge: bit l of Stopped set), when it leaves its box [BoxX0,
  * BoxX1] x [BoxY0, BoxY1] (that position is not recorded; Stopped is left) or after
- * MaxSteps steps. The
- * tracer changes only lanes that are alive: X, Y, RX, RY continue, Steps counts.
+ * MaxSteps steps. The tracer changes only lanes that are alive: X, Y, RX, RY continue,
+ * Steps counts.
  *
  * Samples go to a ring of MaxSteps rows of Lanes columns: what the k-th position (k = 1..
  * Steps[l]) of lane l gave is in row (First[l] + k - 1) % MaxSteps, column l: the texture
