@@ -220,23 +220,20 @@ struct BatchTracer
 
   void Trace(const FieldStepper<Mode, Bound>& f)
   {
-    if constexpr (Bound == LICBoundary::Stop)
-    {
 #if defined(ACCENTPENCIL_HAVE_AVX512_TRACER)
-      if (Kind == LICTracer::AVX512)
-      {
-        TraceLICBatchAVX512<Mode, Integrator>(f, Batch);
-        return;
-      }
+    if (Kind == LICTracer::AVX512)
+    {
+      TraceLICBatchAVX512<Mode, Bound, Integrator>(f, Batch);
+      return;
+    }
 #endif
 #if defined(ACCENTPENCIL_HAVE_AVX2_TRACER)
-      if (Kind == LICTracer::AVX2)
-      {
-        TraceLICBatchAVX2<Mode, Integrator>(f, Batch);
-        return;
-      }
-#endif
+    if (Kind == LICTracer::AVX2)
+    {
+      TraceLICBatchAVX2<Mode, Bound, Integrator>(f, Batch);
+      return;
     }
+#endif
     TraceLICBatchPortable<Mode, Bound, Integrator>(f, Batch);
   }
 
@@ -737,9 +734,12 @@ bool RunPass(const LICWindow& win, const PaddedInput& in, const LICParameters& p
     static_cast<float>(p.StepSize), p.NormalizeVectors, win.OriginX, win.OriginY };
   f.TextureFinite = in.TextureFinite;
   using Pass = LICPass<Mode, Bound, Integrator>;
-  // The vector tracers index the padded window with 32-bit offsets of floats.
+  // The vector tracers index the padded window with 32-bit offsets of floats, and wrap
+  // periodic indices in float arithmetic (exact for indices below 2^22 in magnitude).
   const bool fits =
-    static_cast<std::int64_t>(win.Width + 1) * (win.Height + 1) < (std::int64_t(1) << 29);
+    static_cast<std::int64_t>(win.Width + 1) * (win.Height + 1) < (std::int64_t(1) << 29) &&
+    (Bound == LICBoundary::Stop ||
+      std::int64_t{ std::max(win.Width, win.Height) } + LICInputReach(p) < (1 << 21));
   const LICTracer kind = fits ? ResolveTracer(p.Tracer) : LICTracer::Portable;
   return reuse ? Pass::Reuse(f, win, p.KernelHalfLength, p.StreamlineExtension, region, kind, out,
                    doneBefore, share, progress)

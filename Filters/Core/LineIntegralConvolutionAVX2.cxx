@@ -27,8 +27,8 @@ namespace
 /// Eight lanes of a FieldStepper: the window's constants as vectors.
 struct Window8
 {
-  template <LICVectorMode Mode>
-  explicit Window8(const FieldStepper<Mode, LICBoundary::Stop>& f)
+  template <LICVectorMode Mode, LICBoundary Bound>
+  explicit Window8(const FieldStepper<Mode, Bound>& f)
     : V(f.V)
     , T(f.T)
     , S(_mm256_set1_epi32(static_cast<int>(f.S)))
@@ -41,6 +41,10 @@ struct Window8
     , XMax(_mm256_set1_ps(f.XMax))
     , YMax(_mm256_set1_ps(f.YMax))
     , Step(_mm256_set1_ps(f.Step))
+    , WidthF(_mm256_set1_ps(static_cast<float>(f.W)))
+    , HeightF(_mm256_set1_ps(static_cast<float>(f.H)))
+    , InverseWidth(_mm256_set1_ps(1.f / static_cast<float>(f.W)))
+    , InverseHeight(_mm256_set1_ps(1.f / static_cast<float>(f.H)))
     , Normalize(f.Normalize)
     , TextureFinite(f.TextureFinite)
     , RowFloats(static_cast<int>(2 * f.S))
@@ -51,6 +55,7 @@ struct Window8
   const float* T;
   __m256i S, OX, OY, IMax, JMax;
   __m256 XMin, YMin, XMax, YMax, Step;
+  __m256 WidthF, HeightF, InverseWidth, InverseHeight; ///< for Periodic's wrapping
   bool Normalize;
   bool TextureFinite;
   int RowFloats; ///< floats per padded vector row
@@ -63,8 +68,13 @@ struct Cell8
   __m256 Fx, Fy;
 };
 
+template <LICBoundary Bound>
 inline __m256 Inside(const Window8& w, __m256 x, __m256 y)
 {
+  if (Bound == LICBoundary::Periodic)
+  {
+    return _mm256_castsi256_ps(_mm256_set1_epi32(-1));
+  }
   // Ordered comparisons: NaN is outside, as in FieldStepper::Inside.
   const __m256 inx =
     _mm256_and_ps(_mm256_cmp_ps(x, w.XMin, _CMP_GE_OQ), _mm256_cmp_ps(x, w.XMax, _CMP_LE_OQ));
@@ -73,19 +83,42 @@ inline __m256 Inside(const Window8& w, __m256 x, __m256 y)
   return _mm256_and_ps(inx, iny);
 }
 
+/// Wrap(i, n) per lane, in float arithmetic, exact for |i| < 2^22 (RunPass checks): there
+/// floor(i * (1 / n)) is the quotient, or one less at a multiple of n, where the remainder
+/// comes out as n (the rounding error is below 1 / n).
+inline __m256i WrapIndex(__m256i i, __m256 n, __m256 inverse)
+{
+  const __m256 fi = _mm256_cvtepi32_ps(i);
+  const __m256 q = _mm256_floor_ps(_mm256_mul_ps(fi, inverse));
+  const __m256 r = _mm256_sub_ps(fi, _mm256_mul_ps(q, n));
+  return _mm256_cvttps_epi32(_mm256_sub_ps(r, _mm256_and_ps(n, _mm256_cmp_ps(r, n, _CMP_GE_OQ))));
+}
+
 /// FieldStepper::Locate for the lanes in `valid`; the other lanes get the window's
 /// first cell, so that every gather stays inside the buffers.
+template <LICBoundary Bound>
 inline Cell8 Locate(const Window8& w, __m256 x, __m256 y, __m256 valid)
 {
   x = _mm256_blendv_ps(w.XMin, x, valid);
   y = _mm256_blendv_ps(w.YMin, y, valid);
   const __m256i gx = _mm256_cvttps_epi32(_mm256_floor_ps(x));
   const __m256i gy = _mm256_cvttps_epi32(_mm256_floor_ps(y));
-  const __m256i i0 = _mm256_min_epi32(_mm256_sub_epi32(gx, w.OX), w.IMax);
-  const __m256i j0 = _mm256_min_epi32(_mm256_sub_epi32(gy, w.OY), w.JMax);
   Cell8 c;
-  c.Fx = _mm256_sub_ps(x, _mm256_cvtepi32_ps(_mm256_add_epi32(i0, w.OX)));
-  c.Fy = _mm256_sub_ps(y, _mm256_cvtepi32_ps(_mm256_add_epi32(j0, w.OY)));
+  __m256i i0, j0;
+  if (Bound == LICBoundary::Periodic)
+  {
+    c.Fx = _mm256_sub_ps(x, _mm256_cvtepi32_ps(gx));
+    c.Fy = _mm256_sub_ps(y, _mm256_cvtepi32_ps(gy));
+    i0 = WrapIndex(_mm256_sub_epi32(gx, w.OX), w.WidthF, w.InverseWidth);
+    j0 = WrapIndex(_mm256_sub_epi32(gy, w.OY), w.HeightF, w.InverseHeight);
+  }
+  else
+  {
+    i0 = _mm256_min_epi32(_mm256_sub_epi32(gx, w.OX), w.IMax);
+    j0 = _mm256_min_epi32(_mm256_sub_epi32(gy, w.OY), w.JMax);
+    c.Fx = _mm256_sub_ps(x, _mm256_cvtepi32_ps(_mm256_add_epi32(i0, w.OX)));
+    c.Fy = _mm256_sub_ps(y, _mm256_cvtepi32_ps(_mm256_add_epi32(j0, w.OY)));
+  }
   c.Id = _mm256_add_epi32(_mm256_mullo_epi32(j0, w.S), i0);
   return c;
 }
@@ -204,25 +237,26 @@ struct Group8
 
 /// A direction lookup at x + f * k for the lanes of `g` where `ok` still holds and the
 /// point is inside; `ok` loses the others.
-template <LICVectorMode Mode>
+template <LICVectorMode Mode, LICBoundary Bound>
 inline void Lookup(const Window8& w, const Group8& g, __m256 f, __m256 kx, __m256 ky, __m256& ok,
   __m256& outx, __m256& outy)
 {
   const __m256 mx = _mm256_add_ps(g.X, _mm256_mul_ps(f, kx));
   const __m256 my = _mm256_add_ps(g.Y, _mm256_mul_ps(f, ky));
-  ok = _mm256_and_ps(ok, Inside(w, mx, my));
-  const Cell8 c = Locate(w, mx, my, ok);
+  ok = _mm256_and_ps(ok, Inside<Bound>(w, mx, my));
+  const Cell8 c = Locate<Bound>(w, mx, my, ok);
   ok = _mm256_and_ps(ok, Direction<Mode>(w, c, g.Sign, kx, ky, outx, outy));
 }
 
 /// The end of FieldStepper::Advance for the lanes of `g`: those where `ok` holds and the
 /// step (dx, dy) stays in their box move and record their new position and texture sample
 /// in the ring row at (tex, pixel, distance).
+template <LICBoundary Bound>
 inline void Move(const Window8& w, Group8& g, __m256 ok, __m256 dx, __m256 dy, bool recordPixels,
   const float* coverage, float* tex, int* pixel, float* distance)
 {
   const __m256 nx = _mm256_add_ps(g.X, dx), ny = _mm256_add_ps(g.Y, dy);
-  ok = _mm256_and_ps(ok, Inside(w, nx, ny));
+  ok = _mm256_and_ps(ok, Inside<Bound>(w, nx, ny));
   // A lane that was alive and failed a lookup or left the window stopped for real.
   g.Stopped = _mm256_or_ps(g.Stopped, _mm256_andnot_ps(ok, g.Alive));
   const __m256 outOfBox = _mm256_or_ps(
@@ -234,7 +268,7 @@ inline void Move(const Window8& w, Group8& g, __m256 ok, __m256 dx, __m256 dy, b
   g.Y = _mm256_blendv_ps(g.Y, ny, go);
   g.RX = _mm256_blendv_ps(g.RX, dx, go);
   g.RY = _mm256_blendv_ps(g.RY, dy, go);
-  g.C = Locate(w, g.X, g.Y, go);
+  g.C = Locate<Bound>(w, g.X, g.Y, go);
   g.Steps = _mm256_sub_epi32(g.Steps, goi); // a true lane is -1
   g.Alive = _mm256_and_ps(go, _mm256_castsi256_ps(_mm256_cmpgt_epi32(g.MaxSteps, g.Steps)));
   _mm256_maskstore_ps(tex, goi, Texture(w, g.C));
@@ -243,11 +277,17 @@ inline void Move(const Window8& w, Group8& g, __m256 ok, __m256 dx, __m256 dy, b
     // NearestPixel: floor(x + 0.5) is the nearest centre; the compares against -1 and
     // the size are the unsigned range check.
     const __m256 halfPixel = _mm256_set1_ps(0.5f);
-    const __m256i gi = _mm256_cvttps_epi32(_mm256_floor_ps(_mm256_add_ps(g.X, halfPixel)));
-    const __m256i gj = _mm256_cvttps_epi32(_mm256_floor_ps(_mm256_add_ps(g.Y, halfPixel)));
+    __m256i gi = _mm256_cvttps_epi32(_mm256_floor_ps(_mm256_add_ps(g.X, halfPixel)));
+    __m256i gj = _mm256_cvttps_epi32(_mm256_floor_ps(_mm256_add_ps(g.Y, halfPixel)));
     const __m256 ex = _mm256_sub_ps(g.X, _mm256_cvtepi32_ps(gi));
     const __m256 ey = _mm256_sub_ps(g.Y, _mm256_cvtepi32_ps(gj));
     const __m256 d = _mm256_add_ps(_mm256_mul_ps(ex, ex), _mm256_mul_ps(ey, ey));
+    if (Bound == LICBoundary::Periodic)
+    {
+      gi = _mm256_add_epi32(WrapIndex(_mm256_sub_epi32(gi, w.OX), w.WidthF, w.InverseWidth), w.OX);
+      gj =
+        _mm256_add_epi32(WrapIndex(_mm256_sub_epi32(gj, w.OY), w.HeightF, w.InverseHeight), w.OY);
+    }
     const __m256i ti = _mm256_sub_epi32(gi, g.PixelX0), tj = _mm256_sub_epi32(gj, g.PixelY0);
     const __m256i none = _mm256_set1_epi32(-1);
     const __m256i inside = _mm256_and_si256(
@@ -276,7 +316,7 @@ inline void Move(const Window8& w, Group8& g, __m256 ok, __m256 dx, __m256 dy, b
 /// FieldStepper::Advance for the live lanes of G groups, each phase for every group before
 /// the next, so that their chains of dependent lookups are in flight together (see
 /// LineIntegralConvolutionAVX512.cxx); group i records in the ring row at + 8 i.
-template <LICVectorMode Mode, LICIntegrator Integrator, int G>
+template <LICVectorMode Mode, LICBoundary Bound, LICIntegrator Integrator, int G>
 inline void Advance(const Window8& w, Group8* g, bool recordPixels, const float* coverage,
   float* tex, int* pixel, float* distance)
 {
@@ -293,7 +333,7 @@ inline void Advance(const Window8& w, Group8* g, bool recordPixels, const float*
     const __m256 half = _mm256_set1_ps(0.5f);
     for (int i = 0; i < G; ++i)
     {
-      Lookup<Mode>(w, g[i], half, k1x[i], k1y[i], ok[i], dx[i], dy[i]);
+      Lookup<Mode, Bound>(w, g[i], half, k1x[i], k1y[i], ok[i], dx[i], dy[i]);
     }
   }
   else if (Integrator == LICIntegrator::RungeKutta4)
@@ -302,16 +342,16 @@ inline void Advance(const Window8& w, Group8* g, bool recordPixels, const float*
     __m256 k2x[G], k2y[G], k3x[G], k3y[G], k4x[G], k4y[G];
     for (int i = 0; i < G; ++i)
     {
-      Lookup<Mode>(w, g[i], half, k1x[i], k1y[i], ok[i], k2x[i], k2y[i]);
+      Lookup<Mode, Bound>(w, g[i], half, k1x[i], k1y[i], ok[i], k2x[i], k2y[i]);
     }
     for (int i = 0; i < G; ++i)
     {
-      Lookup<Mode>(w, g[i], half, k2x[i], k2y[i], ok[i], k3x[i], k3y[i]);
+      Lookup<Mode, Bound>(w, g[i], half, k2x[i], k2y[i], ok[i], k3x[i], k3y[i]);
     }
     for (int i = 0; i < G; ++i)
     {
       // x + k3, written as x + 1 * k3: the same rounding (1 * k is exact).
-      Lookup<Mode>(w, g[i], _mm256_set1_ps(1.f), k3x[i], k3y[i], ok[i], k4x[i], k4y[i]);
+      Lookup<Mode, Bound>(w, g[i], _mm256_set1_ps(1.f), k3x[i], k3y[i], ok[i], k4x[i], k4y[i]);
     }
     const __m256 two = _mm256_set1_ps(2.f), six = _mm256_set1_ps(6.f);
     for (int i = 0; i < G; ++i)
@@ -328,11 +368,12 @@ inline void Advance(const Window8& w, Group8* g, bool recordPixels, const float*
   }
   for (int i = 0; i < G; ++i)
   {
-    Move(w, g[i], ok[i], dx[i], dy[i], recordPixels, coverage, tex + 8 * i, pixel + 8 * i,
+    Move<Bound>(w, g[i], ok[i], dx[i], dy[i], recordPixels, coverage, tex + 8 * i, pixel + 8 * i,
       distance + 8 * i);
   }
 }
 
+template <LICBoundary Bound>
 Group8 Load(const LICTraceBatch& b, const Window8& w, int first)
 {
   Group8 g;
@@ -361,7 +402,7 @@ Group8 Load(const LICTraceBatch& b, const Window8& w, int first)
     _mm256_and_si256(_mm256_set1_epi32(static_cast<int>(b.Alive >> first)), bits), bits);
   g.Alive = _mm256_castsi256_ps(_mm256_and_si256(alive, _mm256_cmpgt_epi32(g.MaxSteps, g.Steps)));
   g.Stopped = _mm256_setzero_ps();
-  g.C = Locate(w, g.X, g.Y, g.Alive);
+  g.C = Locate<Bound>(w, g.X, g.Y, g.Alive);
   return g;
 }
 
@@ -381,8 +422,8 @@ void Store(const Group8& g, LICTraceBatch& b, int first)
 
 } // namespace
 
-template <LICVectorMode Mode, LICIntegrator Integrator>
-void TraceLICBatchAVX2(const FieldStepper<Mode, LICBoundary::Stop>& f, LICTraceBatch& b)
+template <LICVectorMode Mode, LICBoundary Bound, LICIntegrator Integrator>
+void TraceLICBatchAVX2(const FieldStepper<Mode, Bound>& f, LICTraceBatch& b)
 {
   static_assert(LICTraceBatch::Lanes == 32, "four groups of eight lanes");
   constexpr int Groups = 4;
@@ -395,7 +436,7 @@ void TraceLICBatchAVX2(const FieldStepper<Mode, LICBoundary::Stop>& f, LICTraceB
   Group8 g[Groups];
   for (int i = 0; i < Groups; ++i)
   {
-    g[i] = Load(b, w, 8 * i);
+    g[i] = Load<Bound>(b, w, 8 * i);
   }
   auto alive = [&]
   {
@@ -424,12 +465,12 @@ void TraceLICBatchAVX2(const FieldStepper<Mode, LICBoundary::Stop>& f, LICTraceB
     if ((live & 0b1100) == 0 || (live & 0b0011) == 0)
     {
       const int k = (live & 0b0011) == 0 ? 2 : 0;
-      Advance<Mode, Integrator, Groups / 2>(w, g + k, b.RecordPixels, coverage, b.Tex + row + 8 * k,
-        b.Pixel + row + 8 * k, b.Distance + row + 8 * k);
+      Advance<Mode, Bound, Integrator, Groups / 2>(w, g + k, b.RecordPixels, coverage,
+        b.Tex + row + 8 * k, b.Pixel + row + 8 * k, b.Distance + row + 8 * k);
     }
     else
     {
-      Advance<Mode, Integrator, Groups>(
+      Advance<Mode, Bound, Integrator, Groups>(
         w, g, b.RecordPixels, coverage, b.Tex + row, b.Pixel + row, b.Distance + row);
     }
   }
@@ -439,15 +480,20 @@ void TraceLICBatchAVX2(const FieldStepper<Mode, LICBoundary::Stop>& f, LICTraceB
   }
 }
 
-#define ACCENTPENCIL_LIC_AVX2(mode, integrator)                                                    \
-  template void TraceLICBatchAVX2<LICVectorMode::mode, LICIntegrator::integrator>(                 \
-    const FieldStepper<LICVectorMode::mode, LICBoundary::Stop>&, LICTraceBatch&);
-ACCENTPENCIL_LIC_AVX2(Velocity, Euler)
-ACCENTPENCIL_LIC_AVX2(Velocity, RungeKutta2)
-ACCENTPENCIL_LIC_AVX2(Velocity, RungeKutta4)
-ACCENTPENCIL_LIC_AVX2(Orientation, Euler)
-ACCENTPENCIL_LIC_AVX2(Orientation, RungeKutta2)
-ACCENTPENCIL_LIC_AVX2(Orientation, RungeKutta4)
+#define ACCENTPENCIL_LIC_AVX2(mode, boundary, integrator)                                          \
+  template void                                                                                    \
+  TraceLICBatchAVX2<LICVectorMode::mode, LICBoundary::boundary, LICIntegrator::integrator>(        \
+    const FieldStepper<LICVectorMode::mode, LICBoundary::boundary>&, LICTraceBatch&);
+#define ACCENTPENCIL_LIC_AVX2_BOUNDARIES(mode, integrator)                                         \
+  ACCENTPENCIL_LIC_AVX2(mode, Stop, integrator)                                                    \
+  ACCENTPENCIL_LIC_AVX2(mode, Periodic, integrator)
+ACCENTPENCIL_LIC_AVX2_BOUNDARIES(Velocity, Euler)
+ACCENTPENCIL_LIC_AVX2_BOUNDARIES(Velocity, RungeKutta2)
+ACCENTPENCIL_LIC_AVX2_BOUNDARIES(Velocity, RungeKutta4)
+ACCENTPENCIL_LIC_AVX2_BOUNDARIES(Orientation, Euler)
+ACCENTPENCIL_LIC_AVX2_BOUNDARIES(Orientation, RungeKutta2)
+ACCENTPENCIL_LIC_AVX2_BOUNDARIES(Orientation, RungeKutta4)
+#undef ACCENTPENCIL_LIC_AVX2_BOUNDARIES
 #undef ACCENTPENCIL_LIC_AVX2
 
 } // namespace detail

@@ -32,8 +32,8 @@ static_assert(LICTraceBatch::Lanes == 32, "two groups of sixteen lanes");
 /// The window's constants as 16-lane vectors.
 struct Window16
 {
-  template <LICVectorMode Mode>
-  explicit Window16(const FieldStepper<Mode, LICBoundary::Stop>& f)
+  template <LICVectorMode Mode, LICBoundary Bound>
+  explicit Window16(const FieldStepper<Mode, Bound>& f)
     : V(f.V)
     , T(f.T)
     , S(_mm512_set1_epi32(static_cast<int>(f.S)))
@@ -46,6 +46,10 @@ struct Window16
     , XMax(_mm512_set1_ps(f.XMax))
     , YMax(_mm512_set1_ps(f.YMax))
     , Step(_mm512_set1_ps(f.Step))
+    , WidthF(_mm512_set1_ps(static_cast<float>(f.W)))
+    , HeightF(_mm512_set1_ps(static_cast<float>(f.H)))
+    , InverseWidth(_mm512_set1_ps(1.f / static_cast<float>(f.W)))
+    , InverseHeight(_mm512_set1_ps(1.f / static_cast<float>(f.H)))
     , Normalize(f.Normalize)
     , TextureFinite(f.TextureFinite)
     , RowFloats(static_cast<int>(2 * f.S))
@@ -56,6 +60,7 @@ struct Window16
   const float* T;
   __m512i S, OX, OY, IMax, JMax;
   __m512 XMin, YMin, XMax, YMax, Step;
+  __m512 WidthF, HeightF, InverseWidth, InverseHeight; ///< for Periodic's wrapping
   bool Normalize;
   bool TextureFinite;
   int RowFloats; ///< floats per padded vector row
@@ -68,8 +73,13 @@ struct Cell16
   __m512 Fx, Fy;
 };
 
+template <LICBoundary Bound>
 inline __mmask16 Inside(const Window16& w, __m512 x, __m512 y, __mmask16 m)
 {
+  if (Bound == LICBoundary::Periodic)
+  {
+    return m;
+  }
   // Ordered comparisons: NaN is outside, as in FieldStepper::Inside. (GCC turns the
   // ands back into a chain of masked compares; written either way, no difference shows.)
   const __mmask16 inx =
@@ -79,8 +89,21 @@ inline __mmask16 Inside(const Window16& w, __m512 x, __m512 y, __mmask16 m)
   return m & inx & iny;
 }
 
+/// Wrap(i, n) per lane, in float arithmetic, exact for |i| < 2^22 (RunPass checks): there
+/// floor(i * (1 / n)) is the quotient, or one less at a multiple of n, where the remainder
+/// comes out as n (the rounding error is below 1 / n).
+inline __m512i WrapIndex(__m512i i, __m512 n, __m512 inverse)
+{
+  const __m512 fi = _mm512_cvtepi32_ps(i);
+  const __m512 q =
+    _mm512_roundscale_ps(_mm512_mul_ps(fi, inverse), _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
+  const __m512 r = _mm512_sub_ps(fi, _mm512_mul_ps(q, n));
+  return _mm512_cvttps_epi32(_mm512_mask_sub_ps(r, _mm512_cmp_ps_mask(r, n, _CMP_GE_OQ), r, n));
+}
+
 /// FieldStepper::Locate for the lanes in `valid`; the other lanes get the window's
 /// first cell, so that every index stays inside the buffers.
+template <LICBoundary Bound>
 inline Cell16 Locate(const Window16& w, __m512 x, __m512 y, __mmask16 valid)
 {
   x = _mm512_mask_mov_ps(w.XMin, valid, x);
@@ -88,11 +111,22 @@ inline Cell16 Locate(const Window16& w, __m512 x, __m512 y, __mmask16 valid)
   // Rounding toward -inf in the conversion is FastFloor (finite, in-range positions).
   const __m512i gx = _mm512_cvt_roundps_epi32(x, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
   const __m512i gy = _mm512_cvt_roundps_epi32(y, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
-  const __m512i i0 = _mm512_min_epi32(_mm512_sub_epi32(gx, w.OX), w.IMax);
-  const __m512i j0 = _mm512_min_epi32(_mm512_sub_epi32(gy, w.OY), w.JMax);
   Cell16 c;
-  c.Fx = _mm512_sub_ps(x, _mm512_cvtepi32_ps(_mm512_add_epi32(i0, w.OX)));
-  c.Fy = _mm512_sub_ps(y, _mm512_cvtepi32_ps(_mm512_add_epi32(j0, w.OY)));
+  __m512i i0, j0;
+  if (Bound == LICBoundary::Periodic)
+  {
+    c.Fx = _mm512_sub_ps(x, _mm512_cvtepi32_ps(gx));
+    c.Fy = _mm512_sub_ps(y, _mm512_cvtepi32_ps(gy));
+    i0 = WrapIndex(_mm512_sub_epi32(gx, w.OX), w.WidthF, w.InverseWidth);
+    j0 = WrapIndex(_mm512_sub_epi32(gy, w.OY), w.HeightF, w.InverseHeight);
+  }
+  else
+  {
+    i0 = _mm512_min_epi32(_mm512_sub_epi32(gx, w.OX), w.IMax);
+    j0 = _mm512_min_epi32(_mm512_sub_epi32(gy, w.OY), w.JMax);
+    c.Fx = _mm512_sub_ps(x, _mm512_cvtepi32_ps(_mm512_add_epi32(i0, w.OX)));
+    c.Fy = _mm512_sub_ps(y, _mm512_cvtepi32_ps(_mm512_add_epi32(j0, w.OY)));
+  }
   c.Id = _mm512_add_epi32(_mm512_mullo_epi32(j0, w.S), i0);
   return c;
 }
@@ -200,25 +234,26 @@ struct Group16
 
 /// A direction lookup at x + f * k for the lanes of `g` where `ok` still holds and the
 /// point is inside; `ok` loses the others.
-template <LICVectorMode Mode>
+template <LICVectorMode Mode, LICBoundary Bound>
 inline void Lookup(const Window16& w, const Group16& g, __m512 f, __m512 kx, __m512 ky,
   __mmask16& ok, __m512& outx, __m512& outy)
 {
   const __m512 mx = _mm512_add_ps(g.X, _mm512_mul_ps(f, kx));
   const __m512 my = _mm512_add_ps(g.Y, _mm512_mul_ps(f, ky));
-  ok = Inside(w, mx, my, ok);
-  const Cell16 c = Locate(w, mx, my, ok);
+  ok = Inside<Bound>(w, mx, my, ok);
+  const Cell16 c = Locate<Bound>(w, mx, my, ok);
   ok &= Direction<Mode>(w, c, g.Sign, kx, ky, outx, outy);
 }
 
 /// The end of FieldStepper::Advance for the lanes of `g`: those where `ok` holds and the
 /// step (dx, dy) stays in their box move and record their new position and texture sample
 /// in the ring row at (tex, pixel, distance).
+template <LICBoundary Bound>
 inline void Move(const Window16& w, Group16& g, __mmask16 ok, __m512 dx, __m512 dy,
   bool recordPixels, const float* coverage, float* tex, int* pixel, float* distance)
 {
   const __m512 nx = _mm512_add_ps(g.X, dx), ny = _mm512_add_ps(g.Y, dy);
-  ok = Inside(w, nx, ny, ok);
+  ok = Inside<Bound>(w, nx, ny, ok);
   // A lane that was alive and failed a lookup or left the window stopped for real.
   g.Stopped |= g.Alive & ~ok;
   const __mmask16 inBoxX =
@@ -230,7 +265,7 @@ inline void Move(const Window16& w, Group16& g, __mmask16 ok, __m512 dx, __m512 
   g.Y = _mm512_mask_mov_ps(g.Y, go, ny);
   g.RX = _mm512_mask_mov_ps(g.RX, go, dx);
   g.RY = _mm512_mask_mov_ps(g.RY, go, dy);
-  g.C = Locate(w, g.X, g.Y, go);
+  g.C = Locate<Bound>(w, g.X, g.Y, go);
   g.Steps = _mm512_mask_add_epi32(g.Steps, go, g.Steps, _mm512_set1_epi32(1));
   g.Alive = _mm512_mask_cmpgt_epi32_mask(go, g.MaxSteps, g.Steps);
   _mm512_mask_storeu_ps(tex, go, Texture(w, g.C));
@@ -238,13 +273,19 @@ inline void Move(const Window16& w, Group16& g, __mmask16 ok, __m512 dx, __m512 
   {
     // NearestPixel: floor(x + 0.5) is the nearest centre.
     const __m512 halfPixel = _mm512_set1_ps(0.5f);
-    const __m512i gi = _mm512_cvt_roundps_epi32(
+    __m512i gi = _mm512_cvt_roundps_epi32(
       _mm512_add_ps(g.X, halfPixel), _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
-    const __m512i gj = _mm512_cvt_roundps_epi32(
+    __m512i gj = _mm512_cvt_roundps_epi32(
       _mm512_add_ps(g.Y, halfPixel), _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
     const __m512 ex = _mm512_sub_ps(g.X, _mm512_cvtepi32_ps(gi));
     const __m512 ey = _mm512_sub_ps(g.Y, _mm512_cvtepi32_ps(gj));
     const __m512 d = _mm512_add_ps(_mm512_mul_ps(ex, ex), _mm512_mul_ps(ey, ey));
+    if (Bound == LICBoundary::Periodic)
+    {
+      gi = _mm512_add_epi32(WrapIndex(_mm512_sub_epi32(gi, w.OX), w.WidthF, w.InverseWidth), w.OX);
+      gj =
+        _mm512_add_epi32(WrapIndex(_mm512_sub_epi32(gj, w.OY), w.HeightF, w.InverseHeight), w.OY);
+    }
     const __m512i ti = _mm512_sub_epi32(gi, g.PixelX0), tj = _mm512_sub_epi32(gj, g.PixelY0);
     // The unsigned compares also catch the left and top, as in NearestPixel.
     const __mmask16 inside =
@@ -269,7 +310,7 @@ inline void Move(const Window16& w, Group16& g, __mmask16 ok, __m512 dx, __m512 
 
 /// FieldStepper::Advance for the live lanes of G groups, each phase for all before the
 /// next (see the top of this file); group i records in the ring row at + 16 i.
-template <LICVectorMode Mode, LICIntegrator Integrator, int G>
+template <LICVectorMode Mode, LICBoundary Bound, LICIntegrator Integrator, int G>
 inline void Advance(const Window16& w, Group16* g, bool recordPixels, const float* coverage,
   float* tex, int* pixel, float* distance)
 {
@@ -286,7 +327,7 @@ inline void Advance(const Window16& w, Group16* g, bool recordPixels, const floa
     const __m512 half = _mm512_set1_ps(0.5f);
     for (int i = 0; i < G; ++i)
     {
-      Lookup<Mode>(w, g[i], half, k1x[i], k1y[i], ok[i], dx[i], dy[i]);
+      Lookup<Mode, Bound>(w, g[i], half, k1x[i], k1y[i], ok[i], dx[i], dy[i]);
     }
   }
   else if (Integrator == LICIntegrator::RungeKutta4)
@@ -295,16 +336,16 @@ inline void Advance(const Window16& w, Group16* g, bool recordPixels, const floa
     __m512 k2x[G], k2y[G], k3x[G], k3y[G], k4x[G], k4y[G];
     for (int i = 0; i < G; ++i)
     {
-      Lookup<Mode>(w, g[i], half, k1x[i], k1y[i], ok[i], k2x[i], k2y[i]);
+      Lookup<Mode, Bound>(w, g[i], half, k1x[i], k1y[i], ok[i], k2x[i], k2y[i]);
     }
     for (int i = 0; i < G; ++i)
     {
-      Lookup<Mode>(w, g[i], half, k2x[i], k2y[i], ok[i], k3x[i], k3y[i]);
+      Lookup<Mode, Bound>(w, g[i], half, k2x[i], k2y[i], ok[i], k3x[i], k3y[i]);
     }
     for (int i = 0; i < G; ++i)
     {
       // x + k3, written as x + 1 * k3: the same rounding (1 * k is exact).
-      Lookup<Mode>(w, g[i], _mm512_set1_ps(1.f), k3x[i], k3y[i], ok[i], k4x[i], k4y[i]);
+      Lookup<Mode, Bound>(w, g[i], _mm512_set1_ps(1.f), k3x[i], k3y[i], ok[i], k4x[i], k4y[i]);
     }
     const __m512 two = _mm512_set1_ps(2.f), six = _mm512_set1_ps(6.f);
     for (int i = 0; i < G; ++i)
@@ -321,12 +362,13 @@ inline void Advance(const Window16& w, Group16* g, bool recordPixels, const floa
   }
   for (int i = 0; i < G; ++i)
   {
-    Move(w, g[i], ok[i], dx[i], dy[i], recordPixels, coverage, tex + 16 * i, pixel + 16 * i,
+    Move<Bound>(w, g[i], ok[i], dx[i], dy[i], recordPixels, coverage, tex + 16 * i, pixel + 16 * i,
       distance + 16 * i);
   }
 }
 
 /// Lanes first .. first + 15 of `b`.
+template <LICBoundary Bound>
 Group16 Load(const LICTraceBatch& b, const Window16& w, int first)
 {
   Group16 g;
@@ -352,7 +394,7 @@ Group16 Load(const LICTraceBatch& b, const Window16& w, int first)
   const __mmask16 alive = static_cast<__mmask16>(b.Alive >> first);
   g.Alive = _mm512_mask_cmpgt_epi32_mask(alive, g.MaxSteps, g.Steps);
   g.Stopped = 0;
-  g.C = Locate(w, g.X, g.Y, g.Alive);
+  g.C = Locate<Bound>(w, g.X, g.Y, g.Alive);
   return g;
 }
 
@@ -370,15 +412,15 @@ void Store(const Group16& g, LICTraceBatch& b, int first)
 
 } // namespace
 
-template <LICVectorMode Mode, LICIntegrator Integrator>
-void TraceLICBatchAVX512(const FieldStepper<Mode, LICBoundary::Stop>& f, LICTraceBatch& b)
+template <LICVectorMode Mode, LICBoundary Bound, LICIntegrator Integrator>
+void TraceLICBatchAVX512(const FieldStepper<Mode, Bound>& f, LICTraceBatch& b)
 {
   if (b.MaxSteps <= 0)
   {
     return;
   }
   const Window16 w(f);
-  Group16 g[2] = { Load(b, w, 0), Load(b, w, 16) };
+  Group16 g[2] = { Load<Bound>(b, w, 0), Load<Bound>(b, w, 16) };
   const float* coverage = b.RecordPixels && b.IdleLimit > 0 ? b.Coverage : nullptr;
   auto alive = [&] { return __builtin_popcount(g[0].Alive) + __builtin_popcount(g[1].Alive); };
   const int aliveBefore = alive();
@@ -394,12 +436,12 @@ void TraceLICBatchAVX512(const FieldStepper<Mode, LICBoundary::Stop>& f, LICTrac
     if (g[1].Alive == 0 || g[0].Alive == 0)
     {
       const int k = g[0].Alive == 0 ? 1 : 0;
-      Advance<Mode, Integrator, 1>(w, g + k, b.RecordPixels, coverage, b.Tex + row + 16 * k,
+      Advance<Mode, Bound, Integrator, 1>(w, g + k, b.RecordPixels, coverage, b.Tex + row + 16 * k,
         b.Pixel + row + 16 * k, b.Distance + row + 16 * k);
     }
     else
     {
-      Advance<Mode, Integrator, 2>(
+      Advance<Mode, Bound, Integrator, 2>(
         w, g, b.RecordPixels, coverage, b.Tex + row, b.Pixel + row, b.Distance + row);
     }
   }
@@ -407,15 +449,20 @@ void TraceLICBatchAVX512(const FieldStepper<Mode, LICBoundary::Stop>& f, LICTrac
   Store(g[1], b, 16);
 }
 
-#define ACCENTPENCIL_LIC_AVX512(mode, integrator)                                                  \
-  template void TraceLICBatchAVX512<LICVectorMode::mode, LICIntegrator::integrator>(               \
-    const FieldStepper<LICVectorMode::mode, LICBoundary::Stop>&, LICTraceBatch&);
-ACCENTPENCIL_LIC_AVX512(Velocity, Euler)
-ACCENTPENCIL_LIC_AVX512(Velocity, RungeKutta2)
-ACCENTPENCIL_LIC_AVX512(Velocity, RungeKutta4)
-ACCENTPENCIL_LIC_AVX512(Orientation, Euler)
-ACCENTPENCIL_LIC_AVX512(Orientation, RungeKutta2)
-ACCENTPENCIL_LIC_AVX512(Orientation, RungeKutta4)
+#define ACCENTPENCIL_LIC_AVX512(mode, boundary, integrator)                                        \
+  template void                                                                                    \
+  TraceLICBatchAVX512<LICVectorMode::mode, LICBoundary::boundary, LICIntegrator::integrator>(      \
+    const FieldStepper<LICVectorMode::mode, LICBoundary::boundary>&, LICTraceBatch&);
+#define ACCENTPENCIL_LIC_AVX512_BOUNDARIES(mode, integrator)                                       \
+  ACCENTPENCIL_LIC_AVX512(mode, Stop, integrator)                                                  \
+  ACCENTPENCIL_LIC_AVX512(mode, Periodic, integrator)
+ACCENTPENCIL_LIC_AVX512_BOUNDARIES(Velocity, Euler)
+ACCENTPENCIL_LIC_AVX512_BOUNDARIES(Velocity, RungeKutta2)
+ACCENTPENCIL_LIC_AVX512_BOUNDARIES(Velocity, RungeKutta4)
+ACCENTPENCIL_LIC_AVX512_BOUNDARIES(Orientation, Euler)
+ACCENTPENCIL_LIC_AVX512_BOUNDARIES(Orientation, RungeKutta2)
+ACCENTPENCIL_LIC_AVX512_BOUNDARIES(Orientation, RungeKutta4)
+#undef ACCENTPENCIL_LIC_AVX512_BOUNDARIES
 #undef ACCENTPENCIL_LIC_AVX512
 
 } // namespace detail

@@ -43,12 +43,6 @@ inline int Wrap(int i, int n)
   return r < 0 ? r + n : r;
 }
 
-inline float WrapCoordinate(float x, int n)
-{
-  x = std::fmod(x, static_cast<float>(n));
-  return x < 0.f ? x + static_cast<float>(n) : x;
-}
-
 /// floor() for finite floats that fit an int. Without SSE4.1 std::floor is a long
 /// software sequence, and it sits in the innermost loop.
 inline int FastFloor(float x)
@@ -116,13 +110,12 @@ struct FieldStepper
     Cell c;
     if (Bound == LICBoundary::Periodic)
     {
-      x = WrapCoordinate(x - OX, W); // the window is the whole domain here
-      y = WrapCoordinate(y - OY, H);
-      const int i0 = std::min(static_cast<int>(x), W - 1);
-      const int j0 = std::min(static_cast<int>(y), H - 1);
-      c.Fx = x - i0;
-      c.Fy = y - j0;
-      c.Id = j0 * S + i0;
+      // The cell of the pixel below and left of (x, y), wrapped into the window (the whole
+      // domain here); the fractions are exact, as for Stop.
+      const int gx = FastFloor(x), gy = FastFloor(y);
+      c.Fx = x - static_cast<float>(gx);
+      c.Fy = y - static_cast<float>(gy);
+      c.Id = Wrap(gy - OY, H) * S + Wrap(gx - OX, W);
       return c;
     }
     const int i0 = std::min(FastFloor(x) - OX, IMax);
@@ -461,13 +454,14 @@ void TraceLICBatchPortable(const FieldStepper<Mode, Bound>& f, LICTraceBatch& b)
   }
 }
 
-/// The vector tracers, defined for Boundary::Stop and windows of fewer than 2^29 padded
-/// pixels (RunPass checks); bit-identical to TraceLICBatchPortable. Only call one if
-/// LICHasTracer() says the CPU has it.
-template <LICVectorMode Mode, LICIntegrator Integrator>
-void TraceLICBatchAVX2(const FieldStepper<Mode, LICBoundary::Stop>& f, LICTraceBatch& b);
-template <LICVectorMode Mode, LICIntegrator Integrator>
-void TraceLICBatchAVX512(const FieldStepper<Mode, LICBoundary::Stop>& f, LICTraceBatch& b);
+/// The vector tracers, for windows of fewer than 2^29 padded pixels (RunPass checks) and,
+/// with Boundary::Periodic, streamlines that stay within 2^21 pixels of the window's
+/// origin; bit-identical to TraceLICBatchPortable. Only call one if LICHasTracer() says
+/// the CPU has it.
+template <LICVectorMode Mode, LICBoundary Bound, LICIntegrator Integrator>
+void TraceLICBatchAVX2(const FieldStepper<Mode, Bound>& f, LICTraceBatch& b);
+template <LICVectorMode Mode, LICBoundary Bound, LICIntegrator Integrator>
+void TraceLICBatchAVX512(const FieldStepper<Mode, Bound>& f, LICTraceBatch& b);
 
 } // namespace detail
 } // namespace core

@@ -262,9 +262,9 @@ TEST(LICCore, ThreadCountDoesNotChangeTheResult)
 TEST(LICCore, VectorTracersGiveTheSameBitsAsThePortableOne)
 {
   // The AVX2 and AVX-512 tracers (where the CPU has them) must round exactly like the
-  // portable one, in every mode, integrator and algorithm, with stops inside the field
-  // (a NaN patch, a zero patch, a sink) and a window whose origin is not 0, on a texture
-  // with and without NaN texels. Bands of flow along x and along y keep samples on rows
+  // portable one, in every mode, integrator, algorithm and boundary, with stops inside the
+  // field (a NaN patch, a zero patch, a sink) and a window whose origin is not 0, on a
+  // texture with and without NaN texels. Bands of flow along x and along y keep samples on rows
   // and columns of pixels, where some corners weigh 0 (see FieldStepper::Texture).
   Field f(150, 110,
     [](float x, float y, float& vx, float& vy)
@@ -303,54 +303,69 @@ TEST(LICCore, VectorTracersGiveTheSameBitsAsThePortableOne)
   {
     holes[i] = std::numeric_limits<float>::quiet_NaN();
   }
-  int compared = 0;
+  // Every combination of texture, boundary, mode, integrator, algorithm and normalisation.
+  struct Case
+  {
+    LICParameters P;
+    const std::vector<float>* Texture;
+  };
+  std::vector<Case> cases;
   for (const std::vector<float>* texture : { &f.T, &holes })
   {
-    for (LICVectorMode mode : { LICVectorMode::Velocity, LICVectorMode::Orientation })
+    for (LICBoundary boundary : { LICBoundary::Stop, LICBoundary::Periodic })
     {
-      for (LICIntegrator integrator :
-        { LICIntegrator::Euler, LICIntegrator::RungeKutta2, LICIntegrator::RungeKutta4 })
+      for (LICVectorMode mode : { LICVectorMode::Velocity, LICVectorMode::Orientation })
       {
-        for (LICAlgorithm algorithm : { LICAlgorithm::PerPixel, LICAlgorithm::StreamlineReuse })
+        for (LICIntegrator integrator :
+          { LICIntegrator::Euler, LICIntegrator::RungeKutta2, LICIntegrator::RungeKutta4 })
         {
-          for (bool normalize : { true, false })
+          for (LICAlgorithm algorithm : { LICAlgorithm::PerPixel, LICAlgorithm::StreamlineReuse })
           {
-            LICParameters p;
-            p.VectorMode = mode;
-            p.Integrator = integrator;
-            p.Algorithm = algorithm;
-            p.NormalizeVectors = normalize;
-            p.KernelHalfLength = 12;
-            p.StepSize = 0.7;
-            const std::vector<float>& v = f.V;
-            const LICWindow window{ f.W, f.H, 37, -21 };
-            const LICRegion region{ 3, f.W - 5, 2, f.H - 1 };
-            std::vector<float> portable(f.W * f.H, -1.f);
-            p.Tracer = LICTracer::Portable;
-            ASSERT_TRUE(ComputeLineIntegralConvolution(
-              window, v.data(), texture->data(), p, region, portable.data()));
-            for (LICTracer tracer : vectorTracers)
+            for (bool normalize : { true, false })
             {
-              std::vector<float> simd(f.W * f.H, -1.f);
-              p.Tracer = tracer;
-              ASSERT_TRUE(ComputeLineIntegralConvolution(
-                window, v.data(), texture->data(), p, region, simd.data()));
-              for (size_t i = 0; i < simd.size(); ++i)
-              {
-                ASSERT_EQ(simd[i], portable[i])
-                  << "pixel " << i << ", tracer " << int(tracer) << ", mode " << int(mode)
-                  << ", integrator " << int(integrator) << ", algorithm " << int(algorithm)
-                  << ", normalize " << normalize << ", holes " << (texture == &holes);
-                ASSERT_FALSE(std::isnan(simd[i]));
-              }
-              ++compared;
+              Case c{ LICParameters(), texture };
+              c.P.Boundary = boundary;
+              c.P.VectorMode = mode;
+              c.P.Integrator = integrator;
+              c.P.Algorithm = algorithm;
+              c.P.NormalizeVectors = normalize;
+              c.P.KernelHalfLength = 12;
+              c.P.StepSize = 0.7;
+              cases.push_back(c);
             }
           }
         }
       }
     }
   }
-  EXPECT_EQ(compared, 48 * static_cast<int>(vectorTracers.size()));
+  int compared = 0;
+  const LICWindow window{ f.W, f.H, 37, -21 };
+  const LICRegion region{ 3, f.W - 5, 2, f.H - 1 };
+  for (Case& c : cases)
+  {
+    std::vector<float> portable(f.W * f.H, -1.f);
+    c.P.Tracer = LICTracer::Portable;
+    ASSERT_TRUE(ComputeLineIntegralConvolution(
+      window, f.V.data(), c.Texture->data(), c.P, region, portable.data()));
+    for (LICTracer tracer : vectorTracers)
+    {
+      std::vector<float> simd(f.W * f.H, -1.f);
+      c.P.Tracer = tracer;
+      ASSERT_TRUE(ComputeLineIntegralConvolution(
+        window, f.V.data(), c.Texture->data(), c.P, region, simd.data()));
+      for (size_t i = 0; i < simd.size(); ++i)
+      {
+        ASSERT_EQ(simd[i], portable[i])
+          << "pixel " << i << ", tracer " << int(tracer) << ", holes " << (c.Texture == &holes)
+          << ", boundary " << int(c.P.Boundary) << ", mode " << int(c.P.VectorMode)
+          << ", integrator " << int(c.P.Integrator) << ", algorithm " << int(c.P.Algorithm)
+          << ", normalize " << c.P.NormalizeVectors;
+        ASSERT_FALSE(std::isnan(simd[i]));
+      }
+      ++compared;
+    }
+  }
+  EXPECT_EQ(compared, 96 * static_cast<int>(vectorTracers.size()));
   const char* names[] = { "fastest", "portable", "AVX2", "AVX-512" };
   std::cout << "tracers on this CPU compared with the portable one:";
   for (LICTracer t : vectorTracers)
