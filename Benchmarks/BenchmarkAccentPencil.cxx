@@ -97,12 +97,14 @@ void Row(const char* stage, int w, int h, const std::string& setting, int thread
     setting.c_str(), threads, t.Median, w * static_cast<double>(h) / (t.Median * 1e3), t.Best);
 }
 
-Timing TimeLIC(vtkImageData* image, int threads, int halfLength, int algorithm, int repeat)
+Timing TimeLIC(vtkImageData* image, int threads, int halfLength, int algorithm, int repeat,
+  int boundary = vtkLineIntegralConvolution::STOP)
 {
   vtkNew<vtkLineIntegralConvolution> lic;
   lic->SetInputData(image);
   lic->SetKernelHalfLength(halfLength);
   lic->SetAlgorithm(algorithm);
+  lic->SetBoundary(boundary);
   lic->SetNumberOfThreads(threads);
   lic->Update(); // warm-up (allocations, thread pool)
   return MedianMilliseconds(repeat,
@@ -307,6 +309,13 @@ int main(int argc, char* argv[])
       Row("LIC kernel length", 962, 642,
         "box " + std::to_string(length) + ", " + algorithmName[algorithm], cores, ms);
     }
+  }
+  for (int algorithm : { 0, 1 })
+  {
+    const Timing ms =
+      TimeLIC(image, cores, 10, algorithm, repeat, vtkLineIntegralConvolution::PERIODIC);
+    Row("LIC periodic boundary", 962, 642, std::string("box 21, ") + algorithmName[algorithm],
+      cores, ms);
   }
   if (!quick)
   {
