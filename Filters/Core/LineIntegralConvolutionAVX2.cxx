@@ -161,10 +161,9 @@ inline __m256 Texture(const Window8& w, const Cell8& c)
   GatherPair<4>(w.T, ix, t00, t10);
   GatherPair<4>(w.T + w.Stride, ix, t01, t11);
   __m256 a = Lerp(t00, t10, c.Fx), b = Lerp(t01, t11, c.Fx);
-  const __m256 t = Lerp(a, b, c.Fy);
   if (w.TextureFinite)
   {
-    return t;
+    return Lerp(a, b, c.Fy);
   }
   const __m256 noFx = _mm256_cmp_ps(c.Fx, _mm256_setzero_ps(), _CMP_EQ_OQ);
   a = _mm256_blendv_ps(a, t00, noFx);

@@ -158,10 +158,9 @@ inline __m512 Texture(const Window16& w, const Cell16& c)
   GatherPair<4>(w.T, c.Id, t00, t10);
   GatherPair<4>(w.T + w.Stride, c.Id, t01, t11);
   __m512 a = Lerp(t00, t10, c.Fx), b = Lerp(t01, t11, c.Fx);
-  const __m512 t = Lerp(a, b, c.Fy);
   if (w.TextureFinite)
   {
-    return t;
+    return Lerp(a, b, c.Fy);
   }
   const __mmask16 noFx = _mm512_cmp_ps_mask(c.Fx, _mm512_setzero_ps(), _CMP_EQ_OQ);
   a = _mm512_mask_mov_ps(a, noFx, t00);

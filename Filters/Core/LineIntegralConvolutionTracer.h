@@ -133,15 +133,10 @@ struct FieldStepper
   {
     const float* r0 = T + c.Id;
     const float* r1 = r0 + S;
-    float a = r0[0] + c.Fx * (r0[1] - r0[0]);
-    float b = r1[0] + c.Fx * (r1[1] - r1[0]);
-    if (!TextureFinite && c.Fx == 0.f)
-    {
-      a = r0[0];
-      b = r1[0];
-    }
-    const float t = a + c.Fy * (b - a);
-    return !TextureFinite && c.Fy == 0.f ? a : t;
+    const bool noFx = !TextureFinite && c.Fx == 0.f;
+    const float a = noFx ? r0[0] : r0[0] + c.Fx * (r0[1] - r0[0]);
+    const float b = noFx ? r1[0] : r1[0] + c.Fx * (r1[1] - r1[0]);
+    return !TextureFinite && c.Fy == 0.f ? a : a + c.Fy * (b - a);
   }
 
   /// The texture at window pixel (i, j).
