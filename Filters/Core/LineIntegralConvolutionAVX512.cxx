@@ -6,8 +6,12 @@
 // step alone nearly fills the out-of-order window. So each phase of a step (the first
 // direction, each further lookup, the move and the samples) runs for both groups before
 // the next: the two chains are in flight together (the benchmark vortex: about 35 %
-// fewer cycles per lane step than one group). Masks instead of 3-uop blends, floor and
-// conversion in one rounding-mode conversion.
+// fewer cycles per lane step than one group). Tried without gain: a third group (48 lanes
+// and tiles in flight; none on the benchmark LIC), the sign and the inside test taken off
+// the chain (none in a steady-state microbenchmark), a move's texture sample deferred
+// behind the next lookup (15 % fewer cycles per lane step in that microbenchmark, none on
+// the benchmark LIC, whose calls run about three steps between lane hand-outs). Masks
+// instead of 3-uop blends, floor and conversion in one rounding-mode conversion.
 // Only this file is compiled with -mavx512f -mavx512dq (and, like the portable tracer,
 // with -ffp-contract=off), and the library picks it at run time. Each float operation is
 // the one TraceLICBatchPortable does, in the same order (no FMA; IEEE sqrt and division),
