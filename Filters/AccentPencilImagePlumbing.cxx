@@ -129,6 +129,17 @@ struct ComponentWorker
   }
 };
 
+/// Replace NaN and infinities in a continuous float matrix (any channel count) by 0.
+void ZeroNonFinite(cv::Mat& m)
+{
+  CV_Assert(m.depth() == CV_32F && m.isContinuous());
+  float* v = m.ptr<float>();
+  for (size_t i = 0, n = m.total() * m.channels(); i < n; ++i)
+  {
+    v[i] = std::isfinite(v[i]) ? v[i] : 0.f;
+  }
+}
+
 } // namespace
 
 bool FindImagePlane(const int extent[6], ImagePlane& plane, std::string& error)
@@ -274,11 +285,7 @@ cv::Mat ArrayToMap(vtkDataArray* array, int width, int height, int component)
   {
     map = 0.f;
   }
-  for (size_t i = 0; i < map.total(); ++i)
-  {
-    float& v = map.ptr<float>()[i];
-    v = std::isfinite(v) ? v : 0.f;
-  }
+  ZeroNonFinite(map);
   return map;
 }
 
@@ -459,11 +466,7 @@ cv::Mat ArrayToField(vtkDataArray* array, vtkImageData* image)
   {
     field = cv::Scalar(0, 0);
   }
-  for (size_t i = 0; i < 2 * field.total(); ++i)
-  {
-    float& v = field.ptr<float>()[i];
-    v = std::isfinite(v) ? v : 0.f;
-  }
+  ZeroNonFinite(field);
   return field;
 }
 
