@@ -247,13 +247,105 @@ inline void Lookup(const Window8& w, const Group8& g, __m256 f, __m256 kx, __m25
   ok = _mm256_and_ps(ok, Direction<Mode>(w, c, g.Sign, kx, ky, outx, outy));
 }
 
+/// Where a group records its samples: its columns of one ring row (LICTraceBatch).
+struct RingRow8
+{
+  float* Tex;
+  int* Pixel;
+  float* Distance;
+  int* CrossedPixel;
+  float* CrossedDistance;
+};
+
+inline RingRow8 Columns(const LICTraceBatch& b, int row, int first)
+{
+  const int at = row * LICTraceBatch::Lanes + first;
+  return { b.Tex + at, b.Pixel + at, b.Distance + at, b.CrossedPixel + at, b.CrossedDistance + at };
+}
+
+inline RingRow8 Group(const RingRow8& r, int i)
+{
+  return { r.Tex + 8 * i, r.Pixel + 8 * i, r.Distance + 8 * i, r.CrossedPixel + 8 * i,
+    r.CrossedDistance + 8 * i };
+}
+
+/// The nearest pixel centre, floor(x + 0.5).
+inline __m256i NearestCentre(__m256 x)
+{
+  return _mm256_cvttps_epi32(_mm256_floor_ps(_mm256_add_ps(x, _mm256_set1_ps(0.5f))));
+}
+
+inline __m256 Abs(__m256 x)
+{
+  return _mm256_andnot_ps(_mm256_set1_ps(-0.f), x);
+}
+
+/// The index in the lanes' blocks of a pixel at global (gi, gj), or the sink, and whether
+/// it is inside (NearestPixel's last part; the compares against -1 and the size are the
+/// unsigned range check).
+template <LICBoundary Bound>
+inline __m256i BlockIndex(
+  const Window8& w, const Group8& g, __m256i gi, __m256i gj, __m256i& inside)
+{
+  if (Bound == LICBoundary::Periodic)
+  {
+    gi = _mm256_add_epi32(WrapIndex(_mm256_sub_epi32(gi, w.OX), w.WidthF, w.InverseWidth), w.OX);
+    gj = _mm256_add_epi32(WrapIndex(_mm256_sub_epi32(gj, w.OY), w.HeightF, w.InverseHeight), w.OY);
+  }
+  const __m256i ti = _mm256_sub_epi32(gi, g.PixelX0), tj = _mm256_sub_epi32(gj, g.PixelY0);
+  const __m256i none = _mm256_set1_epi32(-1);
+  inside = _mm256_and_si256(
+    _mm256_and_si256(_mm256_cmpgt_epi32(ti, none), _mm256_cmpgt_epi32(g.PixelW, ti)),
+    _mm256_and_si256(_mm256_cmpgt_epi32(tj, none), _mm256_cmpgt_epi32(g.PixelH, tj)));
+  const __m256i q = _mm256_add_epi32(_mm256_mullo_epi32(tj, g.PixelW), ti);
+  return _mm256_blendv_epi8(g.PixelSink, q, inside);
+}
+
+/// CrossedPixel for steps from (x0, y0) to (x, y), whose nearest centres are (gi, gj).
+template <LICBoundary Bound>
+inline __m256i Crossed(const Window8& w, const Group8& g, __m256 x0, __m256 y0, __m256 x, __m256 y,
+  __m256i gi, __m256i gj, __m256& d)
+{
+  const __m256i gi0 = NearestCentre(x0), gj0 = NearestCentre(y0);
+  const __m256i sx = _mm256_sub_epi32(gi, gi0), sy = _mm256_sub_epi32(gj, gj0);
+  const __m256i zero = _mm256_setzero_si256(), one = _mm256_set1_epi32(1);
+  const __m256 halfPixel = _mm256_set1_ps(0.5f), minusHalf = _mm256_set1_ps(-0.5f);
+  const __m256 hx =
+    _mm256_blendv_ps(minusHalf, halfPixel, _mm256_castsi256_ps(_mm256_cmpgt_epi32(sx, zero)));
+  const __m256 hy =
+    _mm256_blendv_ps(minusHalf, halfPixel, _mm256_castsi256_ps(_mm256_cmpgt_epi32(sy, zero)));
+  const __m256 ax = Abs(_mm256_sub_ps(_mm256_add_ps(_mm256_cvtepi32_ps(gi0), hx), x0));
+  const __m256 ay = Abs(_mm256_sub_ps(_mm256_add_ps(_mm256_cvtepi32_ps(gj0), hy), y0));
+  const __m256 meetColumn = _mm256_mul_ps(ax, Abs(_mm256_sub_ps(y, y0)));
+  const __m256 meetRow = _mm256_mul_ps(ay, Abs(_mm256_sub_ps(x, x0)));
+  const __m256i diagonal =
+    _mm256_and_si256(_mm256_and_si256(_mm256_cmpeq_epi32(_mm256_abs_epi32(sx), one),
+                       _mm256_cmpeq_epi32(_mm256_abs_epi32(sy), one)),
+      _mm256_castps_si256(_mm256_cmp_ps(meetColumn, meetRow, _CMP_NEQ_UQ)));
+  const __m256i columnFirst = _mm256_castps_si256(_mm256_cmp_ps(meetColumn, meetRow, _CMP_LT_OQ));
+  const __m256i ci = _mm256_blendv_epi8(gi0, gi, columnFirst);
+  const __m256i cj = _mm256_blendv_epi8(gj, gj0, columnFirst);
+  const __m256 cx = _mm256_cvtepi32_ps(ci), cy = _mm256_cvtepi32_ps(cj);
+  const __m256 ex = _mm256_sub_ps(x, cx), ey = _mm256_sub_ps(y, cy);
+  const __m256 sx0 = _mm256_sub_ps(x0, cx), sy0 = _mm256_sub_ps(y0, cy);
+  const __m256 dEnd = _mm256_add_ps(_mm256_mul_ps(ex, ex), _mm256_mul_ps(ey, ey));
+  const __m256 dStart = _mm256_add_ps(_mm256_mul_ps(sx0, sx0), _mm256_mul_ps(sy0, sy0));
+  const __m256 fromStart = _mm256_cmp_ps(dStart, dEnd, _CMP_LT_OQ);
+  d = _mm256_blendv_ps(dEnd, dStart, fromStart);
+  __m256i inside;
+  const __m256i q = BlockIndex<Bound>(w, g, ci, cj, inside);
+  const __m256i code = _mm256_xor_si256(q, _mm256_castps_si256(fromStart)); // ~q where set
+  return _mm256_blendv_epi8(g.PixelSink, code, _mm256_and_si256(diagonal, inside));
+}
+
 /// The end of FieldStepper::Advance for the lanes of `g`: those where `ok` holds and the
 /// step (dx, dy) stays in their box move and record their new position and texture sample
-/// in the ring row at (tex, pixel, distance).
+/// (and with recordPixels the pixels) in the ring row `ring`.
 template <LICBoundary Bound>
 inline void Move(const Window8& w, Group8& g, __m256 ok, __m256 dx, __m256 dy, bool recordPixels,
-  const float* coverage, float* tex, int* pixel, float* distance)
+  const float* coverage, const RingRow8& ring)
 {
+  const __m256 x0 = g.X, y0 = g.Y;
   const __m256 nx = _mm256_add_ps(g.X, dx), ny = _mm256_add_ps(g.Y, dy);
   ok = _mm256_and_ps(ok, Inside<Bound>(w, nx, ny));
   // A lane that was alive and failed a lookup or left the window stopped for real.
@@ -270,31 +362,21 @@ inline void Move(const Window8& w, Group8& g, __m256 ok, __m256 dx, __m256 dy, b
   g.C = Locate<Bound>(w, g.X, g.Y, go);
   g.Steps = _mm256_sub_epi32(g.Steps, goi); // a true lane is -1
   g.Alive = _mm256_and_ps(go, _mm256_castsi256_ps(_mm256_cmpgt_epi32(g.MaxSteps, g.Steps)));
-  _mm256_maskstore_ps(tex, goi, Texture(w, g.C));
+  _mm256_maskstore_ps(ring.Tex, goi, Texture(w, g.C));
   if (recordPixels)
   {
-    // NearestPixel: floor(x + 0.5) is the nearest centre; the compares against -1 and
-    // the size are the unsigned range check.
-    const __m256 halfPixel = _mm256_set1_ps(0.5f);
-    __m256i gi = _mm256_cvttps_epi32(_mm256_floor_ps(_mm256_add_ps(g.X, halfPixel)));
-    __m256i gj = _mm256_cvttps_epi32(_mm256_floor_ps(_mm256_add_ps(g.Y, halfPixel)));
+    const __m256i gi = NearestCentre(g.X), gj = NearestCentre(g.Y);
     const __m256 ex = _mm256_sub_ps(g.X, _mm256_cvtepi32_ps(gi));
     const __m256 ey = _mm256_sub_ps(g.Y, _mm256_cvtepi32_ps(gj));
     const __m256 d = _mm256_add_ps(_mm256_mul_ps(ex, ex), _mm256_mul_ps(ey, ey));
-    if (Bound == LICBoundary::Periodic)
-    {
-      gi = _mm256_add_epi32(WrapIndex(_mm256_sub_epi32(gi, w.OX), w.WidthF, w.InverseWidth), w.OX);
-      gj =
-        _mm256_add_epi32(WrapIndex(_mm256_sub_epi32(gj, w.OY), w.HeightF, w.InverseHeight), w.OY);
-    }
-    const __m256i ti = _mm256_sub_epi32(gi, g.PixelX0), tj = _mm256_sub_epi32(gj, g.PixelY0);
-    const __m256i none = _mm256_set1_epi32(-1);
-    const __m256i inside = _mm256_and_si256(
-      _mm256_and_si256(_mm256_cmpgt_epi32(ti, none), _mm256_cmpgt_epi32(g.PixelW, ti)),
-      _mm256_and_si256(_mm256_cmpgt_epi32(tj, none), _mm256_cmpgt_epi32(g.PixelH, tj)));
-    const __m256i q = _mm256_add_epi32(_mm256_mullo_epi32(tj, g.PixelW), ti);
-    _mm256_maskstore_epi32(pixel, goi, _mm256_blendv_epi8(g.PixelSink, q, inside));
-    _mm256_maskstore_ps(distance, goi, d);
+    __m256 crossedDistance;
+    _mm256_maskstore_epi32(
+      ring.CrossedPixel, goi, Crossed<Bound>(w, g, x0, y0, g.X, g.Y, gi, gj, crossedDistance));
+    _mm256_maskstore_ps(ring.CrossedDistance, goi, crossedDistance);
+    __m256i inside;
+    const __m256i q = BlockIndex<Bound>(w, g, gi, gj, inside);
+    _mm256_maskstore_epi32(ring.Pixel, goi, q);
+    _mm256_maskstore_ps(ring.Distance, goi, d);
     if (coverage)
     {
       // A sample is useful if it is nearer its pixel than that pixel's best so far.
@@ -316,8 +398,8 @@ inline void Move(const Window8& w, Group8& g, __m256 ok, __m256 dx, __m256 dy, b
 /// the next, so that their chains of dependent lookups are in flight together (see
 /// LineIntegralConvolutionAVX512.cxx); group i records in the ring row at + 8 i.
 template <LICVectorMode Mode, LICBoundary Bound, LICIntegrator Integrator, int G>
-inline void Advance(const Window8& w, Group8* g, bool recordPixels, const float* coverage,
-  float* tex, int* pixel, float* distance)
+inline void Advance(
+  const Window8& w, Group8* g, bool recordPixels, const float* coverage, const RingRow8& ring)
 {
   __m256 k1x[G], k1y[G], dx[G], dy[G], ok[G];
   for (int i = 0; i < G; ++i)
@@ -367,8 +449,7 @@ inline void Advance(const Window8& w, Group8* g, bool recordPixels, const float*
   }
   for (int i = 0; i < G; ++i)
   {
-    Move<Bound>(w, g[i], ok[i], dx[i], dy[i], recordPixels, coverage, tex + 8 * i, pixel + 8 * i,
-      distance + 8 * i);
+    Move<Bound>(w, g[i], ok[i], dx[i], dy[i], recordPixels, coverage, Group(ring, i));
   }
 }
 
@@ -452,7 +533,7 @@ void TraceLICBatchAVX2(const FieldStepper<Mode, Bound>& f, LICTraceBatch& b)
     : 0;
   for (int n = aliveBefore; n > returnAt; n = alive())
   {
-    const int row = b.Row * LICTraceBatch::Lanes;
+    const int row = b.Row;
     b.Row = b.Row + 1 == b.MaxSteps ? 0 : b.Row + 1;
     // Near the end of a pass few lanes are left, the new ones in the first groups (lanes
     // are handed out lowest first): step only the half of the groups that has some.
@@ -464,13 +545,12 @@ void TraceLICBatchAVX2(const FieldStepper<Mode, Bound>& f, LICTraceBatch& b)
     if ((live & 0b1100) == 0 || (live & 0b0011) == 0)
     {
       const int k = (live & 0b0011) == 0 ? 2 : 0;
-      Advance<Mode, Bound, Integrator, Groups / 2>(w, g + k, b.RecordPixels, coverage,
-        b.Tex + row + 8 * k, b.Pixel + row + 8 * k, b.Distance + row + 8 * k);
+      Advance<Mode, Bound, Integrator, Groups / 2>(
+        w, g + k, b.RecordPixels, coverage, Columns(b, row, 8 * k));
     }
     else
     {
-      Advance<Mode, Bound, Integrator, Groups>(
-        w, g, b.RecordPixels, coverage, b.Tex + row, b.Pixel + row, b.Distance + row);
+      Advance<Mode, Bound, Integrator, Groups>(w, g, b.RecordPixels, coverage, Columns(b, row, 0));
     }
   }
   for (int i = 0; i < Groups; ++i)

@@ -248,13 +248,90 @@ inline void Lookup(const Window16& w, const Group16& g, __m512 f, __m512 kx, __m
   ok &= Direction<Mode>(w, c, g.Sign, kx, ky, outx, outy);
 }
 
+/// Where a group records its samples: its columns of one ring row (LICTraceBatch).
+struct RingRow16
+{
+  float* Tex;
+  int* Pixel;
+  float* Distance;
+  int* CrossedPixel;
+  float* CrossedDistance;
+};
+
+inline RingRow16 Columns(const LICTraceBatch& b, int row, int first)
+{
+  const int at = row * LICTraceBatch::Lanes + first;
+  return { b.Tex + at, b.Pixel + at, b.Distance + at, b.CrossedPixel + at, b.CrossedDistance + at };
+}
+
+inline RingRow16 NextGroup(const RingRow16& r)
+{
+  return { r.Tex + 16, r.Pixel + 16, r.Distance + 16, r.CrossedPixel + 16, r.CrossedDistance + 16 };
+}
+
+/// The index in the lanes' blocks of a pixel at global (gi, gj), or the sink, and whether
+/// it is inside (NearestPixel's last part).
+template <LICBoundary Bound>
+inline __m512i BlockIndex(
+  const Window16& w, const Group16& g, __m512i gi, __m512i gj, __mmask16& inside)
+{
+  if (Bound == LICBoundary::Periodic)
+  {
+    gi = _mm512_add_epi32(WrapIndex(_mm512_sub_epi32(gi, w.OX), w.WidthF, w.InverseWidth), w.OX);
+    gj = _mm512_add_epi32(WrapIndex(_mm512_sub_epi32(gj, w.OY), w.HeightF, w.InverseHeight), w.OY);
+  }
+  const __m512i ti = _mm512_sub_epi32(gi, g.PixelX0), tj = _mm512_sub_epi32(gj, g.PixelY0);
+  // The unsigned compares also catch the left and top, as in NearestPixel.
+  inside = _mm512_cmplt_epu32_mask(ti, g.PixelW) & _mm512_cmplt_epu32_mask(tj, g.PixelH);
+  return _mm512_mask_mov_epi32(
+    g.PixelSink, inside, _mm512_add_epi32(_mm512_mullo_epi32(tj, g.PixelW), ti));
+}
+
+/// CrossedPixel for steps from (x0, y0) to (x, y), whose nearest centres are (gi, gj).
+template <LICBoundary Bound>
+inline __m512i Crossed(const Window16& w, const Group16& g, __m512 x0, __m512 y0, __m512 x,
+  __m512 y, __m512i gi, __m512i gj, __m512& d)
+{
+  const __m512 halfPixel = _mm512_set1_ps(0.5f), minusHalf = _mm512_set1_ps(-0.5f);
+  const __m512i gi0 = _mm512_cvt_roundps_epi32(
+    _mm512_add_ps(x0, halfPixel), _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
+  const __m512i gj0 = _mm512_cvt_roundps_epi32(
+    _mm512_add_ps(y0, halfPixel), _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
+  const __m512i sx = _mm512_sub_epi32(gi, gi0), sy = _mm512_sub_epi32(gj, gj0);
+  const __m512i zero = _mm512_setzero_si512(), one = _mm512_set1_epi32(1);
+  const __m512 hx = _mm512_mask_mov_ps(minusHalf, _mm512_cmpgt_epi32_mask(sx, zero), halfPixel);
+  const __m512 hy = _mm512_mask_mov_ps(minusHalf, _mm512_cmpgt_epi32_mask(sy, zero), halfPixel);
+  const __m512 ax = _mm512_abs_ps(_mm512_sub_ps(_mm512_add_ps(_mm512_cvtepi32_ps(gi0), hx), x0));
+  const __m512 ay = _mm512_abs_ps(_mm512_sub_ps(_mm512_add_ps(_mm512_cvtepi32_ps(gj0), hy), y0));
+  const __m512 meetColumn = _mm512_mul_ps(ax, _mm512_abs_ps(_mm512_sub_ps(y, y0)));
+  const __m512 meetRow = _mm512_mul_ps(ay, _mm512_abs_ps(_mm512_sub_ps(x, x0)));
+  const __mmask16 diagonal = _mm512_cmpeq_epi32_mask(_mm512_abs_epi32(sx), one) &
+    _mm512_cmpeq_epi32_mask(_mm512_abs_epi32(sy), one) &
+    _mm512_cmp_ps_mask(meetColumn, meetRow, _CMP_NEQ_UQ);
+  const __mmask16 columnFirst = _mm512_cmp_ps_mask(meetColumn, meetRow, _CMP_LT_OQ);
+  const __m512i ci = _mm512_mask_mov_epi32(gi0, columnFirst, gi);
+  const __m512i cj = _mm512_mask_mov_epi32(gj, columnFirst, gj0);
+  const __m512 cx = _mm512_cvtepi32_ps(ci), cy = _mm512_cvtepi32_ps(cj);
+  const __m512 ex = _mm512_sub_ps(x, cx), ey = _mm512_sub_ps(y, cy);
+  const __m512 sx0 = _mm512_sub_ps(x0, cx), sy0 = _mm512_sub_ps(y0, cy);
+  const __m512 dEnd = _mm512_add_ps(_mm512_mul_ps(ex, ex), _mm512_mul_ps(ey, ey));
+  const __m512 dStart = _mm512_add_ps(_mm512_mul_ps(sx0, sx0), _mm512_mul_ps(sy0, sy0));
+  const __mmask16 fromStart = _mm512_cmp_ps_mask(dStart, dEnd, _CMP_LT_OQ);
+  d = _mm512_mask_mov_ps(dEnd, fromStart, dStart);
+  __mmask16 inside;
+  const __m512i q = BlockIndex<Bound>(w, g, ci, cj, inside);
+  const __m512i code = _mm512_mask_xor_epi32(q, fromStart, q, _mm512_set1_epi32(-1));
+  return _mm512_mask_mov_epi32(g.PixelSink, diagonal & inside, code);
+}
+
 /// The end of FieldStepper::Advance for the lanes of `g`: those where `ok` holds and the
 /// step (dx, dy) stays in their box move and record their new position and texture sample
-/// in the ring row at (tex, pixel, distance).
+/// (and with recordPixels the pixels) in the ring row `ring`.
 template <LICBoundary Bound>
 inline void Move(const Window16& w, Group16& g, __mmask16 ok, __m512 dx, __m512 dy,
-  bool recordPixels, const float* coverage, float* tex, int* pixel, float* distance)
+  bool recordPixels, const float* coverage, const RingRow16& ring)
 {
+  const __m512 x0 = g.X, y0 = g.Y;
   const __m512 nx = _mm512_add_ps(g.X, dx), ny = _mm512_add_ps(g.Y, dy);
   ok = Inside<Bound>(w, nx, ny, ok);
   // A lane that was alive and failed a lookup or left the window stopped for real.
@@ -271,31 +348,26 @@ inline void Move(const Window16& w, Group16& g, __mmask16 ok, __m512 dx, __m512 
   g.C = Locate<Bound>(w, g.X, g.Y, go);
   g.Steps = _mm512_mask_add_epi32(g.Steps, go, g.Steps, _mm512_set1_epi32(1));
   g.Alive = _mm512_mask_cmpgt_epi32_mask(go, g.MaxSteps, g.Steps);
-  _mm512_mask_storeu_ps(tex, go, Texture(w, g.C));
+  _mm512_mask_storeu_ps(ring.Tex, go, Texture(w, g.C));
   if (recordPixels)
   {
     // NearestPixel: floor(x + 0.5) is the nearest centre.
     const __m512 halfPixel = _mm512_set1_ps(0.5f);
-    __m512i gi = _mm512_cvt_roundps_epi32(
+    const __m512i gi = _mm512_cvt_roundps_epi32(
       _mm512_add_ps(g.X, halfPixel), _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
-    __m512i gj = _mm512_cvt_roundps_epi32(
+    const __m512i gj = _mm512_cvt_roundps_epi32(
       _mm512_add_ps(g.Y, halfPixel), _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
     const __m512 ex = _mm512_sub_ps(g.X, _mm512_cvtepi32_ps(gi));
     const __m512 ey = _mm512_sub_ps(g.Y, _mm512_cvtepi32_ps(gj));
     const __m512 d = _mm512_add_ps(_mm512_mul_ps(ex, ex), _mm512_mul_ps(ey, ey));
-    if (Bound == LICBoundary::Periodic)
-    {
-      gi = _mm512_add_epi32(WrapIndex(_mm512_sub_epi32(gi, w.OX), w.WidthF, w.InverseWidth), w.OX);
-      gj =
-        _mm512_add_epi32(WrapIndex(_mm512_sub_epi32(gj, w.OY), w.HeightF, w.InverseHeight), w.OY);
-    }
-    const __m512i ti = _mm512_sub_epi32(gi, g.PixelX0), tj = _mm512_sub_epi32(gj, g.PixelY0);
-    // The unsigned compares also catch the left and top, as in NearestPixel.
-    const __mmask16 inside =
-      _mm512_cmplt_epu32_mask(ti, g.PixelW) & _mm512_cmplt_epu32_mask(tj, g.PixelH);
-    const __m512i q = _mm512_add_epi32(_mm512_mullo_epi32(tj, g.PixelW), ti);
-    _mm512_mask_storeu_epi32(pixel, go, _mm512_mask_mov_epi32(g.PixelSink, inside, q));
-    _mm512_mask_storeu_ps(distance, go, d);
+    __m512 crossedDistance;
+    _mm512_mask_storeu_epi32(
+      ring.CrossedPixel, go, Crossed<Bound>(w, g, x0, y0, g.X, g.Y, gi, gj, crossedDistance));
+    _mm512_mask_storeu_ps(ring.CrossedDistance, go, crossedDistance);
+    __mmask16 inside;
+    const __m512i q = BlockIndex<Bound>(w, g, gi, gj, inside);
+    _mm512_mask_storeu_epi32(ring.Pixel, go, q);
+    _mm512_mask_storeu_ps(ring.Distance, go, d);
     if (coverage)
     {
       // A sample is useful if it is nearer its pixel than that pixel's best so far.
@@ -312,10 +384,10 @@ inline void Move(const Window16& w, Group16& g, __mmask16 ok, __m512 dx, __m512 
 }
 
 /// FieldStepper::Advance for the live lanes of G groups, each phase for all before the
-/// next (see the top of this file); group i records in the ring row at + 16 i.
+/// next (see the top of this file); group 0 records in `ring`, group 1 in the next columns.
 template <LICVectorMode Mode, LICBoundary Bound, LICIntegrator Integrator, int G>
-inline void Advance(const Window16& w, Group16* g, bool recordPixels, const float* coverage,
-  float* tex, int* pixel, float* distance)
+inline void Advance(
+  const Window16& w, Group16* g, bool recordPixels, const float* coverage, const RingRow16& ring)
 {
   __m512 k1x[G], k1y[G], dx[G], dy[G];
   __mmask16 ok[G];
@@ -365,8 +437,7 @@ inline void Advance(const Window16& w, Group16* g, bool recordPixels, const floa
   }
   for (int i = 0; i < G; ++i)
   {
-    Move<Bound>(w, g[i], ok[i], dx[i], dy[i], recordPixels, coverage, tex + 16 * i, pixel + 16 * i,
-      distance + 16 * i);
+    Move<Bound>(w, g[i], ok[i], dx[i], dy[i], recordPixels, coverage, i ? NextGroup(ring) : ring);
   }
 }
 
@@ -432,20 +503,19 @@ void TraceLICBatchAVX512(const FieldStepper<Mode, Bound>& f, LICTraceBatch& b)
     : 0;
   while (alive() > returnAt)
   {
-    const int row = b.Row * LICTraceBatch::Lanes;
+    const int row = b.Row;
     b.Row = b.Row + 1 == b.MaxSteps ? 0 : b.Row + 1;
     // Near the end of a pass few lanes are left, the new ones in the first group (lanes
     // are handed out lowest first): step only a group that has some.
     if (g[1].Alive == 0 || g[0].Alive == 0)
     {
       const int k = g[0].Alive == 0 ? 1 : 0;
-      Advance<Mode, Bound, Integrator, 1>(w, g + k, b.RecordPixels, coverage, b.Tex + row + 16 * k,
-        b.Pixel + row + 16 * k, b.Distance + row + 16 * k);
+      Advance<Mode, Bound, Integrator, 1>(
+        w, g + k, b.RecordPixels, coverage, Columns(b, row, 16 * k));
     }
     else
     {
-      Advance<Mode, Bound, Integrator, 2>(
-        w, g, b.RecordPixels, coverage, b.Tex + row, b.Pixel + row, b.Distance + row);
+      Advance<Mode, Bound, Integrator, 2>(w, g, b.RecordPixels, coverage, Columns(b, row, 0));
     }
   }
   Store(g[0], b, 0);

@@ -309,8 +309,9 @@ struct FieldStepper
  * there and, with RecordPixels, the pixel nearest to it (its row-major index in the lane's
  * block of PixelW[l] x PixelH[l] pixels whose first is global pixel (PixelX0[l],
  * PixelY0[l]), or PixelW[l] * PixelH[l], the block's sink, outside it) and the squared
- * distance to that pixel's centre. A caller starting a lane sets First[l] = Row, the ring
- * row written next.
+ * distance to that pixel's centre, and the pixel the step into it crossed without a
+ * sample (see CrossedPixel). A caller starting a lane sets First[l] = Row, the ring row
+ * written next.
  */
 struct LICTraceBatch
 {
@@ -347,10 +348,13 @@ struct LICTraceBatch
   const float* Coverage = nullptr;
   alignas(64) int CoverageOffset[Lanes] = {};
   alignas(64) int Idle[Lanes] = {};
-  /// The ring, MaxSteps * Lanes elements each, owned by the caller.
+  /// The ring, MaxSteps * Lanes elements each, owned by the caller (the last four only
+  /// with RecordPixels).
   float* Tex = nullptr;
   int* Pixel = nullptr;
   float* Distance = nullptr;
+  int* CrossedPixel = nullptr;
+  float* CrossedDistance = nullptr;
 
   /// Calls visit(k, index) for the samples k = 1..Steps[lane] of `lane`, where index is
   /// the sample's place in Tex, Pixel and Distance: the ring in at most two runs of rows.
@@ -390,6 +394,57 @@ inline int NearestPixel(
   return static_cast<int>(inside ? tj * b.PixelW[l] + ti : b.PixelW[l] * b.PixelH[l]);
 }
 
+/// A step from (x0, y0) to (x, y) between diagonal neighbour pixels (the nearest centres
+/// differ by one in x and in y) passes through a third pixel without a sample in it, the
+/// corner it cuts: the one whose edge the segment meets first. Returns that pixel's index
+/// in lane l's block (as NearestPixel) and in `d` its squared distance to the nearer of the
+/// two samples; the index is complemented (~q < 0) if the nearer is the step's start. The
+/// block's sink if the step is not diagonal, passes exactly through a corner, or that
+/// pixel is outside the block.
+template <LICVectorMode Mode, LICBoundary Bound>
+inline int CrossedPixel(const FieldStepper<Mode, Bound>& f, const LICTraceBatch& b, int l, float x0,
+  float y0, float x, float y, float& d)
+{
+  const int gi0 = FastFloor(x0 + 0.5f), gj0 = FastFloor(y0 + 0.5f);
+  int gi = FastFloor(x + 0.5f), gj = FastFloor(y + 0.5f);
+  const int sx = gi - gi0, sy = gj - gj0;
+  // The segment meets the edge between the columns at parameter ax / |x - x0|, the one
+  // between the rows at ay / |y - y0|: compared multiplied by both lengths, no division.
+  const float ax = std::fabs(static_cast<float>(gi0) + (sx > 0 ? 0.5f : -0.5f) - x0);
+  const float ay = std::fabs(static_cast<float>(gj0) + (sy > 0 ? 0.5f : -0.5f) - y0);
+  const float meetColumn = ax * std::fabs(y - y0), meetRow = ay * std::fabs(x - x0);
+  const bool diagonal = (sx == 1 || sx == -1) && (sy == 1 || sy == -1) && meetColumn != meetRow;
+  // Meeting the column edge first enters the new column in the old row.
+  if (meetColumn < meetRow)
+  {
+    gj = gj0;
+  }
+  else
+  {
+    gi = gi0;
+  }
+  const float cx = static_cast<float>(gi), cy = static_cast<float>(gj);
+  const float ex = x - cx, ey = y - cy, sx0 = x0 - cx, sy0 = y0 - cy;
+  const float dEnd = ex * ex + ey * ey, dStart = sx0 * sx0 + sy0 * sy0;
+  const bool fromStart = dStart < dEnd;
+  d = fromStart ? dStart : dEnd;
+  if (Bound == LICBoundary::Periodic)
+  {
+    gi = Wrap(gi - f.OX, f.W) + f.OX;
+    gj = Wrap(gj - f.OY, f.H) + f.OY;
+  }
+  const unsigned ti = static_cast<unsigned>(gi - b.PixelX0[l]);
+  const unsigned tj = static_cast<unsigned>(gj - b.PixelY0[l]);
+  const int sink = b.PixelW[l] * b.PixelH[l];
+  if (!diagonal || ti >= static_cast<unsigned>(b.PixelW[l]) ||
+    tj >= static_cast<unsigned>(b.PixelH[l]))
+  {
+    return sink;
+  }
+  const int q = static_cast<int>(tj * b.PixelW[l] + ti);
+  return fromStart ? ~q : q;
+}
+
 /// Trace every live lane of `batch` to its end (any mode, boundary and integrator). The
 /// lanes take their steps in turn, so that the CPU can overlap their independent chains.
 template <LICVectorMode Mode, LICBoundary Bound, LICIntegrator Integrator>
@@ -423,10 +478,14 @@ void TraceLICBatchPortable(const FieldStepper<Mode, Bound>& f, LICTraceBatch& b)
       {
         continue; // left the box: not recorded
       }
-      b.X[l] = x;
-      b.Y[l] = y;
       const int s = ((b.First[l] + b.Steps[l]++) % b.MaxSteps) * Lanes + l;
       b.Tex[s] = f.Texture(cell[l]);
+      if (b.RecordPixels)
+      {
+        b.CrossedPixel[s] = CrossedPixel(f, b, l, b.X[l], b.Y[l], x, y, b.CrossedDistance[s]);
+      }
+      b.X[l] = x;
+      b.Y[l] = y;
       if (b.RecordPixels)
       {
         const int q = b.Pixel[s] = NearestPixel(f, b, l, x, y, b.Distance[s]);

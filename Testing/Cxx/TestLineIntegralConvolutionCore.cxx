@@ -2,6 +2,7 @@
 // Properties of the VTK-free LIC kernel (Filters/Core/LineIntegralConvolution).
 #include "ContrastEnhancement.h"
 #include "LineIntegralConvolution.h"
+#include "LineIntegralConvolutionTracer.h"
 #include "Noise.h"
 
 #include <gtest/gtest.h>
@@ -257,6 +258,46 @@ TEST(LICCore, ThreadCountDoesNotChangeTheResult)
     cv::setNumThreads(previous);
     EXPECT_EQ(one, two) << "algorithm " << int(algorithm);
   }
+}
+
+// The pixel whose corner a diagonal step cuts, which streamline reuse serves too (the
+// vector tracers compute the same, see the test below).
+TEST(LICCore, CrossedPixelIsTheCornerADiagonalStepCuts)
+{
+  const std::vector<float> none(2 * 9 * 9, 0.f);
+  detail::FieldStepper<LICVectorMode::Velocity, LICBoundary::Stop> f(
+    8, 8, none.data(), none.data(), 1.f, true, 0, 0);
+  detail::LICTraceBatch b;
+  b.PixelX0[0] = b.PixelY0[0] = 0;
+  b.PixelW[0] = b.PixelH[0] = 8;
+  const int sink = 64;
+  float d = -1.f;
+  // From the centre of (2, 2) to (3, 3) meeting x = 2.5 first: through (3, 2); the end
+  // is the nearer sample (squared distance 0.1^2 + 0.6^2 against 1).
+  EXPECT_EQ(detail::CrossedPixel(f, b, 0, 2.f, 2.f, 2.9f, 2.6f, d), 2 * 8 + 3);
+  EXPECT_NEAR(d, 0.37f, 1e-6f);
+  // Meeting y = 2.5 first: through (2, 3).
+  EXPECT_EQ(detail::CrossedPixel(f, b, 0, 2.f, 2.f, 2.6f, 2.9f, d), 3 * 8 + 2);
+  // Backwards (to (2, 2) from (3, 3)), meeting x = 2.5 first: through (2, 3).
+  EXPECT_EQ(detail::CrossedPixel(f, b, 0, 3.f, 3.f, 2.1f, 2.4f, d), 3 * 8 + 2);
+  EXPECT_NEAR(d, 0.37f, 1e-6f);
+  // The step's start nearer (0.4625 against 1.6925): the index complemented.
+  EXPECT_EQ(detail::CrossedPixel(f, b, 0, 2.4f, 2.45f, 3.3f, 2.95f, d), ~(3 * 8 + 2));
+  EXPECT_NEAR(d, 0.4625f, 1e-6f);
+  // Exactly through the corner, a step within a row, a step within a pixel: none.
+  EXPECT_EQ(detail::CrossedPixel(f, b, 0, 2.f, 2.f, 2.75f, 2.75f, d), sink);
+  EXPECT_EQ(detail::CrossedPixel(f, b, 0, 2.f, 2.f, 2.9f, 2.2f, d), sink);
+  EXPECT_EQ(detail::CrossedPixel(f, b, 0, 2.f, 2.f, 2.3f, 2.3f, d), sink);
+  // A crossed pixel outside the lane's block goes to the sink.
+  b.PixelX0[0] = 3;
+  b.PixelW[0] = 5;
+  EXPECT_EQ(detail::CrossedPixel(f, b, 0, 2.f, 2.f, 2.6f, 2.9f, d), 5 * 8);
+  // Periodic: the crossed pixel wraps into the window like a sample's pixel.
+  detail::FieldStepper<LICVectorMode::Velocity, LICBoundary::Periodic> periodic(
+    8, 8, none.data(), none.data(), 1.f, true, 0, 0);
+  b.PixelX0[0] = 0;
+  b.PixelW[0] = 8;
+  EXPECT_EQ(detail::CrossedPixel(periodic, b, 0, 7.f, 2.f, 7.9f, 2.6f, d), 2 * 8 + 0);
 }
 
 TEST(LICCore, VectorTracersGiveTheSameBitsAsThePortableOne)
