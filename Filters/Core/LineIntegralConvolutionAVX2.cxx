@@ -396,7 +396,7 @@ inline void Move(const Window8& w, Group8& g, __m256 ok, __m256 dx, __m256 dy, b
 
 /// FieldStepper::Advance for the live lanes of G groups, each phase for every group before
 /// the next, so that their chains of dependent lookups are in flight together (see
-/// LineIntegralConvolutionAVX512.cxx); group i records in the ring row at + 8 i.
+/// LineIntegralConvolutionAVX512.cxx); group i records in Group(ring, i).
 template <LICVectorMode Mode, LICBoundary Bound, LICIntegrator Integrator, int G>
 inline void Advance(
   const Window8& w, Group8* g, bool recordPixels, const float* coverage, const RingRow8& ring)
