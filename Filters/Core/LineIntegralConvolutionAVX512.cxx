@@ -264,9 +264,10 @@ inline RingRow16 Columns(const LICTraceBatch& b, int row, int first)
   return { b.Tex + at, b.Pixel + at, b.Distance + at, b.CrossedPixel + at, b.CrossedDistance + at };
 }
 
-inline RingRow16 NextGroup(const RingRow16& r)
+inline RingRow16 Group(const RingRow16& r, int i)
 {
-  return { r.Tex + 16, r.Pixel + 16, r.Distance + 16, r.CrossedPixel + 16, r.CrossedDistance + 16 };
+  return { r.Tex + 16 * i, r.Pixel + 16 * i, r.Distance + 16 * i, r.CrossedPixel + 16 * i,
+    r.CrossedDistance + 16 * i };
 }
 
 /// The index in the lanes' blocks of a pixel at global (gi, gj), or the sink, and whether
@@ -384,7 +385,7 @@ inline void Move(const Window16& w, Group16& g, __mmask16 ok, __m512 dx, __m512 
 }
 
 /// FieldStepper::Advance for the live lanes of G groups, each phase for all before the
-/// next (see the top of this file); group 0 records in `ring`, group 1 in the next columns.
+/// next (see the top of this file); group i records in Group(ring, i).
 template <LICVectorMode Mode, LICBoundary Bound, LICIntegrator Integrator, int G>
 inline void Advance(
   const Window16& w, Group16* g, bool recordPixels, const float* coverage, const RingRow16& ring)
@@ -437,7 +438,7 @@ inline void Advance(
   }
   for (int i = 0; i < G; ++i)
   {
-    Move<Bound>(w, g[i], ok[i], dx[i], dy[i], recordPixels, coverage, i ? NextGroup(ring) : ring);
+    Move<Bound>(w, g[i], ok[i], dx[i], dy[i], recordPixels, coverage, Group(ring, i));
   }
 }
 
