@@ -25,17 +25,29 @@ highest. `--sizes 962x642 --kernels 21` restricts it to the issue's case.
 on two threads and on one, Euler reuse on two), so each ratio compares runs a fraction of
 a second apart. It prints the median ratio, how many pairs reach 4x, the ratio of the
 best runs, and ours two threads / one thread: near 2 when the host gives this process
-both cores, near 1 when another guest is using one.
+both cores, near 1 when another guest is using one. `--csv FILE` appends every pair's
+times to FILE (one row per pair, with the time of the run), so that runs spread over
+hours can be pooled: `--summarize FILE...` prints, over all their pairs, the median
+ratio rlic / ours per configuration with a bootstrap 95 % interval (resampling runs),
+the throughput ratio (rlic's total time over ours), the share of pairs at 4x or more,
+and the range of the runs' medians.
 """
 import argparse
+import csv
+import os
 import statistics
 import time
 
 import numpy as np
-from vtkmodules.util import numpy_support
-from vtkmodules.vtkCommonDataModel import vtkImageData
 
-from accentpencil import vtkLineIntegralConvolution
+missing = None  # --summarize needs neither VTK nor our package
+try:
+    from vtkmodules.util import numpy_support
+    from vtkmodules.vtkCommonDataModel import vtkImageData
+
+    from accentpencil import vtkLineIntegralConvolution
+except ImportError as error:
+    missing = error
 
 try:
     import rlic
@@ -72,13 +84,16 @@ def vortex_image(width, height):
     return u, v, image
 
 
-def pairs(count, width, height, kernel):
+CONFIGURATIONS = ("RK2 2 th", "RK2 1 th", "Euler 2 th")
+
+
+def pairs(count, width, height, kernel, csv_path=None):
     """--pairs: rlic and ours in turn, one run each, `count` times."""
     u, v, image = vortex_image(width, height)
     texture = np.random.default_rng(0).random((height, width), dtype=np.float32)
     weights = np.ones(kernel, dtype=np.float32)
     runs = {"rlic": lambda: rlic.convolve(texture, u, v, kernel=weights)}
-    for name, integrator, threads in (("RK2 2 th", 1, 2), ("RK2 1 th", 1, 1), ("Euler 2 th", 0, 2)):
+    for name, integrator, threads in zip(CONFIGURATIONS, (1, 1, 0), (2, 1, 2)):
         lic = vtkLineIntegralConvolution()
         lic.SetInputData(image)
         lic.SetKernelHalfLength(kernel // 2)
@@ -98,7 +113,7 @@ def pairs(count, width, height, kernel):
           f"and rlic / ours per pair")
     print(f"  {'rlic 0.5 (1 thread, nearest pixel)':44s} {statistics.median(times['rlic']):7.1f}"
           f" {min(times['rlic']):7.1f}")
-    for name in ("RK2 2 th", "RK2 1 th", "Euler 2 th"):
+    for name in CONFIGURATIONS:
         r = [a / b for a, b in zip(times["rlic"], times[name])]
         print(f"  {'AccentPencil ' + name + ' bilinear, reuse':44s} "
               f"{statistics.median(times[name]):7.1f} {min(times[name]):7.1f}   ratio median "
@@ -109,6 +124,47 @@ def pairs(count, width, height, kernel):
     print(f"  ours 2 th / 1 th per pair: median {statistics.median(scaling):4.2f}x; pairs with "
           f">= 1.6x (both cores free): {len(both)}/{count}"
           + (f", their RK2 2 th ratio median {statistics.median(both):4.2f}x" if both else ""))
+    if csv_path:
+        new_file = not os.path.exists(csv_path)
+        stamp = time.strftime("%Y-%m-%dT%H:%M:%S")
+        with open(csv_path, "a", newline="") as f:
+            out = csv.writer(f)
+            if new_file:
+                out.writerow(["run", "size", "kernel", "pair", "rlic_ms"]
+                             + [name.replace(" ", "_") + "_ms" for name in CONFIGURATIONS])
+            for i in range(count):
+                out.writerow([stamp, f"{width}x{height}", kernel, i, f"{times['rlic'][i]:.3f}"]
+                             + [f"{times[name][i]:.3f}" for name in CONFIGURATIONS])
+
+
+def summarize(paths):
+    """--summarize: pool the pairs of --csv files, per image size and kernel."""
+    rows = []
+    for path in paths:
+        with open(path, newline="") as f:
+            rows += list(csv.DictReader(f))
+    rng = np.random.default_rng(0)
+    for case in sorted({(row["size"], row["kernel"]) for row in rows}):
+        chosen = [row for row in rows if (row["size"], row["kernel"]) == case]
+        runs = sorted({row["run"] for row in chosen})
+        print(f"{case[0]}, box {case[1]}: {len(chosen)} pairs in {len(runs)} runs, "
+              f"{runs[0]} to {runs[-1]}; rlic / ours per pair")
+        for name in CONFIGURATIONS:
+            key = name.replace(" ", "_") + "_ms"
+            by_run = [np.array([float(row["rlic_ms"]) / float(row[key])
+                                for row in chosen if row["run"] == run]) for run in runs]
+            r = np.concatenate(by_run)
+            # The interval resamples whole runs: the pairs of a run share the host's state.
+            boot = [np.median(np.concatenate([by_run[i] for i in picks]))
+                    for picks in rng.integers(len(runs), size=(2000, len(runs)))]
+            medians = sorted(float(np.median(x)) for x in by_run)
+            # Throughput proper: all the pixels over all the time, i.e. total time / total.
+            throughput = (sum(float(row["rlic_ms"]) for row in chosen)
+                          / sum(float(row[key]) for row in chosen))
+            print(f"  {name:10s} median {np.median(r):4.2f}x (95 % {np.percentile(boot, 2.5):4.2f}"
+                  f"-{np.percentile(boot, 97.5):4.2f}), throughput {throughput:4.2f}x, "
+                  f"pairs >= 4x {np.mean(r >= 4):4.0%}, run medians {medians[0]:4.2f}-"
+                  f"{medians[-1]:4.2f}x, {sum(m >= 4 for m in medians)}/{len(medians)} runs >= 4x")
 
 
 def row(what, width, height, kernel, timing, ratio=None):
@@ -126,7 +182,14 @@ def main():
     parser.add_argument("--sizes", default="962x642,1024x1024")
     parser.add_argument("--kernels", default="11,21,41,81")
     parser.add_argument("--pairs", type=int, default=0, help="single runs in turn, see above")
+    parser.add_argument("--csv", help="with --pairs: append each pair's times to this file")
+    parser.add_argument("--summarize", nargs="+", metavar="CSV", help="pool --csv files")
     args = parser.parse_args()
+    if args.summarize:
+        summarize(args.summarize)
+        return
+    if missing:
+        raise SystemExit(f"{missing}: set PYTHONPATH to the build's Python package (see above)")
     sizes = [tuple(int(n) for n in size.split("x")) for size in args.sizes.split(",")]
     kernels = [int(k) for k in args.kernels.split(",")]
     print(f"vtkLineIntegralConvolution tracer on this CPU: "
@@ -137,7 +200,7 @@ def main():
             return
         for width, height in sizes:
             for kernel in kernels:
-                pairs(args.pairs, width, height, kernel)
+                pairs(args.pairs, width, height, kernel, args.csv)
         return
     ratios = {}  # (size, kernel, configuration) -> rlic / ours per round
     for _ in range(args.rounds):

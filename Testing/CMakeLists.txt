@@ -44,6 +44,10 @@ add_test(NAME Python.NumpyDrawingExample
 add_test(NAME Python.FlowExample
   COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Examples/Python/flow_lic.py"
           -o "${CMAKE_BINARY_DIR}/Testing/Temporary/flow_lic.png")
+# The benchmark's pooling of paired runs against rlic, which the README's verdict uses.
+add_test(NAME Python.CompareRlicSummary
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_compare_rlic_summary.py")
+set_tests_properties(Python.CompareRlicSummary PROPERTIES TIMEOUT 60)
 find_program(PVPYTHON_EXECUTABLE pvpython REQUIRED)
 find_program(PVBATCH_EXECUTABLE pvbatch REQUIRED)
 add_test(NAME ParaView.PluginInPvpython

@@ -1,0 +1,68 @@
+"""compare_rlic.py --summarize pools the pairs of --csv files correctly.
+
+The speed verdict in the README rests on these pooled figures, so they are checked on
+made-up pairs whose answers are known: per-pair ratios rlic / ours, their median, the
+throughput ratio (total time over total time), the runs at 4x, one summary per image size
+and kernel. Needs neither rlic nor the built package.
+"""
+import csv
+import os
+import re
+import subprocess
+import sys
+import tempfile
+import unittest
+
+SCRIPT = os.path.join(os.path.dirname(__file__), "..", "..", "Benchmarks", "compare_rlic.py")
+HEADER = ["run", "size", "kernel", "pair", "rlic_ms", "RK2_2_th_ms", "RK2_1_th_ms", "Euler_2_th_ms"]
+
+
+def summarize(rows):
+    with tempfile.TemporaryDirectory() as tmp:
+        path = os.path.join(tmp, "pairs.csv")
+        with open(path, "w", newline="") as f:
+            out = csv.writer(f)
+            out.writerow(HEADER)
+            out.writerows(rows)
+        done = subprocess.run([sys.executable, SCRIPT, "--summarize", path],
+                              capture_output=True, text=True, check=True)
+    return done.stdout
+
+
+def figures(text, name):
+    line = next(line for line in text.splitlines() if line.strip().startswith(name))
+    median, low, high, throughput = (float(x) for x in re.search(
+        r"median ([\d.]+)x \(95 % ([\d.]+)-([\d.]+)\), throughput ([\d.]+)x", line).groups())
+    runs = tuple(int(x) for x in re.search(r"(\d+)/(\d+) runs >= 4x", line).groups())
+    share = int(re.search(r"pairs >= 4x +(\d+)%", line).group(1))
+    return median, low, high, throughput, share, runs
+
+
+class SummaryTest(unittest.TestCase):
+    def test_pooled_figures(self):
+        # Run A: ours 5x faster in every pair; run B: 2x. RK2 1 th is 1x throughout.
+        rows = [["A", "962x642", 21, i, 100, 20, 100, 25] for i in range(3)]
+        rows += [["B", "962x642", 21, i, 100, 50, 100, 25] for i in range(3)]
+        median, low, high, throughput, share, runs = figures(summarize(rows), "RK2 2 th")
+        self.assertAlmostEqual(median, 3.5, places=2)  # median of 5, 5, 5, 2, 2, 2
+        self.assertAlmostEqual(throughput, 600 / 210, places=2)  # not the mean ratio, 3.5
+        self.assertEqual(share, 50)
+        self.assertEqual(runs, (1, 2))
+        # Resampling whole runs: all A (5x), all B (2x) or a mix.
+        self.assertAlmostEqual(low, 2.0, places=2)
+        self.assertAlmostEqual(high, 5.0, places=2)
+        self.assertEqual(figures(summarize(rows), "Euler 2 th")[:2], (4.0, 4.0))
+
+    def test_cases_apart(self):
+        rows = [["A", "962x642", 21, 0, 100, 20, 100, 25],
+                ["A", "1024x1024", 21, 0, 100, 50, 100, 25]]
+        # One section per case, each headed "<size>, box <kernel>: ...".
+        parts = re.split(r"^(\S+), box \d+:", summarize(rows), flags=re.M)[1:]
+        sections = dict(zip(parts[0::2], parts[1::2]))
+        self.assertEqual(sorted(sections), ["1024x1024", "962x642"])
+        self.assertAlmostEqual(figures(sections["962x642"], "RK2 2 th")[0], 5.0, places=2)
+        self.assertAlmostEqual(figures(sections["1024x1024"], "RK2 2 th")[0], 2.0, places=2)
+
+
+if __name__ == "__main__":
+    unittest.main()
