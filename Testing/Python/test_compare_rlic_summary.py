@@ -53,6 +53,18 @@ class SummaryTest(unittest.TestCase):
         self.assertAlmostEqual(high, 5.0, places=2)
         self.assertEqual(figures(summarize(rows), "Euler 2 th")[:2], (4.0, 4.0))
 
+    def test_interval_resamples_runs(self):
+        # Three runs of ten pairs, at 5x, 2x and 3x: drawing three runs often gives two
+        # of the 5x run (median 5x) or two of the 2x run (2x). Drawing 30 pairs instead
+        # would leave the median at 3x nearly always: too narrow for runs whose pairs
+        # share the host's state.
+        rows = [[run, "962x642", 21, i, 100, ours, 100, 25]
+                for run, ours in (("A", 20), ("B", 50), ("C", 100 / 3)) for i in range(10)]
+        median, low, high = figures(summarize(rows), "RK2 2 th")[:3]
+        self.assertAlmostEqual(median, 3.0, places=2)
+        self.assertAlmostEqual(low, 2.0, places=2)
+        self.assertAlmostEqual(high, 5.0, places=2)
+
     def test_cases_apart(self):
         rows = [["A", "962x642", 21, 0, 100, 20, 100, 25],
                 ["A", "1024x1024", 21, 0, 100, 50, 100, 25]]
