@@ -84,7 +84,9 @@ def vortex_image(width, height):
     return u, v, image
 
 
-CONFIGURATIONS = ("RK2 2 th", "RK2 1 th", "Euler 2 th")
+# Ours in --pairs: name, integrator (0 Euler, 1 RK2), threads; all with streamline reuse.
+CONFIGURATIONS = (("RK2 2 th", 1, 2), ("RK2 1 th", 1, 1), ("Euler 2 th", 0, 2))
+NAMES = tuple(name for name, _, _ in CONFIGURATIONS)
 
 
 def pairs(count, width, height, kernel, csv_path=None):
@@ -93,7 +95,7 @@ def pairs(count, width, height, kernel, csv_path=None):
     texture = np.random.default_rng(0).random((height, width), dtype=np.float32)
     weights = np.ones(kernel, dtype=np.float32)
     runs = {"rlic": lambda: rlic.convolve(texture, u, v, kernel=weights)}
-    for name, integrator, threads in zip(CONFIGURATIONS, (1, 1, 0), (2, 1, 2)):
+    for name, integrator, threads in CONFIGURATIONS:
         lic = vtkLineIntegralConvolution()
         lic.SetInputData(image)
         lic.SetKernelHalfLength(kernel // 2)
@@ -113,7 +115,7 @@ def pairs(count, width, height, kernel, csv_path=None):
           f"and rlic / ours per pair")
     print(f"  {'rlic 0.5 (1 thread, nearest pixel)':44s} {statistics.median(times['rlic']):7.1f}"
           f" {min(times['rlic']):7.1f}")
-    for name in CONFIGURATIONS:
+    for name in NAMES:
         r = [a / b for a, b in zip(times["rlic"], times[name])]
         print(f"  {'AccentPencil ' + name + ' bilinear, reuse':44s} "
               f"{statistics.median(times[name]):7.1f} {min(times[name]):7.1f}   ratio median "
@@ -131,10 +133,10 @@ def pairs(count, width, height, kernel, csv_path=None):
             out = csv.writer(f)
             if new_file:
                 out.writerow(["run", "size", "kernel", "pair", "rlic_ms"]
-                             + [name.replace(" ", "_") + "_ms" for name in CONFIGURATIONS])
+                             + [name.replace(" ", "_") + "_ms" for name in NAMES])
             for i in range(count):
                 out.writerow([stamp, f"{width}x{height}", kernel, i, f"{times['rlic'][i]:.3f}"]
-                             + [f"{times[name][i]:.3f}" for name in CONFIGURATIONS])
+                             + [f"{times[name][i]:.3f}" for name in NAMES])
 
 
 def summarize(paths):
@@ -149,7 +151,7 @@ def summarize(paths):
         runs = sorted({row["run"] for row in chosen})
         print(f"{case[0]}, box {case[1]}: {len(chosen)} pairs in {len(runs)} runs, "
               f"{runs[0]} to {runs[-1]}; rlic / ours per pair")
-        for name in CONFIGURATIONS:
+        for name in NAMES:
             key = name.replace(" ", "_") + "_ms"
             by_run = [np.array([float(row["rlic_ms"]) / float(row[key])
                                 for row in chosen if row["run"] == run]) for run in runs]
@@ -158,7 +160,8 @@ def summarize(paths):
             boot = [np.median(np.concatenate([by_run[i] for i in picks]))
                     for picks in rng.integers(len(runs), size=(2000, len(runs)))]
             medians = sorted(float(np.median(x)) for x in by_run)
-            # Throughput proper: all the pixels over all the time, i.e. total time / total.
+            # Throughput proper: every pair does the same pixels, so it is rlic's total time
+            # over ours (not the mean of the ratios).
             throughput = (sum(float(row["rlic_ms"]) for row in chosen)
                           / sum(float(row[key]) for row in chosen))
             print(f"  {name:10s} median {np.median(r):4.2f}x (95 % {np.percentile(boot, 2.5):4.2f}"
