@@ -186,7 +186,6 @@ struct BatchTracer
     , Distance(Tex.size())
     , CrossedDistance(Tex.size())
     , Pixel(Tex.size())
-    , CrossedPixel(Tex.size())
     , Kind(kind)
   {
     Batch.MaxSteps = maxSteps;
@@ -194,7 +193,6 @@ struct BatchTracer
     Batch.Distance = Distance.data();
     Batch.Pixel = Pixel.data();
     Batch.CrossedDistance = CrossedDistance.data();
-    Batch.CrossedPixel = CrossedPixel.data();
     const float inf = std::numeric_limits<float>::infinity();
     for (int l = 0; l < LICTraceBatch::Lanes; ++l)
     {
@@ -242,7 +240,7 @@ struct BatchTracer
   }
 
   std::vector<float> Tex, Distance, CrossedDistance; ///< the ring (see LICTraceBatch)
-  std::vector<int> Pixel, CrossedPixel;
+  std::vector<int> Pixel;
   LICTraceBatch Batch;
   LICTracer Kind; ///< one this CPU has (see ResolveTracer)
 };
@@ -370,7 +368,7 @@ struct LICPass
     std::vector<int> Count;
     std::vector<float> Best;
     /// Per half (0 forward, 1 backward), in the order traced, the steps that crossed a
-    /// pixel of the tile without a sample in it (LICTraceBatch's CrossedPixel): the step's
+    /// pixel of the tile without a sample in it (CrossedPixel in LICTraceBatch): the step's
     /// number k (it ends at sample c + k or c - k), the pixel (complemented if the step's
     /// start is the nearer sample) and the squared distance.
     struct Crossings
@@ -400,6 +398,8 @@ struct LICPass
     // the same, with more memory in the caches; 0.75x: 84 %).
     constexpr int Slots = Lanes;
     const int T = LICReuseTileSize;
+    static_assert(LICReuseTileSize * LICReuseTileSize < LICMaxBlockPixels,
+      "a tile and its sink are a tracer's block (LICTraceBatch)");
     const int tx0 = FloorDiv(win.OriginX + region.X0, T);
     const int tx1 = FloorDiv(win.OriginX + region.X1 - 1, T) + 1;
     const int ty0 = FloorDiv(win.OriginY + region.Y0, T);
@@ -656,7 +656,7 @@ struct LICPass
       [&](int k, int index)
       {
         const float t = batch.Tex[index];
-        pixel[k * step] = batch.Pixel[index];
+        pixel[k * step] = NearestOf(batch.Pixel[index]);
         distance[k * step] = batch.Distance[index];
         const bool ok = Finite || std::isfinite(t);
         // + (-t) is - t exactly: both halves round as a sum outward from the seed.
@@ -679,7 +679,7 @@ struct LICPass
     batch.ForEachSample(lane,
       [&](int k, int index)
       {
-        const int code = batch.CrossedPixel[index];
+        const int code = CrossedOf(batch.Pixel[index]);
         crossedStep[kept] = k;
         crossedPixel[kept] = code;
         crossedDistance[kept] = batch.CrossedDistance[index];

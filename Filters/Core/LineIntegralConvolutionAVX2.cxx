@@ -251,22 +251,27 @@ inline void Lookup(const Window8& w, const Group8& g, __m256 f, __m256 kx, __m25
 struct RingRow8
 {
   float* Tex;
-  int* Pixel;
+  int* Pixel; ///< PackPixels(nearest, crossed)
   float* Distance;
-  int* CrossedPixel;
   float* CrossedDistance;
 };
 
 inline RingRow8 Columns(const LICTraceBatch& b, int row, int first)
 {
   const int at = row * LICTraceBatch::Lanes + first;
-  return { b.Tex + at, b.Pixel + at, b.Distance + at, b.CrossedPixel + at, b.CrossedDistance + at };
+  return { b.Tex + at, b.Pixel + at, b.Distance + at, b.CrossedDistance + at };
+}
+
+/// PackPixels, lane by lane.
+inline __m256i PackPixels(__m256i nearest, __m256i crossed)
+{
+  return _mm256_or_si256(
+    _mm256_slli_epi32(crossed, 16), _mm256_and_si256(nearest, _mm256_set1_epi32(0xFFFF)));
 }
 
 inline RingRow8 Group(const RingRow8& r, int i)
 {
-  return { r.Tex + 8 * i, r.Pixel + 8 * i, r.Distance + 8 * i, r.CrossedPixel + 8 * i,
-    r.CrossedDistance + 8 * i };
+  return { r.Tex + 8 * i, r.Pixel + 8 * i, r.Distance + 8 * i, r.CrossedDistance + 8 * i };
 }
 
 /// The nearest pixel centre, floor(x + 0.5).
@@ -370,12 +375,11 @@ inline void Move(const Window8& w, Group8& g, __m256 ok, __m256 dx, __m256 dy, b
     const __m256 ey = _mm256_sub_ps(g.Y, _mm256_cvtepi32_ps(gj));
     const __m256 d = _mm256_add_ps(_mm256_mul_ps(ex, ex), _mm256_mul_ps(ey, ey));
     __m256 crossedDistance;
-    _mm256_maskstore_epi32(
-      ring.CrossedPixel, goi, Crossed<Bound>(w, g, x0, y0, g.X, g.Y, gi, gj, crossedDistance));
+    const __m256i crossed = Crossed<Bound>(w, g, x0, y0, g.X, g.Y, gi, gj, crossedDistance);
     _mm256_maskstore_ps(ring.CrossedDistance, goi, crossedDistance);
     __m256i inside;
     const __m256i q = BlockIndex<Bound>(w, g, gi, gj, inside);
-    _mm256_maskstore_epi32(ring.Pixel, goi, q);
+    _mm256_maskstore_epi32(ring.Pixel, goi, PackPixels(q, crossed));
     _mm256_maskstore_ps(ring.Distance, goi, d);
     if (coverage)
     {

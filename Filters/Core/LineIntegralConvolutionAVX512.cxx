@@ -252,22 +252,27 @@ inline void Lookup(const Window16& w, const Group16& g, __m512 f, __m512 kx, __m
 struct RingRow16
 {
   float* Tex;
-  int* Pixel;
+  int* Pixel; ///< PackPixels(nearest, crossed)
   float* Distance;
-  int* CrossedPixel;
   float* CrossedDistance;
 };
 
 inline RingRow16 Columns(const LICTraceBatch& b, int row, int first)
 {
   const int at = row * LICTraceBatch::Lanes + first;
-  return { b.Tex + at, b.Pixel + at, b.Distance + at, b.CrossedPixel + at, b.CrossedDistance + at };
+  return { b.Tex + at, b.Pixel + at, b.Distance + at, b.CrossedDistance + at };
+}
+
+/// PackPixels, lane by lane.
+inline __m512i PackPixels(__m512i nearest, __m512i crossed)
+{
+  return _mm512_or_si512(
+    _mm512_slli_epi32(crossed, 16), _mm512_and_si512(nearest, _mm512_set1_epi32(0xFFFF)));
 }
 
 inline RingRow16 Group(const RingRow16& r, int i)
 {
-  return { r.Tex + 16 * i, r.Pixel + 16 * i, r.Distance + 16 * i, r.CrossedPixel + 16 * i,
-    r.CrossedDistance + 16 * i };
+  return { r.Tex + 16 * i, r.Pixel + 16 * i, r.Distance + 16 * i, r.CrossedDistance + 16 * i };
 }
 
 /// The index in the lanes' blocks of a pixel at global (gi, gj), or the sink, and whether
@@ -362,12 +367,11 @@ inline void Move(const Window16& w, Group16& g, __mmask16 ok, __m512 dx, __m512 
     const __m512 ey = _mm512_sub_ps(g.Y, _mm512_cvtepi32_ps(gj));
     const __m512 d = _mm512_add_ps(_mm512_mul_ps(ex, ex), _mm512_mul_ps(ey, ey));
     __m512 crossedDistance;
-    _mm512_mask_storeu_epi32(
-      ring.CrossedPixel, go, Crossed<Bound>(w, g, x0, y0, g.X, g.Y, gi, gj, crossedDistance));
+    const __m512i crossed = Crossed<Bound>(w, g, x0, y0, g.X, g.Y, gi, gj, crossedDistance);
     _mm512_mask_storeu_ps(ring.CrossedDistance, go, crossedDistance);
     __mmask16 inside;
     const __m512i q = BlockIndex<Bound>(w, g, gi, gj, inside);
-    _mm512_mask_storeu_epi32(ring.Pixel, go, q);
+    _mm512_mask_storeu_epi32(ring.Pixel, go, PackPixels(q, crossed));
     _mm512_mask_storeu_ps(ring.Distance, go, d);
     if (coverage)
     {

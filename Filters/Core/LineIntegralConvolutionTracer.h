@@ -291,6 +291,26 @@ struct FieldStepper
   }
 };
 
+/// Most pixels a lane's block may have (LICTraceBatch): its indices, the sink and the
+/// complemented ones of CrossedPixel all fit 16 signed bits.
+constexpr int LICMaxBlockPixels = (1 << 15) - 1;
+
+/// A sample's nearest pixel (0 .. LICMaxBlockPixels) in the low 16 bits, the pixel its step
+/// crossed (CrossedPixel: -LICMaxBlockPixels - 1 .. LICMaxBlockPixels) in the high 16.
+inline int PackPixels(int nearest, int crossed)
+{
+  return static_cast<int>(
+    static_cast<std::uint32_t>(crossed) << 16 | (static_cast<std::uint32_t>(nearest) & 0xFFFFu));
+}
+inline int NearestOf(int packed)
+{
+  return packed & 0xFFFF;
+}
+inline int CrossedOf(int packed)
+{
+  return static_cast<std::int16_t>(static_cast<std::uint32_t>(packed) >> 16);
+}
+
 /**
  * Lanes of half-streamlines traced in lockstep, resumable: a caller starts a lane,
  * traces, collects the lanes that ended, starts new ones in their place and traces
@@ -310,8 +330,10 @@ struct FieldStepper
  * block of PixelW[l] x PixelH[l] pixels whose first is global pixel (PixelX0[l],
  * PixelY0[l]), or PixelW[l] * PixelH[l], the block's sink, outside it) and the squared
  * distance to that pixel's centre, and the pixel the step into it crossed without a
- * sample (see CrossedPixel). A caller starting a lane sets First[l] = Row, the ring row
- * written next.
+ * sample (see CrossedPixel) with its distance. The two pixels share one int of Pixel
+ * (PackPixels): one array fewer for the tracer to write and the caller to read, so blocks
+ * have at most LICMaxBlockPixels pixels. A caller starting a lane sets First[l] = Row, the
+ * ring row written next.
  */
 struct LICTraceBatch
 {
@@ -348,12 +370,11 @@ struct LICTraceBatch
   const float* Coverage = nullptr;
   alignas(64) int CoverageOffset[Lanes] = {};
   alignas(64) int Idle[Lanes] = {};
-  /// The ring, MaxSteps * Lanes elements each, owned by the caller (the last four only
+  /// The ring, MaxSteps * Lanes elements each, owned by the caller (the last three only
   /// with RecordPixels).
   float* Tex = nullptr;
-  int* Pixel = nullptr;
+  int* Pixel = nullptr; ///< PackPixels(nearest pixel, crossed pixel)
   float* Distance = nullptr;
-  int* CrossedPixel = nullptr;
   float* CrossedDistance = nullptr;
 
   /// Calls visit(k, index) for the samples k = 1..Steps[lane] of `lane`, where index is
@@ -480,15 +501,14 @@ void TraceLICBatchPortable(const FieldStepper<Mode, Bound>& f, LICTraceBatch& b)
       }
       const int s = ((b.First[l] + b.Steps[l]++) % b.MaxSteps) * Lanes + l;
       b.Tex[s] = f.Texture(cell[l]);
-      if (b.RecordPixels)
-      {
-        b.CrossedPixel[s] = CrossedPixel(f, b, l, b.X[l], b.Y[l], x, y, b.CrossedDistance[s]);
-      }
+      const int crossed =
+        b.RecordPixels ? CrossedPixel(f, b, l, b.X[l], b.Y[l], x, y, b.CrossedDistance[s]) : 0;
       b.X[l] = x;
       b.Y[l] = y;
       if (b.RecordPixels)
       {
-        const int q = b.Pixel[s] = NearestPixel(f, b, l, x, y, b.Distance[s]);
+        const int q = NearestPixel(f, b, l, x, y, b.Distance[s]);
+        b.Pixel[s] = PackPixels(q, crossed);
         if (b.IdleLimit > 0)
         {
           const bool useful = b.Distance[s] < b.Coverage[b.CoverageOffset[l] + q];

@@ -300,6 +300,22 @@ TEST(LICCore, CrossedPixelIsTheCornerADiagonalStepCuts)
   EXPECT_EQ(detail::CrossedPixel(periodic, b, 0, 7.f, 2.f, 7.9f, 2.6f, d), 2 * 8 + 0);
 }
 
+// A sample's nearest and crossed pixels share one int of the tracer's ring: every value
+// either can take (a block's pixels and sink, complemented crossed pixels) comes back.
+TEST(LICCore, PackedPixelsComeBack)
+{
+  const int most = detail::LICMaxBlockPixels;
+  for (const int nearest : { 0, 1, 4095, 4096, most })
+  {
+    for (const int crossed : { 0, 5, 4096, most, ~0, ~4096, ~most })
+    {
+      const int packed = detail::PackPixels(nearest, crossed);
+      EXPECT_EQ(detail::NearestOf(packed), nearest) << nearest << " " << crossed;
+      EXPECT_EQ(detail::CrossedOf(packed), crossed) << nearest << " " << crossed;
+    }
+  }
+}
+
 TEST(LICCore, VectorTracersGiveTheSameBitsAsThePortableOne)
 {
   // The AVX2 and AVX-512 tracers (where the CPU has them) must round exactly like the
