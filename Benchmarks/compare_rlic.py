@@ -26,16 +26,20 @@ on two threads and on one, Euler reuse on two), so each ratio compares runs a fr
 a second apart. It prints the median ratio, how many pairs reach 4x, the ratio of the
 best runs, and ours two threads / one thread: near 2 when the host gives this process
 both cores, near 1 when another guest is using one. `--csv FILE` appends every pair's
-times to FILE (one row per pair, with the time of the run), so that runs spread over
-hours can be pooled: `--summarize FILE...` prints, over all their pairs, the median
-ratio rlic / ours per configuration with a bootstrap 95 % interval (resampling runs),
-the throughput ratio (rlic's total time over ours), the share of pairs at 4x or more,
-and the range of the runs' medians.
+times to FILE (one row per pair, with the time of the run and the commit of this
+checkout, `git describe --dirty`, which build/ is assumed to be built from), so that runs
+spread over hours can be pooled: `--summarize FILE...` prints, over all their pairs, the
+median ratio rlic / ours per configuration with a bootstrap 95 % interval (resampling
+runs), the throughput ratio (rlic's total time over ours), the share of pairs at 4x or
+more, and the range of the runs' medians; then the same for RK2 on two threads per
+commit, over all its runs and split by the host's state: "slow host" runs are those whose
+median one-thread run of ours took twice the pool's best one-thread time or more.
 """
 import argparse
 import csv
 import os
 import statistics
+import subprocess
 import time
 
 import numpy as np
@@ -127,16 +131,54 @@ def pairs(count, width, height, kernel, csv_path=None):
           f">= 1.6x (both cores free): {len(both)}/{count}"
           + (f", their RK2 2 th ratio median {statistics.median(both):4.2f}x" if both else ""))
     if csv_path:
-        new_file = not os.path.exists(csv_path)
+        fields = ["run", "size", "kernel", "pair", "rlic_ms"] + [
+            name.replace(" ", "_") + "_ms" for name in NAMES] + ["code"]
+        if os.path.exists(csv_path):  # go on in the file's own columns
+            with open(csv_path, newline="") as f:
+                fields = next(csv.reader(f))
         stamp = time.strftime("%Y-%m-%dT%H:%M:%S")
+        code = checkout()
         with open(csv_path, "a", newline="") as f:
-            out = csv.writer(f)
-            if new_file:
-                out.writerow(["run", "size", "kernel", "pair", "rlic_ms"]
-                             + [name.replace(" ", "_") + "_ms" for name in NAMES])
+            out = csv.DictWriter(f, fields, extrasaction="ignore")
+            if f.tell() == 0:
+                out.writeheader()
             for i in range(count):
-                out.writerow([stamp, f"{width}x{height}", kernel, i, f"{times['rlic'][i]:.3f}"]
-                             + [f"{times[name][i]:.3f}" for name in NAMES])
+                out.writerow({"run": stamp, "size": f"{width}x{height}", "kernel": kernel,
+                              "pair": i, "rlic_ms": f"{times['rlic'][i]:.3f}", "code": code,
+                              **{name.replace(" ", "_") + "_ms": f"{times[name][i]:.3f}"
+                                 for name in NAMES}})
+
+
+def checkout():
+    """The commit of this script's checkout (what --csv records as the code that ran;
+    build/ is assumed to be built from it), "-dirty" if it has changes; "unknown"
+    without git."""
+    try:
+        return subprocess.run(["git", "describe", "--always", "--dirty"],
+                              cwd=os.path.dirname(os.path.abspath(__file__)),
+                              capture_output=True, text=True, check=True).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown"
+
+
+def pooled(chosen, runs, key, rng):
+    """The pooled figures of configuration `key` over the pairs of `runs`, as one line."""
+    by_run = [np.array([float(row["rlic_ms"]) / float(row[key])
+                        for row in chosen if row["run"] == run]) for run in runs]
+    r = np.concatenate(by_run)
+    # The interval resamples whole runs: the pairs of a run share the host's state.
+    boot = [np.median(np.concatenate([by_run[i] for i in picks]))
+            for picks in rng.integers(len(runs), size=(2000, len(runs)))]
+    medians = sorted(float(np.median(x)) for x in by_run)
+    # Throughput proper: every pair does the same pixels, so it is rlic's total time over
+    # ours (not the mean of the ratios).
+    mine = [row for row in chosen if row["run"] in runs]
+    throughput = (sum(float(row["rlic_ms"]) for row in mine)
+                  / sum(float(row[key]) for row in mine))
+    return (f"median {np.median(r):4.2f}x (95 % {np.percentile(boot, 2.5):4.2f}"
+            f"-{np.percentile(boot, 97.5):4.2f}), throughput {throughput:4.2f}x, "
+            f"pairs >= 4x {np.mean(r >= 4):4.0%}, run medians {medians[0]:4.2f}-"
+            f"{medians[-1]:4.2f}x, {sum(m >= 4 for m in medians)}/{len(medians)} runs >= 4x")
 
 
 def summarize(paths):
@@ -152,22 +194,27 @@ def summarize(paths):
         print(f"{case[0]}, box {case[1]}: {len(chosen)} pairs in {len(runs)} runs, "
               f"{runs[0]} to {runs[-1]}; rlic / ours per pair")
         for name in NAMES:
-            key = name.replace(" ", "_") + "_ms"
-            by_run = [np.array([float(row["rlic_ms"]) / float(row[key])
-                                for row in chosen if row["run"] == run]) for run in runs]
-            r = np.concatenate(by_run)
-            # The interval resamples whole runs: the pairs of a run share the host's state.
-            boot = [np.median(np.concatenate([by_run[i] for i in picks]))
-                    for picks in rng.integers(len(runs), size=(2000, len(runs)))]
-            medians = sorted(float(np.median(x)) for x in by_run)
-            # Throughput proper: every pair does the same pixels, so it is rlic's total time
-            # over ours (not the mean of the ratios).
-            throughput = (sum(float(row["rlic_ms"]) for row in chosen)
-                          / sum(float(row[key]) for row in chosen))
-            print(f"  {name:10s} median {np.median(r):4.2f}x (95 % {np.percentile(boot, 2.5):4.2f}"
-                  f"-{np.percentile(boot, 97.5):4.2f}), throughput {throughput:4.2f}x, "
-                  f"pairs >= 4x {np.mean(r >= 4):4.0%}, run medians {medians[0]:4.2f}-"
-                  f"{medians[-1]:4.2f}x, {sum(m >= 4 for m in medians)}/{len(medians)} runs >= 4x")
+            print(f"  {name:10s} " + pooled(chosen, runs, name.replace(" ", "_") + "_ms", rng))
+        # RK2 on two threads (the issue's case) by the code that ran and by the host's
+        # state, told by our one-thread runs: in its slowest state they take twice their
+        # best time or more (another guest on our core, or memory contended; see the
+        # README), which costs ours more than rlic's chain of dependent lookups.
+        one = "RK2_1_th_ms"
+        best = min(float(row[one]) for row in chosen)
+        slow = {run for run in runs
+                if np.median([float(row[one]) for row in chosen if row["run"] == run])
+                >= 2 * best}
+        print(f"  RK2 2 th by code and host state (slow: the run's median RK2 1 th took "
+              f">= 2x the best, {best:.1f} ms):")
+        code_of = {row["run"]: row.get("code") or "unknown" for row in chosen}
+        codes = sorted(set(code_of.values()),
+                       key=lambda code: min(run for run in runs if code_of[run] == code))
+        for code in codes:
+            mine = [run for run in runs if code_of[run] == code]
+            for state, group in (("all", mine), ("slow host", [r for r in mine if r in slow]),
+                                 ("other", [r for r in mine if r not in slow])):
+                line = pooled(chosen, group, "RK2_2_th_ms", rng) if group else "no run"
+                print(f"    {code:12s} {state:9s} {len(group):3d} runs: {line}")
 
 
 def row(what, width, height, kernel, timing, ratio=None):

@@ -17,12 +17,12 @@ SCRIPT = os.path.join(os.path.dirname(__file__), "..", "..", "Benchmarks", "comp
 HEADER = ["run", "size", "kernel", "pair", "rlic_ms", "RK2_2_th_ms", "RK2_1_th_ms", "Euler_2_th_ms"]
 
 
-def summarize(rows):
+def summarize(rows, header=HEADER):
     with tempfile.TemporaryDirectory() as tmp:
         path = os.path.join(tmp, "pairs.csv")
         with open(path, "w", newline="") as f:
             out = csv.writer(f)
-            out.writerow(HEADER)
+            out.writerow(header)
             out.writerows(rows)
         done = subprocess.run([sys.executable, SCRIPT, "--summarize", path],
                               capture_output=True, text=True, check=True)
@@ -30,7 +30,9 @@ def summarize(rows):
 
 
 def figures(text, name):
-    line = next(line for line in text.splitlines() if line.strip().startswith(name))
+    """The figures of the first line that starts with `name` (words apart by blanks)."""
+    words = name.split()
+    line = next(line for line in text.splitlines() if line.split()[:len(words)] == words)
     median, low, high, throughput = (float(x) for x in re.search(
         r"median ([\d.]+)x \(95 % ([\d.]+)-([\d.]+)\), throughput ([\d.]+)x", line).groups())
     runs = tuple(int(x) for x in re.search(r"(\d+)/(\d+) runs >= 4x", line).groups())
@@ -74,6 +76,31 @@ class SummaryTest(unittest.TestCase):
         self.assertEqual(sorted(sections), ["1024x1024", "962x642"])
         self.assertAlmostEqual(figures(sections["962x642"], "RK2 2 th")[0], 5.0, places=2)
         self.assertAlmostEqual(figures(sections["1024x1024"], "RK2 2 th")[0], 2.0, places=2)
+
+    def test_by_code_and_host_state(self):
+        # Code "old": run A in a slow host state (our one thread at 100 ms, twice the best
+        # pair's 50 ms) at 2x, run B at 5x; code "new": run C slow at 4x. Rows without a
+        # code (files from before the column) count as "unknown".
+        rows = [["A", "962x642", 21, i, 100, 50, 100, 25, "old"] for i in range(3)]
+        rows += [["B", "962x642", 21, i, 100, 20, 50, 25, "old"] for i in range(3)]
+        rows += [["C", "962x642", 21, i, 100, 25, 110, 25, "new"] for i in range(3)]
+        text = summarize(rows, HEADER + ["code"])
+        self.assertIn("best, 50.0 ms", text)
+        self.assertEqual(figures(text, "old all")[5], (1, 2))
+        slow = figures(text, "old slow host")
+        self.assertAlmostEqual(slow[0], 2.0, places=2)
+        self.assertEqual(slow[5], (0, 1))
+        self.assertAlmostEqual(figures(text, "old other")[0], 5.0, places=2)
+        self.assertAlmostEqual(figures(text, "new slow host")[0], 4.0, places=2)
+        self.assertIn(["new", "other", "0", "runs:", "no", "run"],
+                      [line.split() for line in text.splitlines()])
+        # The code's order is that of its first run; the pooled line over all codes is
+        # unchanged by the split.
+        starts = [line.split()[:2] for line in text.splitlines()]
+        self.assertLess(starts.index(["old", "all"]), starts.index(["new", "all"]))
+        self.assertAlmostEqual(figures(text, "RK2 2 th")[0], 4.0, places=2)
+        self.assertEqual(figures(summarize([row[:-1] for row in rows]), "unknown all")[5],
+                         (2, 3))
 
 
 if __name__ == "__main__":
