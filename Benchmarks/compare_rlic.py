@@ -26,14 +26,15 @@ on two threads and on one, Euler reuse on two), so each ratio compares runs a fr
 a second apart. It prints the median ratio, how many pairs reach 4x, the ratio of the
 best runs, and ours two threads / one thread: near 2 when the host gives this process
 both cores, near 1 when another guest is using one. `--csv FILE` appends every pair's
-times to FILE (one row per pair, with the time of the run and the commit of this
-checkout, `git describe --dirty`, which build/ is assumed to be built from), so that runs
-spread over hours can be pooled: `--summarize FILE...` prints, over all their pairs, the
-median ratio rlic / ours per configuration with a bootstrap 95 % interval (resampling
-runs), the throughput ratio (rlic's total time over ours), the share of pairs at 4x or
-more, and the range of the runs' medians; then the same for RK2 on two threads per
-commit, over all its runs and split by the host's state: "slow host" runs are those whose
-median one-thread run of ours took twice the pool's best one-thread time or more.
+times to FILE (one row per pair, with the time of the run and the code that ran: the
+last commit that changed the library's sources, which build/ is assumed to be built
+from), so that runs spread over hours can be pooled: `--summarize FILE...` prints, over
+all their pairs, the median ratio rlic / ours per configuration with a bootstrap 95 %
+interval (resampling runs), the throughput ratio (rlic's total time over ours), the share
+of pairs at 4x or more, and the range of the runs' medians; then the same for RK2 on two
+threads per code, over all its runs and split by the host's state: "slow host" runs are
+those whose median one-thread run of ours took twice the pool's best one-thread time or
+more.
 """
 import argparse
 import csv
@@ -150,13 +151,17 @@ def pairs(count, width, height, kernel, csv_path=None):
 
 
 def checkout():
-    """The commit of this script's checkout (what --csv records as the code that ran;
-    build/ is assumed to be built from it), "-dirty" if it has changes; "unknown"
-    without git."""
+    """The code that ran, as --csv records it: the last commit of this checkout that
+    changed the library's sources (Filters/, the top-level CMakeLists.txt), "-dirty" if
+    they have changes; build/ is assumed to be built from them. "unknown" without git."""
+    here = os.path.dirname(os.path.abspath(__file__))
+    paths = ["--", "../Filters", "../CMakeLists.txt"]
     try:
-        return subprocess.run(["git", "describe", "--always", "--dirty"],
-                              cwd=os.path.dirname(os.path.abspath(__file__)),
-                              capture_output=True, text=True, check=True).stdout.strip()
+        def git(*args):
+            return subprocess.run(["git", *args, *paths], cwd=here, capture_output=True,
+                                  text=True, check=True).stdout.strip()
+        return git("log", "-1", "--format=%h") + ("-dirty" if git("status", "--porcelain")
+                                                  else "")
     except (OSError, subprocess.CalledProcessError):
         return "unknown"
 
