@@ -3,7 +3,8 @@
 The speed verdict in the README rests on these pooled figures, so they are checked on
 made-up pairs whose answers are known: per-pair ratios rlic / ours, their median, the
 throughput ratio (total time over total time), the runs at 4x, one summary per image size
-and kernel. Needs neither rlic nor the built package.
+and kernel, and the split of RK2 on two threads by code and host state. Needs neither
+rlic nor the built package.
 """
 import csv
 import os
