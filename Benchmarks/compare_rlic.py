@@ -166,10 +166,11 @@ def checkout():
         return "unknown"
 
 
-def pooled(chosen, runs, key, rng):
-    """The pooled figures of configuration `key` over the pairs of `runs`, as one line."""
-    by_run = [np.array([float(row["rlic_ms"]) / float(row[key])
-                        for row in chosen if row["run"] == run]) for run in runs]
+def pooled(pairs_of, runs, key, rng):
+    """The pooled figures of configuration `key` over the pairs of `runs` (pairs_of[run]:
+    that run's rows), as one line."""
+    by_run = [np.array([float(row["rlic_ms"]) / float(row[key]) for row in pairs_of[run]])
+              for run in runs]
     r = np.concatenate(by_run)
     # The interval resamples whole runs: the pairs of a run share the host's state.
     boot = [np.median(np.concatenate([by_run[i] for i in picks]))
@@ -177,7 +178,7 @@ def pooled(chosen, runs, key, rng):
     medians = sorted(float(np.median(x)) for x in by_run)
     # Throughput proper: every pair does the same pixels, so it is rlic's total time over
     # ours (not the mean of the ratios).
-    mine = [row for row in chosen if row["run"] in runs]
+    mine = [row for run in runs for row in pairs_of[run]]
     throughput = (sum(float(row["rlic_ms"]) for row in mine)
                   / sum(float(row[key]) for row in mine))
     return (f"median {np.median(r):4.2f}x (95 % {np.percentile(boot, 2.5):4.2f}"
@@ -194,31 +195,30 @@ def summarize(paths):
             rows += list(csv.DictReader(f))
     rng = np.random.default_rng(0)
     for case in sorted({(row["size"], row["kernel"]) for row in rows}):
-        chosen = [row for row in rows if (row["size"], row["kernel"]) == case]
-        runs = sorted({row["run"] for row in chosen})
-        print(f"{case[0]}, box {case[1]}: {len(chosen)} pairs in {len(runs)} runs, "
-              f"{runs[0]} to {runs[-1]}; rlic / ours per pair")
+        pairs_of = {}
+        for row in rows:
+            if (row["size"], row["kernel"]) == case:
+                pairs_of.setdefault(row["run"], []).append(row)
+        runs = sorted(pairs_of)
+        print(f"{case[0]}, box {case[1]}: {sum(map(len, pairs_of.values()))} pairs in "
+              f"{len(runs)} runs, {runs[0]} to {runs[-1]}; rlic / ours per pair")
         for name in NAMES:
-            print(f"  {name:10s} " + pooled(chosen, runs, name.replace(" ", "_") + "_ms", rng))
+            print(f"  {name:10s} " + pooled(pairs_of, runs, name.replace(" ", "_") + "_ms", rng))
         # RK2 on two threads (the issue's case) by the code that ran and by the host's
         # state, told by our one-thread runs: in its slowest state they take twice their
         # best time or more (another guest on our core, or memory contended; see the
         # README), which costs ours more than rlic's chain of dependent lookups.
-        one = "RK2_1_th_ms"
-        best = min(float(row[one]) for row in chosen)
-        slow = {run for run in runs
-                if np.median([float(row[one]) for row in chosen if row["run"] == run])
-                >= 2 * best}
+        one = {run: [float(row["RK2_1_th_ms"]) for row in pairs_of[run]] for run in runs}
+        best = min(min(times) for times in one.values())
+        slow = {run for run in runs if np.median(one[run]) >= 2 * best}
         print(f"  RK2 2 th by code and host state (slow: the run's median RK2 1 th took "
               f">= 2x the best, {best:.1f} ms):")
-        code_of = {row["run"]: row.get("code") or "unknown" for row in chosen}
-        codes = sorted(set(code_of.values()),
-                       key=lambda code: min(run for run in runs if code_of[run] == code))
-        for code in codes:
+        code_of = {run: pairs_of[run][0].get("code") or "unknown" for run in runs}
+        for code in dict.fromkeys(code_of[run] for run in runs):  # in order of first run
             mine = [run for run in runs if code_of[run] == code]
             for state, group in (("all", mine), ("slow host", [r for r in mine if r in slow]),
                                  ("other", [r for r in mine if r not in slow])):
-                line = pooled(chosen, group, "RK2_2_th_ms", rng) if group else "no run"
+                line = pooled(pairs_of, group, "RK2_2_th_ms", rng) if group else "no run"
                 print(f"    {code:12s} {state:9s} {len(group):3d} runs: {line}")
 
 
