@@ -14,7 +14,19 @@ if (NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
 endif ()
 
 find_package(ParaView 5.11 REQUIRED)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc objdetect)
+# The face cascades of the attention model (Debian: opencv-data). Found at configure
+# time; a build without them still works, and the face cue warns at run time.
+find_path(ACCENTPENCIL_OPENCV_DATA_DIR haarcascades/haarcascade_frontalface_alt2.xml
+  PATHS "${OpenCV_INSTALL_PATH}/share/opencv4" /usr/share/opencv4 /usr/local/share/opencv4
+  DOC "Folder with OpenCV's haarcascades/ and lbpcascades/")
+if (NOT ACCENTPENCIL_OPENCV_DATA_DIR)
+  message(WARNING "OpenCV's face cascades were not found (Debian: apt-get install opencv-data); "
+    "the attention model's face cue will warn and be left out until they are installed.")
+  set(ACCENTPENCIL_OPENCV_DATA_DIR_DEFAULT /usr/share/opencv4)
+else ()
+  set(ACCENTPENCIL_OPENCV_DATA_DIR_DEFAULT "${ACCENTPENCIL_OPENCV_DATA_DIR}")
+endif ()
 find_package(Python3 3.8 REQUIRED COMPONENTS Interpreter)
 
 # One shared module library serves C++, Python, pvpython and the ParaView GUI.

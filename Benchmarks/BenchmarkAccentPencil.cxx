@@ -132,6 +132,21 @@ vtkSmartPointer<vtkImageData> MakePhotograph(int width, int height)
 void BenchmarkSaliency(int width, int height, int repeat, int threads)
 {
   auto photo = MakePhotograph(width, height);
+  // The paper's model (Itti 1998, global N(.)), then the default (with faces and the
+  // centre prior, iterative N(.)), timed alike.
+  vtkNew<vtkSaliencyMap> paper;
+  paper->SetInputData(photo);
+  paper->SetModelToItti1998();
+  paper->SetNormalizationToGlobal1998();
+  paper->Update();
+  const Timing paperMs = MedianMilliseconds(repeat,
+    [&]
+    {
+      paper->Modified();
+      paper->Update();
+    });
+  Row(
+    "Saliency (vtkSaliencyMap)", width, height, "Itti 1998 (the paper's model)", threads, paperMs);
   vtkNew<vtkSaliencyMap> saliency;
   saliency->SetInputData(photo);
   saliency->Update();
@@ -141,7 +156,8 @@ void BenchmarkSaliency(int width, int height, int repeat, int threads)
       saliency->Modified();
       saliency->Update();
     });
-  Row("Saliency (vtkSaliencyMap)", width, height, "Itti 1998, 42 feature maps", threads, ms);
+  Row("Saliency (vtkSaliencyMap)", width, height, "default: + faces + centre, iterative", threads,
+    ms);
   vtkNew<vtkImageData> withSaliency;
   withSaliency->ShallowCopy(saliency->GetOutput());
   vtkNew<vtkDrawMap> drawMap;

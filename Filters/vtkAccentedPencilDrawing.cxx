@@ -2,6 +2,7 @@
 #include "vtkAccentedPencilDrawing.h"
 
 #include "AccentPencilImagePlumbing.h"
+#include "Core/Attention.h"
 #include "vtkDrawMap.h"
 #include "vtkGaborOrientationField.h"
 #include "vtkMultiResolutionImage.h"
@@ -28,6 +29,10 @@ vtkStandardNewMacro(vtkAccentedPencilDrawing);
 
 vtkAccentedPencilDrawing::vtkAccentedPencilDrawing()
 {
+  const accentpencil::core::AttentionParameters attention;
+  this->AttentionModel = static_cast<int>(attention.Model);
+  this->FaceWeight = attention.FaceWeight;
+  this->CenterPriorWeight = attention.CenterWeight;
   this->SetNumberOfInputPorts(2);
   this->SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
@@ -107,6 +112,13 @@ int vtkAccentedPencilDrawing::RequestData(
 
   vtkNew<vtkSaliencyMap> saliency;
   saliency->SetInputConnection(source->GetOutputPort());
+  saliency->SetModel(this->AttentionModel);
+  if (this->AttentionModel == vtkSaliencyMap::ITTI_1998)
+  {
+    saliency->SetNormalizationToGlobal1998(); // the paper's model exactly
+  }
+  saliency->SetFaceWeight(this->FaceWeight);
+  saliency->SetCenterPriorWeight(this->CenterPriorWeight);
   saliency->SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, pixelsName.c_str());
   vtkNew<vtkDrawMap> drawMap;
@@ -201,6 +213,9 @@ int vtkAccentedPencilDrawing::RequestData(
 void vtkAccentedPencilDrawing::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "AttentionModel: " << this->AttentionModel << "\n";
+  os << indent << "FaceWeight: " << this->FaceWeight << "\n";
+  os << indent << "CenterPriorWeight: " << this->CenterPriorWeight << "\n";
   os << indent << "Depth: " << this->Depth << "\n";
   os << indent << "StrokeLength: " << this->StrokeLength << "\n";
   os << indent << "EdgeOffset: " << this->EdgeOffset << "\n";

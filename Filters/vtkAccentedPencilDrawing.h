@@ -32,6 +32,24 @@ public:
   void SetPaperConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
 
   ///@{
+  /// Where the viewer looks (vtkSaliencyMap's Model): vtkSaliencyMap::ITTI_1998 is the
+  /// paper's model exactly (the Itti map with the 1998 N(.)); ITTI_WITH_CUES (default)
+  /// adds faces and a centre prior to the Itti map with the iterative normalization,
+  /// which finds the labelled subjects and the human fixations far better (README).
+  vtkSetClampMacro(AttentionModel, int, 0, 1);
+  vtkGetMacro(AttentionModel, int);
+  ///@}
+
+  ///@{
+  /// ITTI_WITH_CUES: the weights of the faces and of the centre prior against the Itti
+  /// map's 1. Defaults as vtkSaliencyMap's.
+  vtkSetClampMacro(FaceWeight, double, 0.0, 100.0);
+  vtkGetMacro(FaceWeight, double);
+  vtkSetClampMacro(CenterPriorWeight, double, 0.0, 100.0);
+  vtkGetMacro(CenterPriorWeight, double);
+  ///@}
+
+  ///@{
   /// Pyramid depth N (layers 0..N). Default 3 (the paper).
   vtkSetClampMacro(Depth, int, 0, 8);
   vtkGetMacro(Depth, int);
@@ -131,6 +149,10 @@ protected:
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
+  // Defaults from the core's parameter structs, set in the constructor.
+  int AttentionModel;
+  double FaceWeight;
+  double CenterPriorWeight;
   int Depth = 3;
   int StrokeLength = 10;
   double EdgeOffset = 0.03;

@@ -2,7 +2,17 @@
 #include "vtkSaliencyMap.h"
 
 #include "AccentPencilImagePlumbing.h"
-#include "Core/Saliency.h"
+#include "Core/Attention.h"
+
+static_assert(
+  static_cast<int>(accentpencil::core::AttentionModel::Itti1998) == vtkSaliencyMap::ITTI_1998 &&
+    static_cast<int>(accentpencil::core::AttentionModel::IttiWithCues) ==
+      vtkSaliencyMap::ITTI_WITH_CUES &&
+    static_cast<int>(accentpencil::core::SaliencyNormalization::Global1998) ==
+      vtkSaliencyMap::GLOBAL_1998 &&
+    static_cast<int>(accentpencil::core::SaliencyNormalization::Iterative2001) ==
+      vtkSaliencyMap::ITERATIVE_2001,
+  "vtkSaliencyMap's enums name the core's values");
 
 #include "vtkDataArray.h"
 #include "vtkDataSetAttributes.h"
@@ -10,6 +20,7 @@
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -23,6 +34,16 @@ vtkStandardNewMacro(vtkSaliencyMap);
 //------------------------------------------------------------------------------
 vtkSaliencyMap::vtkSaliencyMap()
 {
+  const core::AttentionParameters defaults; // the one source of the defaults
+  this->Model = static_cast<int>(defaults.Model);
+  this->Normalization = static_cast<int>(defaults.Saliency.Normalization);
+  this->NormalizationIterations = defaults.Saliency.NormalizationIterations;
+  this->SaliencyWeight = defaults.SaliencyWeight;
+  this->FaceWeight = defaults.FaceWeight;
+  this->CenterPriorWeight = defaults.CenterWeight;
+  this->CenterPriorSigma = defaults.CenterSigma;
+  this->DetectHumanFaces = defaults.Faces.HumanFaces;
+  this->DetectCatFaces = defaults.Faces.CatFaces;
   this->SetOutputArrayName("Saliency");
   this->SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
@@ -32,6 +53,7 @@ vtkSaliencyMap::vtkSaliencyMap()
 vtkSaliencyMap::~vtkSaliencyMap()
 {
   this->SetOutputArrayName(nullptr);
+  this->SetFaceCascadeDirectory(nullptr);
 }
 
 //------------------------------------------------------------------------------
@@ -56,7 +78,20 @@ bool vtkSaliencyMap::ExecuteStage(vtkInformationVector** inputVector, vtkImageDa
     vtkWarningMacro(<< nonFinite << " non-finite pixel value(s) were taken as 0.");
   }
 
-  core::SaliencyParameters p;
+  core::AttentionParameters attention;
+  attention.Model = static_cast<core::AttentionModel>(this->Model);
+  attention.SaliencyWeight = this->SaliencyWeight;
+  attention.FaceWeight = this->FaceWeight;
+  attention.CenterWeight = this->CenterPriorWeight;
+  attention.CenterSigma = this->CenterPriorSigma;
+  attention.Faces.HumanFaces = this->DetectHumanFaces != 0;
+  attention.Faces.CatFaces = this->DetectCatFaces != 0;
+  attention.Faces.CascadeDirectory = this->FaceCascadeDirectory ? this->FaceCascadeDirectory : "";
+  // The plane's second axis points up, so its row 0 is the picture's bottom.
+  attention.Faces.RowsFromBottom = true;
+  core::SaliencyParameters& p = attention.Saliency;
+  p.Normalization = static_cast<core::SaliencyNormalization>(this->Normalization);
+  p.NormalizationIterations = this->NormalizationIterations;
   p.PyramidLevels = this->PyramidLevels;
   p.CenterMin = this->CenterMin;
   p.CenterMax = std::max(this->CenterMin, this->CenterMax);
@@ -69,14 +104,32 @@ bool vtkSaliencyMap::ExecuteStage(vtkInformationVector** inputVector, vtkImageDa
   p.Gabor.Wavelength = this->GaborWavelength;
   p.Gabor.Sigma = this->GaborSigma;
   p.Gabor.AspectRatio = this->GaborAspectRatio;
-  const core::SaliencyResult result = core::ComputeSaliency(image, p, this->ConspicuityMaps != 0);
-  for (const std::string& warning : result.Warnings)
+  const core::AttentionResult attended =
+    core::ComputeAttention(image, attention, this->ConspicuityMaps != 0);
+  for (const std::string& warning : attended.Warnings)
   {
     vtkWarningMacro(<< "Saliency: " << warning << ".");
   }
+  const core::SaliencyResult& result = attended.Itti;
 
   const char* name = this->OutputArrayName ? this->OutputArrayName : "Saliency";
-  plumbing::AddMap(output, name, result.Saliency, inExt, outExt);
+  plumbing::AddMap(output, name, attended.Attention, inExt, outExt);
+  if (this->Model == ITTI_WITH_CUES)
+  {
+    plumbing::AddMap(output, "IttiSaliency", result.Saliency, inExt, outExt);
+    if (!attended.Faces.empty())
+    {
+      plumbing::AddMap(output, "FaceAttention", attended.Faces, inExt, outExt);
+    }
+    if (!attended.CenterPrior.empty())
+    {
+      plumbing::AddMap(output, "CenterPrior", attended.CenterPrior, inExt, outExt);
+    }
+    vtkNew<vtkIntArray> faceCount;
+    faceCount->SetName("FaceCount");
+    faceCount->InsertNextValue(static_cast<int>(attended.Detections.size()));
+    output->GetFieldData()->AddArray(faceCount);
+  }
   output->GetPointData()->SetActiveScalars(name);
   if (this->ConspicuityMaps)
   {
@@ -96,6 +149,18 @@ bool vtkSaliencyMap::ExecuteStage(vtkInformationVector** inputVector, vtkImageDa
 void vtkSaliencyMap::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "Model: " << (this->Model == ITTI_1998 ? "ITTI_1998" : "ITTI_WITH_CUES") << "\n";
+  os << indent
+     << "Normalization: " << (this->Normalization == GLOBAL_1998 ? "GLOBAL_1998" : "ITERATIVE_2001")
+     << "\n";
+  os << indent << "NormalizationIterations: " << this->NormalizationIterations << "\n";
+  os << indent << "Cue weights (saliency, faces, centre prior): " << this->SaliencyWeight << ", "
+     << this->FaceWeight << ", " << this->CenterPriorWeight << "\n";
+  os << indent << "CenterPriorSigma: " << this->CenterPriorSigma << "\n";
+  os << indent << "DetectHumanFaces: " << this->DetectHumanFaces << "\n";
+  os << indent << "DetectCatFaces: " << this->DetectCatFaces << "\n";
+  os << indent << "FaceCascadeDirectory: "
+     << (this->FaceCascadeDirectory ? this->FaceCascadeDirectory : "(built-in)") << "\n";
   os << indent << "PyramidLevels: " << this->PyramidLevels << "\n";
   os << indent << "Center: [" << this->CenterMin << ", " << this->CenterMax << "]\n";
   os << indent << "Delta: [" << this->DeltaMin << ", " << this->DeltaMax << "]\n";

@@ -1,11 +1,28 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkSaliencyMap
- * @brief   Itti, Koch & Niebur (1998) saliency map of a 2D photograph.
+ * @brief   Where a viewer looks in a 2D photograph: the Itti, Koch & Niebur (1998)
+ *          saliency map, alone or with faces and a centre prior.
  *
  * Adds a float point array (default "Saliency", in [0, 1]) to a copy of the input's
  * arrays: where a viewer's attention goes first. Optionally also the three conspicuity
  * maps "IntensityConspicuity", "ColorConspicuity" and "OrientationConspicuity".
+ *
+ * Model (see Filters/Core/Attention.h):
+ * - ITTI_1998: the paper's attention model, the Itti map alone. With Normalization
+ *   GLOBAL_1998 this is Hata et al.'s model exactly (with the colour fix written in
+ *   Filters/Core/Saliency.h).
+ * - ITTI_WITH_CUES (default): the cues Hata et al. name as their future work (§5.4),
+ *   combined as Judd et al. (2009) do: S = SaliencyWeight x Itti + FaceWeight x faces +
+ *   CenterPriorWeight x centre prior, divided by its maximum. Each cue is also an output
+ *   array, so a user sees what drove the map: "IttiSaliency", "FaceAttention" (a blob the
+ *   size of each face OpenCV's cascades find: frontal and profile human faces, cat faces)
+ *   and "CenterPrior"; the field data "FaceCount" gives the number of faces found. The
+ *   cascades are read from FaceCascadeDirectory (default: the folder found at build
+ *   time, Debian's /usr/share/opencv4 from `opencv-data`); when they are missing the face
+ *   cue is left out with a warning.
+ * The defaults were chosen on human eye fixations and labelled subjects; the README
+ * gives the figures and `accentpencil-attention` reproduces them.
  *
  * Input: a 2D vtkImageData (XY, XZ or YZ plane) whose array chosen with
  * SetInputArrayToProcess(0, ...) (default: the active scalars) has 3 (RGB) or 4 (RGBA)
@@ -36,6 +53,79 @@ public:
   static vtkSaliencyMap* New();
   vtkTypeMacro(vtkSaliencyMap, vtkPencilStageAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum Models
+  {
+    ITTI_1998 = 0,
+    ITTI_WITH_CUES = 1
+  };
+  enum Normalizations
+  {
+    GLOBAL_1998 = 0,   ///< N(.) of Itti, Koch & Niebur 1998
+    ITERATIVE_2001 = 1 ///< iterative DoG competition, Itti & Koch 2000/2001
+  };
+
+  ///@{
+  /// The attention model: ITTI_1998 or ITTI_WITH_CUES (default).
+  vtkSetClampMacro(Model, int, ITTI_1998, ITTI_WITH_CUES);
+  vtkGetMacro(Model, int);
+  void SetModelToItti1998() { this->SetModel(ITTI_1998); }
+  void SetModelToIttiWithCues() { this->SetModel(ITTI_WITH_CUES); }
+  ///@}
+
+  ///@{
+  /// How the feature and conspicuity maps are normalized before they are summed:
+  /// GLOBAL_1998 (the paper's N(.)) or ITERATIVE_2001 (default; sparser, more selective).
+  vtkSetClampMacro(Normalization, int, GLOBAL_1998, ITERATIVE_2001);
+  vtkGetMacro(Normalization, int);
+  void SetNormalizationToGlobal1998() { this->SetNormalization(GLOBAL_1998); }
+  void SetNormalizationToIterative2001() { this->SetNormalization(ITERATIVE_2001); }
+  ///@}
+
+  ///@{
+  /// Rounds of the iterative normalization. Default 1: on the fixation and subject
+  /// benchmark 1, 2 and 3 score alike, and more rounds let items at the border win
+  /// pop-out scenes.
+  vtkSetClampMacro(NormalizationIterations, int, 1, 20);
+  vtkGetMacro(NormalizationIterations, int);
+  ///@}
+
+  ///@{
+  /// ITTI_WITH_CUES: the weights of the Itti map, the faces and the centre prior.
+  /// Defaults 1, 1 and 1 (only their ratios matter); a cue of weight 0 is not computed.
+  vtkSetClampMacro(SaliencyWeight, double, 0.0, 100.0);
+  vtkGetMacro(SaliencyWeight, double);
+  vtkSetClampMacro(FaceWeight, double, 0.0, 100.0);
+  vtkGetMacro(FaceWeight, double);
+  vtkSetClampMacro(CenterPriorWeight, double, 0.0, 100.0);
+  vtkGetMacro(CenterPriorWeight, double);
+  ///@}
+
+  ///@{
+  /// ITTI_WITH_CUES: the centre prior's sigma, a fraction of the width and of the
+  /// height. Default 0.2.
+  vtkSetClampMacro(CenterPriorSigma, double, 0.01, 10.0);
+  vtkGetMacro(CenterPriorSigma, double);
+  ///@}
+
+  ///@{
+  /// ITTI_WITH_CUES: look for human faces (frontal and profile; default on) and cat
+  /// faces (default off: it costs more than the rest of the map and found none of the
+  /// cats of the subject benchmark).
+  vtkSetMacro(DetectHumanFaces, vtkTypeBool);
+  vtkGetMacro(DetectHumanFaces, vtkTypeBool);
+  vtkBooleanMacro(DetectHumanFaces, vtkTypeBool);
+  vtkSetMacro(DetectCatFaces, vtkTypeBool);
+  vtkGetMacro(DetectCatFaces, vtkTypeBool);
+  vtkBooleanMacro(DetectCatFaces, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /// The folder with OpenCV's haarcascades/ and lbpcascades/. Default empty: the folder
+  /// found at build time (Debian: /usr/share/opencv4).
+  vtkSetStringMacro(FaceCascadeDirectory);
+  vtkGetStringMacro(FaceCascadeDirectory);
+  ///@}
 
   ///@{
   /// Number of pyramid levels (sigma 0 .. sigma N-1). Default 9, as in the paper.
@@ -107,6 +197,17 @@ protected:
     vtkInformationVector**, vtkImageData*, vtkImageData*, const int[6], const int[6]) override;
   const char* GetStageName() override { return "a saliency map"; }
 
+  // Defaults from core::AttentionParameters, set in the constructor.
+  int Model;
+  int Normalization;
+  int NormalizationIterations;
+  double SaliencyWeight;
+  double FaceWeight;
+  double CenterPriorWeight;
+  double CenterPriorSigma;
+  vtkTypeBool DetectHumanFaces;
+  vtkTypeBool DetectCatFaces;
+  char* FaceCascadeDirectory = nullptr;
   int PyramidLevels = 9;
   int CenterMin = 2;
   int CenterMax = 4;

@@ -183,8 +183,14 @@
     <!-- ================================================================== -->
     <SourceProxy name="AccentPencilSaliencyMap" class="vtkSaliencyMap" label="Saliency Map">
       <Documentation
-        short_help="Itti, Koch and Niebur (1998) saliency map of a photograph."
+        short_help="Where a viewer looks: the Itti, Koch and Niebur (1998) saliency map, alone or with faces and a centre prior."
         long_help="Adds a Saliency array in [0, 1]: where a viewer's attention goes first.">
+        Model "Itti 1998 + Faces + Centre Prior" (default) adds to the Itti map the cues
+        the paper names as its future work: faces (OpenCV's cascades from Debian's
+        opencv-data, a blob the size of each face, output as FaceAttention) and a
+        Gaussian centre prior (CenterPrior), summed with their weights (Judd et al. 2009)
+        and scaled to [0, 1]; the Itti map alone is output as IttiSaliency. Model
+        "Itti 1998" with the "Global (1998)" normalization is the paper's model exactly.
         The saliency model of Itti, Koch and Niebur (1998) in full: 9-level Gaussian
         pyramids of intensity, broadly tuned colour (red-green and blue-yellow double
         opponency) and Gabor orientation (0, 45, 90, 135 degrees); 42 centre-surround
@@ -213,6 +219,76 @@
           </RequiredProperties>
         </ArrayListDomain>
         <Documentation>The colour (3 or 4 components) or grey (1 or 2) pixel array.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="Model" label="Model" command="SetModel"
+                         number_of_elements="1" default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Itti 1998 (the paper)"/>
+          <Entry value="1" text="Itti 1998 + Faces + Centre Prior"/>
+        </EnumerationDomain>
+        <Documentation>The attention model. The default adds faces and a centre prior to the Itti map: it finds labelled subjects and human eye fixations far better (README, Attention).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Normalization" label="Normalization" command="SetNormalization"
+                         number_of_elements="1" default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Global N(.) (1998)"/>
+          <Entry value="1" text="Iterative (Itti and Koch 2001)"/>
+        </EnumerationDomain>
+        <Documentation>How feature maps are weighed before they are summed: the paper's global N(.), or the iterative difference-of-Gaussians competition of Itti and Koch (2001), which gives sparse, selective maps (default).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="NormalizationIterations" label="Normalization Iterations" command="SetNormalizationIterations"
+                         number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="20"/>
+        <Documentation>Rounds of the iterative normalization. Default 1.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Normalization" value="1"/>
+        </Hints>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="SaliencyWeight" label="Saliency Weight" command="SetSaliencyWeight"
+                            number_of_elements="1" default_values="1.0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="10"/>
+        <Documentation>Weight of the Itti map among the cues. Default 1 (only the weights' ratios matter).</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Model" value="1"/>
+        </Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="FaceWeight" label="Face Weight" command="SetFaceWeight"
+                            number_of_elements="1" default_values="1">
+        <DoubleRangeDomain name="range" min="0" max="10"/>
+        <Documentation>Weight of the faces found. Default 1; 0 turns face detection off.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Model" value="1"/>
+        </Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="CenterPriorWeight" label="Centre Prior Weight" command="SetCenterPriorWeight"
+                            number_of_elements="1" default_values="1">
+        <DoubleRangeDomain name="range" min="0" max="10"/>
+        <Documentation>Weight of the Gaussian centre prior (people look at the middle of a photograph first). Default 1; 0 turns it off.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Model" value="1"/>
+        </Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="CenterPriorSigma" label="Centre Prior Sigma" command="SetCenterPriorSigma"
+                            number_of_elements="1" default_values="0.2" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.01" max="10"/>
+        <Documentation>The centre prior's sigma as a fraction of the width and of the height. Default 0.2.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Model" value="1"/>
+        </Hints>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="DetectHumanFaces" label="Detect Human Faces" command="SetDetectHumanFaces"
+                         number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Look for frontal and profile human faces. Default on.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="DetectCatFaces" label="Detect Cat Faces" command="SetDetectCatFaces"
+                         number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Look for frontal cat faces too. Default off: it costs more than the rest of the map.</Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="FaceCascadeDirectory" label="Face Cascade Folder" command="SetFaceCascadeDirectory"
+                            number_of_elements="1" default_values="" panel_visibility="advanced">
+        <Documentation>The folder with OpenCV's haarcascades/ and lbpcascades/. Empty: the one found at build time (Debian: /usr/share/opencv4, package opencv-data).</Documentation>
       </StringVectorProperty>
       <IntVectorProperty name="ConspicuityMaps" label="Conspicuity Maps" command="SetConspicuityMaps"
                          number_of_elements="1" default_values="0">
@@ -436,6 +512,27 @@
         </ArrayListDomain>
         <Documentation>The photograph's pixel array.</Documentation>
       </StringVectorProperty>
+      <IntVectorProperty name="AttentionModel" label="Attention Model" command="SetAttentionModel" number_of_elements="1" default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Itti 1998 (the paper)"/>
+          <Entry value="1" text="Itti 1998 + Faces + Centre Prior"/>
+        </EnumerationDomain>
+        <Documentation>Where the viewer looks. "Itti 1998" is the paper's model exactly; the default adds faces and a centre prior to the Itti map (with the iterative normalization), which finds the subject far more often.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="FaceWeight" label="Face Weight" command="SetFaceWeight" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="10"/>
+        <Documentation>Weight of the faces found against the Itti map's 1. Default 1; 0 turns face detection off.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="AttentionModel" value="1"/>
+        </Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="CenterPriorWeight" label="Centre Prior Weight" command="SetCenterPriorWeight" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="10"/>
+        <Documentation>Weight of the centre prior against the Itti map's 1. Default 1; 0 turns it off.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="AttentionModel" value="1"/>
+        </Hints>
+      </DoubleVectorProperty>
       <IntVectorProperty name="Uniform" label="Uniform (Mao 2001)" command="SetUniform" number_of_elements="1" default_values="0">
         <BooleanDomain name="bool"/>
         <Documentation>Draw every pixel at the top layer: the unaccentuated drawing the paper compares against.</Documentation>
@@ -513,6 +610,11 @@
         </EnumerationDomain>
         <Documentation>The LIC kernel's algorithm: streamline reuse (default, about twice as fast; a drawing shows no difference) or exact per pixel.</Documentation>
       </IntVectorProperty>
+      <PropertyGroup label="Attention">
+        <Property name="AttentionModel"/>
+        <Property name="FaceWeight"/>
+        <Property name="CenterPriorWeight"/>
+      </PropertyGroup>
       <PropertyGroup label="Accentuation">
         <Property name="Uniform"/>
         <Property name="Depth"/>

@@ -29,6 +29,14 @@ target_link_libraries(TestAccentPencilFilters PRIVATE
   AccentPencil::Filters AccentPencilTestHelpers VTK::IOXML GTest::gtest_main)
 gtest_discover_tests(TestAccentPencilFilters TEST_PREFIX "Filters." DISCOVERY_TIMEOUT 60)
 
+# The attention model on the shipped photographs' labelled subjects (the floor of
+# accentpencil-attention's benchmark), with the benchmark's own measures.
+add_executable(TestAccentPencilAttention Cxx/TestAttention.cxx)
+target_link_libraries(TestAccentPencilAttention PRIVATE
+  AccentPencilAttentionMeasures AccentPencil::Core AccentPencilTestHelpers GTest::gtest_main)
+gtest_discover_tests(TestAccentPencilAttention TEST_PREFIX "Attention." DISCOVERY_TIMEOUT 60
+  PROPERTIES TIMEOUT 600)
+
 # Python: /usr/bin/python3 from the build tree, and ParaView's pvpython / pvbatch.
 set(_python_env
   "PYTHONPATH=${CMAKE_BINARY_DIR}/${ACCENTPENCIL_PYTHON_DESTINATION}"

@@ -41,8 +41,9 @@ namespace
 const char* Usage = R"(usage: accent-pencil INPUT -o OUTPUT [options]
 
 Turns a photograph into an accentuated pencil drawing (Hata, Toyoura & Mao 2012): the
-focus of attention (an Itti-Koch-Niebur saliency map) is drawn with fine, dense strokes
-and crisp edges, the periphery with rough, sparse ones.
+focus of attention (an Itti-Koch-Niebur saliency map, with faces and a centre prior by
+default) is drawn with fine, dense strokes and crisp edges, the periphery with rough,
+sparse ones.
 
 INPUT    any image VTK's reader factory reads (PNG, JPEG, TIFF, BMP, PNM, ...)
 OUTPUT   .png (default), .jpg/.jpeg or .tif/.tiff
@@ -50,6 +51,10 @@ OUTPUT   .png (default), .jpg/.jpeg or .tif/.tiff
 options (defaults in brackets):
   -o, --output FILE         where to write the drawing (required)
   --uniform                 the unaccentuated drawing of Mao et al. 2001
+  --attention MODEL         where the viewer looks: cues (the Itti map + faces + a centre
+                            prior) or itti1998 (the paper's model exactly) [cues]
+  --face-weight W           cues: weight of the faces found, 0 = none [1]
+  --center-weight W         cues: weight of the centre prior, 0 = none [1]
   --depth N                 pyramid depth [3]
   --stroke-length L         stroke LIC half length, layer pixels [10]
   --edge-offset E           adaptive-threshold offset: more E, fewer edges [0.03]
@@ -66,7 +71,8 @@ options (defaults in brackets):
   --paper-strength P        paper grain strength, 0..1 [0.15]
   --seed S                  seed of the dithering and the paper [1]
   --exact                   per-pixel LIC (about twice as slow; streamline reuse by default)
-  --save-stages DIR         also write every intermediate as PNG into DIR
+  --save-stages DIR         also write every intermediate as PNG into DIR (with the
+                            attention cues: ittisaliency, faces, centerprior)
   --quiet                   no progress bar
   -h, --help                this text
 )";
@@ -79,6 +85,7 @@ struct Options
   bool HasFocus = false;
   double Focus[3] = { 0, 0, 0 };
   std::string FocusMode;
+  std::string Attention = "cues";
 };
 
 [[noreturn]] void Fail(int code, const std::string& message)
@@ -107,7 +114,8 @@ Options Parse(int argc, char* argv[])
   Options o;
   const std::vector<std::string> numeric = { "--depth", "--stroke-length", "--edge-offset",
     "--edge-noise", "--edge-length", "--sigma-fraction", "--field-smoothing", "--contrast-top",
-    "--contrast-bottom", "--focus-weight", "--paper-strength", "--seed" };
+    "--contrast-bottom", "--focus-weight", "--paper-strength", "--seed", "--face-weight",
+    "--center-weight" };
   for (int a = 1; a < argc; ++a)
   {
     const std::string arg = argv[a];
@@ -141,6 +149,12 @@ Options Parse(int argc, char* argv[])
       o.FocusMode = value();
       if (o.FocusMode != "blend" && o.FocusMode != "replace")
         Fail(2, "--focus-mode is blend or replace, not '" + o.FocusMode + "'");
+    }
+    else if (arg == "--attention")
+    {
+      o.Attention = value();
+      if (o.Attention != "cues" && o.Attention != "itti1998")
+        Fail(2, "--attention is cues or itti1998, not '" + o.Attention + "'");
     }
     else if (arg == "--focus")
     {
@@ -316,6 +330,9 @@ int main(int argc, char* argv[])
     return it == o.Numbers.end() ? fallback : it->second;
   };
   drawing->SetUniform(o.Uniform);
+  drawing->SetAttentionModel(o.Attention == "itti1998" ? 0 : 1);
+  drawing->SetFaceWeight(number("--face-weight", drawing->GetFaceWeight()));
+  drawing->SetCenterPriorWeight(number("--center-weight", drawing->GetCenterPriorWeight()));
   drawing->SetDepth(static_cast<int>(number("--depth", 3)));
   drawing->SetStrokeLength(static_cast<int>(number("--stroke-length", 10)));
   drawing->SetEdgeOffset(number("--edge-offset", 0.03));
@@ -392,6 +409,15 @@ int main(int argc, char* argv[])
     for (const auto& stage : stages)
     {
       Write(out, stage.first, o.StagesDir + "/" + stage.second + ".png");
+    }
+    const std::pair<const char*, const char*> cues[] = { { "IttiSaliency", "ittisaliency" },
+      { "FaceAttention", "faces" }, { "CenterPrior", "centerprior" } };
+    for (const auto& cue : cues)
+    {
+      if (out->GetPointData()->GetArray(cue.first))
+      {
+        Write(out, cue.first, o.StagesDir + "/" + cue.second + ".png");
+      }
     }
     Write(fieldPicture->GetOutput(), "OrientationLIC", o.StagesDir + "/orientation.png");
   }

@@ -7,13 +7,16 @@ add_library(AccentPencilCore STATIC
   Noise.cxx
   Pencil.cxx
   Pyramid.cxx
-  Saliency.cxx)
+  Saliency.cxx
+  Attention.cxx)
 add_library(AccentPencil::Core ALIAS AccentPencilCore)
 set_target_properties(AccentPencilCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(AccentPencilCore
   PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")
 target_link_libraries(AccentPencilCore PUBLIC ${OpenCV_LIBS})
 target_compile_features(AccentPencilCore PUBLIC cxx_std_17)
+set_source_files_properties(Attention.cxx PROPERTIES COMPILE_DEFINITIONS
+  "ACCENTPENCIL_OPENCV_DATA_DIR=\"${ACCENTPENCIL_OPENCV_DATA_DIR_DEFAULT}\"")
 
 # The LIC tracer's AVX2 and AVX-512 twins: only these files are built for those
 # instruction sets, and the library picks one at run time, so the build still runs on

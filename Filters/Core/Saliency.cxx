@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Saliency.h"
 
+#include "DrawMap.h"
+
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -187,6 +189,45 @@ cv::Mat NormalizeMap(const cv::Mat& map)
   return scaled;
 }
 
+cv::Mat NormalizeMapIteratively(const cv::Mat& map, int iterations, bool rescale)
+{
+  double lo = 0.0, hi = 0.0;
+  cv::minMaxLoc(map, &lo, &hi);
+  cv::Mat m(map.size(), CV_32F, cv::Scalar(0));
+  if (!(hi - lo > 1e-5 * std::max(1.0, std::abs(hi))))
+  {
+    return m; // as N(.): no contrast, nothing stands out
+  }
+  if (rescale)
+  {
+    map.convertTo(m, CV_32F, 1.0 / (hi - lo), -lo / (hi - lo));
+  }
+  else
+  {
+    cv::max(map, 0.0, m);
+  }
+  const double sigmaEx = 0.02 * map.cols, sigmaInh = 0.25 * map.cols;
+  const double cEx2 = 0.5 * 0.5, cInh2 = 1.5 * 1.5, cInhGlobal = 0.02;
+  cv::Mat excitation, inhibition;
+  for (int k = 0; k < iterations; ++k)
+  {
+    // A sigma under a third of a pixel is the identity at this scale.
+    if (sigmaEx > 0.3)
+    {
+      cv::GaussianBlur(m, excitation, cv::Size(), sigmaEx, sigmaEx, cv::BORDER_REFLECT101);
+    }
+    else
+    {
+      excitation = m;
+    }
+    // The broad inhibition at a reduced size: its kernel spans half the map.
+    inhibition = LargeGaussianBlur(m, sigmaInh);
+    m += cEx2 * excitation - cInh2 * inhibition - cInhGlobal;
+    cv::max(m, 0.0, m);
+  }
+  return m;
+}
+
 SaliencyResult ComputeSaliency(const cv::Mat& image, const SaliencyParameters& p, bool conspicuity)
 {
   SaliencyResult result;
@@ -278,33 +319,56 @@ SaliencyResult ComputeSaliency(const cv::Mat& image, const SaliencyParameters& p
     }
   }
 
+  const bool iterative = p.Normalization == SaliencyNormalization::Iterative2001;
+  const int iterations = std::max(1, p.NormalizationIterations);
+  // N(.) of a feature map: the 1998 operator at the map's own scale; the iterative one
+  // at the output scale, after the map is reduced to it (see the file comment).
+  const auto N = [&](const cv::Mat& map)
+  {
+    if (!iterative)
+    {
+      return NormalizeMap(map);
+    }
+    if (map.size() == outSize)
+    {
+      return NormalizeMapIteratively(map, iterations, true);
+    }
+    cv::Mat reduced;
+    cv::resize(map, reduced, outSize, 0, 0, cv::INTER_AREA);
+    return NormalizeMapIteratively(reduced, iterations, true);
+  };
+  // N(.) of a sum of normalized feature maps, which weighs the channels against each
+  // other: the 1998 operator in both modes (see the file comment).
+  const auto NSum = [&](const cv::Mat& sum, int) { return NormalizeMap(sum); };
+  const int pairCount = static_cast<int>(pairs.size());
   cv::Mat Ibar, Cbar, Obar;
   std::array<cv::Mat, GaborOrientations> Otheta;
   for (const auto& cs : pairs)
   {
     const int c = cs.first, s = cs.second;
-    AcrossScaleAdd(Ibar, NormalizeMap(AcrossScaleDifference(I[c], I[s])), outSize);
+    AcrossScaleAdd(Ibar, N(AcrossScaleDifference(I[c], I[s])), outSize);
     ++result.FeatureMaps;
     if (result.UsedColor)
     {
-      const cv::Mat rg = AcrossScaleDifference(R[c] - G[c], G[s] - R[s]);
-      const cv::Mat by = AcrossScaleDifference(B[c] - Y[c], Y[s] - B[s]);
-      AcrossScaleAdd(Cbar, NormalizeMap(rg) + NormalizeMap(by), outSize);
+      // The opponency maps' centre-surround differences (see the file comment).
+      const cv::Mat rg = AcrossScaleDifference(R[c] - G[c], R[s] - G[s]);
+      const cv::Mat by = AcrossScaleDifference(B[c] - Y[c], B[s] - Y[s]);
+      AcrossScaleAdd(Cbar, N(rg) + N(by), outSize);
       result.FeatureMaps += 2;
     }
     for (int o = 0; o < GaborOrientations; ++o)
     {
-      AcrossScaleAdd(Otheta[o], NormalizeMap(AcrossScaleDifference(O[c][o], O[s][o])), outSize);
+      AcrossScaleAdd(Otheta[o], N(AcrossScaleDifference(O[c][o], O[s][o])), outSize);
       ++result.FeatureMaps;
     }
   }
   for (int o = 0; o < GaborOrientations; ++o)
   {
-    AcrossScaleAdd(Obar, NormalizeMap(Otheta[o]), outSize);
+    AcrossScaleAdd(Obar, NSum(Otheta[o], pairCount), outSize);
   }
 
-  const cv::Mat nI = NormalizeMap(Ibar), nO = NormalizeMap(Obar);
-  cv::Mat nC = result.UsedColor ? NormalizeMap(Cbar) : cv::Mat();
+  const cv::Mat nI = NSum(Ibar, pairCount), nO = NSum(Obar, GaborOrientations);
+  cv::Mat nC = result.UsedColor ? NSum(Cbar, 2 * pairCount) : cv::Mat();
   double weights =
     p.IntensityWeight + p.OrientationWeight + (result.UsedColor ? p.ColorWeight : 0.0);
   cv::Mat S = p.IntensityWeight * nI + p.OrientationWeight * nO;

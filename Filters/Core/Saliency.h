@@ -22,13 +22,41 @@
  *   and the energy sqrt(even^2 + odd^2) is taken: phase-free, as the pencil stage needs.
  *   Defaults: wavelength 6 px, sigma 2.4 px, aspect ratio 0.5, kernel 2 * ceil(3 sigma) + 1.
  *   Orientation maps are only computed at the levels the centre-surround pairs use.
- * - N(.): the map is scaled to [0, M] (M = 1); the local maxima are the pixels not below
- *   any of their 8 neighbours and at least M/10 (so a flat background or noise floor does
- *   not count: a threshold the paper does not give; iLab's toolkit uses the same one);
- *   m̄ is the mean of the local maxima other than the global maximum (one pixel of it);
- *   the map is multiplied by (M - m̄)^2. A map without contrast (max - min at most 1e-5
- *   of its magnitude: float rounding, not a feature) becomes zero.
- *   With no local maximum besides the global one, m̄ = 0.
+ * - Colour centre-surround: RG(c, s) = |RG(c) - RG(s)| with RG = R - G (and BY likewise),
+ *   the centre-surround difference of the opponency map, as iLab's toolkit and Walther's
+ *   SaliencyToolbox compute it. The paper prints |(R(c) - G(c)) ⊖ (G(s) - R(s))|, which
+ *   taken literally is |RG(c) + RG(s)|: no centre-surround contrast at all, a map bright
+ *   wherever a large area is red or green. On photographs that made foliage, grass and
+ *   sky the most salient things (a small animal among bright leaves lost to the leaves).
+ * - N(.), the paper's (Normalization GLOBAL_1998): the map is scaled to [0, M] (M = 1); the local
+ * maxima are the pixels not below any of their 8 neighbours and at least M/10 (so a flat background
+ * or noise floor does not count: a threshold the paper does not give; iLab's toolkit uses the same
+ * one); m̄ is the mean of the local maxima other than the global maximum (one pixel of it); the map
+ * is multiplied by (M - m̄)^2. A map without contrast (max - min at most 1e-5 of its magnitude:
+ * float rounding, not a feature) becomes zero. With no local maximum besides the global one, m̄ = 0.
+ * - N(.), iterative (Normalization ITERATIVE_2001; Itti & Koch, Vision Research 40, 2000,
+ *   and J. Electronic Imaging 10(1), 2001, "A comparison of feature combination
+ *   strategies"): the map is scaled to [0, 1], then `NormalizationIterations` times
+ *   M <- max(0, M + M * DoG - C_inh), DoG = c_ex^2 G(sigma_ex) - c_inh^2 G(sigma_inh) with
+ *   unit-sum Gaussians, sigma_ex = 2 % and sigma_inh = 25 % of the map's width,
+ *   c_ex = 0.5, c_inh = 1.5, C_inh = 0.02 (the published constants). Borders reflect
+ *   (the papers truncate the filter; reflection keeps a peak at the border from being
+ *   favoured). Each iteration is a local competition: a peak among peaks of its size is
+ *   inhibited, a lone peak grows, so the map becomes sparse and selective. Feature maps
+ *   are first reduced to the output scale (area interpolation) and normalized there, as
+ *   iLab's toolkit does: the DoG's reach is then the same share of the image at every
+ *   centre scale, and the 42 normalizations cost a sixteenth as much. The conspicuity
+ *   maps (the sums of the normalized feature maps) then take the 1998 N(.), which weighs
+ *   the channels against each other: iterating them too, each rescaled to [0, 1], gave a
+ *   channel whose feature maps had lost all their clutter (16 equal bars in the intensity
+ *   channel) the weight of one with a clear winner, and the odd item no longer popped out.
+ *   One round (default) scores as well as 2 or 3 on the fixations and subjects; more
+ *   rounds let items at the border win pop-out scenes (their mirror images inhibit them).
+ * - Colour pop-out, a limit found while testing: a red disk among green ones *of the same
+ *   luminance* on a dark ground is not the maximum with either normalization (the
+ *   opponency contrasts |RG(c) - RG(s)| of red and of green disks against dark are
+ *   equal, and N(.)'s local maxima include every small one). The classic odd-colour
+ *   scene pops out because its red disk is also brighter.
  * - Across-scale addition (⊕): each map is resized to the output scale (default 4) with
  *   area interpolation, then added.
  * - S = (wI N(Ī) + wC N(C̄) + wO N(Ō)) / (wI + wC + wO), weights 1 by default as in the
@@ -71,6 +99,13 @@ GaborEnergy ComputeGaborEnergy(const cv::Mat& image, const GaborParameters& para
 /// levels, stopping before a level smaller than 2 x 2.
 std::vector<cv::Mat> GaussianPyramid(const cv::Mat& image, int levels);
 
+/// How feature and conspicuity maps are weighed before they are summed.
+enum class SaliencyNormalization
+{
+  Global1998 = 0,   ///< N(.) of Itti, Koch & Niebur 1998
+  Iterative2001 = 1 ///< iterative DoG competition of Itti & Koch 2000/2001
+};
+
 struct SaliencyParameters
 {
   int PyramidLevels = 9; ///< sigma 0 .. sigma 8
@@ -78,6 +113,8 @@ struct SaliencyParameters
   int DeltaMin = 3, DeltaMax = 4;
   int OutputScale = 4;
   double IntensityWeight = 1.0, ColorWeight = 1.0, OrientationWeight = 1.0;
+  SaliencyNormalization Normalization = SaliencyNormalization::Global1998;
+  int NormalizationIterations = 1; ///< ITERATIVE_2001 only (see the README's figures)
   GaborParameters Gabor;
 };
 
@@ -100,6 +137,11 @@ SaliencyResult ComputeSaliency(
 
 /// The N(.) operator on a CV_32F map (see the file comment), returned as a new map.
 cv::Mat NormalizeMap(const cv::Mat& map);
+
+/// The iterative normalization of Itti & Koch 2001 (see the file comment): `iterations`
+/// rounds of DoG competition on the map scaled to [0, 1] (`rescale`), or on the map as it
+/// is (negative values clamped to 0).
+cv::Mat NormalizeMapIteratively(const cv::Mat& map, int iterations, bool rescale = true);
 
 } // namespace core
 } // namespace accentpencil

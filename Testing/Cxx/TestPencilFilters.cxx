@@ -41,43 +41,6 @@ vtkSmartPointer<vtkImageData> Draw(vtkImageData* photo, bool uniform, int seed =
   return out;
 }
 
-/**
- * The accentuation metric: the pixels of the top quarter of the (accentuated) Draw Map
- * against those of its bottom quarter; ink = mean of 1 - Pencil, edge density = the
- * fraction of pixels with Edges < 0.5. Returns focus / periphery for each.
- */
-struct Accentuation
-{
-  double InkRatio, EdgeRatio;
-};
-
-Accentuation Measure(vtkImageData* drawing, vtkDataArray* drawMap)
-{
-  vtkDataArray* pencil = drawing->GetPointData()->GetArray("Pencil");
-  vtkDataArray* edges = drawing->GetPointData()->GetArray("Edges");
-  std::vector<double> dm(drawMap->GetNumberOfTuples());
-  for (vtkIdType i = 0; i < drawMap->GetNumberOfTuples(); ++i)
-  {
-    dm[i] = drawMap->GetComponent(i, 0);
-  }
-  std::vector<double> sorted = dm;
-  std::sort(sorted.begin(), sorted.end());
-  const double lo = sorted[sorted.size() / 4], hi = sorted[3 * sorted.size() / 4];
-  double ink[2] = { 0, 0 }, edge[2] = { 0, 0 }, n[2] = { 0, 0 };
-  for (size_t i = 0; i < dm.size(); ++i)
-  {
-    const int region = dm[i] >= hi ? 0 : (dm[i] <= lo ? 1 : -1);
-    if (region < 0)
-      continue;
-    ink[region] += 1.0 - pencil->GetComponent(i, 0);
-    edge[region] += edges->GetComponent(i, 0) < 0.5 ? 1.0 : 0.0;
-    n[region] += 1;
-  }
-  const double eps = 1e-6;
-  return { (ink[0] / n[0] + eps) / (ink[1] / n[1] + eps),
-    (edge[0] / n[0] + eps) / (edge[1] / n[1] + eps) };
-}
-
 } // namespace
 
 TEST(AccentedPencilDrawing, EveryStageMatchesItsBaseline)
@@ -110,22 +73,8 @@ TEST(AccentedPencilDrawing, EveryStageMatchesItsBaseline)
   EXPECT_TRUE(t::CompareWithBaseline("Pencil_chelsea_uniform", uniform, "Pencil"));
 }
 
-TEST(AccentedPencilDrawing, TheFocusGetsMoreInkAndMoreEdgesThanInTheUniformDrawing)
-{
-  for (const char* name :
-    { "chelsea.png", "astronaut.png", "coffee.png", "rocket.jpg", "camera.png" })
-  {
-    auto photo = t::ReadPhotograph(name);
-    auto accented = Draw(photo, false);
-    auto uniform = Draw(photo, true);
-    vtkDataArray* dm = accented->GetPointData()->GetArray("DrawMap");
-    const Accentuation a = Measure(accented, dm), u = Measure(uniform, dm);
-    std::cout << name << ": focus/periphery ink " << a.InkRatio << " (uniform " << u.InkRatio
-              << "), edges " << a.EdgeRatio << " (uniform " << u.EdgeRatio << ")\n";
-    EXPECT_GT(a.InkRatio, 1.3 * u.InkRatio) << name;
-    EXPECT_GT(a.EdgeRatio, 1.3 * u.EdgeRatio) << name;
-  }
-}
+// Accentuation against labelled subjects, not against the Draw Map it came from:
+// Testing/Cxx/TestAttention.cxx.
 
 TEST(AccentedPencilDrawing, SameSeedSameDrawingOtherSeedOther)
 {

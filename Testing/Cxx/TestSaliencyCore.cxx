@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The Itti-Koch-Niebur saliency map and the Draw Map (Filters/Core), without VTK.
+#include "Attention.h"
 #include "DrawMap.h"
 #include "Saliency.h"
 
@@ -91,27 +92,41 @@ Scene BrightOnTexture(int seed)
   return s;
 }
 
-void ExpectTargetIsTheMaximum(const Scene& s, const char* what, int seed)
+void ExpectTargetIsTheMaximum(const Scene& s, const char* what, int seed, bool iterativeToo = true)
 {
-  const SaliencyResult r = ComputeSaliency(s.Image, SaliencyParameters());
-  cv::Point at;
-  double maxValue = 0;
-  cv::minMaxLoc(r.Saliency, nullptr, &maxValue, nullptr, &at);
-  const double distance = cv::norm(at - s.Target);
-  // The map lives at scale 4 (16 px cells): "within the item" up to one cell.
-  EXPECT_LE(distance, s.TargetRadius + 16)
-    << what << ", layout " << seed << ": maximum at " << at << ", target at " << s.Target;
-  EXPECT_EQ(r.FeatureMaps, 42);
-  EXPECT_FLOAT_EQ(static_cast<float>(maxValue), 1.f);
+  for (SaliencyNormalization normalization :
+    { SaliencyNormalization::Global1998, SaliencyNormalization::Iterative2001 })
+  {
+    if (normalization == SaliencyNormalization::Iterative2001 && !iterativeToo)
+    {
+      continue;
+    }
+    SCOPED_TRACE(normalization == SaliencyNormalization::Global1998 ? "global N(.)" : "iterative");
+    SaliencyParameters p;
+    p.Normalization = normalization;
+    const SaliencyResult r = ComputeSaliency(s.Image, p);
+    cv::Point at;
+    double maxValue = 0;
+    cv::minMaxLoc(r.Saliency, nullptr, &maxValue, nullptr, &at);
+    const double distance = cv::norm(at - s.Target);
+    // The map lives at scale 4 (16 px cells): "within the item" up to one cell.
+    EXPECT_LE(distance, s.TargetRadius + 16)
+      << what << ", layout " << seed << ": maximum at " << at << ", target at " << s.Target;
+    EXPECT_EQ(r.FeatureMaps, 42);
+    EXPECT_FLOAT_EQ(static_cast<float>(maxValue), 1.f);
+  }
 }
 
 } // namespace
 
 TEST(SaliencyCore, AnOddColouredDiskPopsOut)
 {
+  // The paper's normalization only: its red disk is also 10 % brighter than the green
+  // ones, and N(.) lets that win; the iterative competition does not (3 of 5 layouts),
+  // nor does either at equal luminance (Saliency.h, "Colour pop-out").
   for (int seed = 1; seed <= 5; ++seed)
   {
-    ExpectTargetIsTheMaximum(ColorPopOut(seed), "odd colour", seed);
+    ExpectTargetIsTheMaximum(ColorPopOut(seed), "odd colour", seed, false);
   }
 }
 
@@ -258,4 +273,69 @@ TEST(DrawMapCore, TheSquareRootKeepsContext)
   const cv::Mat a = ComputeDrawMap(s, DrawMapParameters()), b = ComputeDrawMap(s, linear);
   // Halfway out, the square-root map keeps more of the periphery.
   EXPECT_GT(a.at<float>(100, 150), b.at<float>(100, 150));
+}
+
+TEST(SaliencyCore, IterativeNormalizationKeepsOnePeakAndErasesClutter)
+{
+  // One strong blob among many weaker ones: the competition keeps the strong one and
+  // takes the map between the weak ones to zero, where N(.) only scales the whole map.
+  cv::Mat map(64, 96, CV_32F, cv::Scalar(0));
+  std::mt19937 rng(3);
+  std::uniform_int_distribution<int> ux(4, 91), uy(4, 59);
+  for (int k = 0; k < 30; ++k)
+  {
+    cv::circle(map, cv::Point(ux(rng), uy(rng)), 2, cv::Scalar(0.3), cv::FILLED);
+  }
+  cv::circle(map, cv::Point(48, 32), 3, cv::Scalar(1.0), cv::FILLED);
+  cv::GaussianBlur(map, map, cv::Size(), 1.0);
+  const cv::Mat once = NormalizeMapIteratively(map, 1), thrice = NormalizeMapIteratively(map, 3);
+  cv::Point at;
+  cv::minMaxLoc(thrice, nullptr, nullptr, nullptr, &at);
+  EXPECT_LE(cv::norm(at - cv::Point(48, 32)), 1.5);
+  EXPECT_LT(cv::countNonZero(thrice > 0.01), cv::countNonZero(once > 0.01));
+  EXPECT_LT(cv::countNonZero(thrice > 0.01), 0.1 * map.total());
+  cv::Mat zero(16, 16, CV_32F, cv::Scalar(0.5));
+  EXPECT_EQ(cv::countNonZero(NormalizeMapIteratively(zero, 3)), 0);
+}
+
+TEST(AttentionCore, TheCentrePriorPeaksAtTheCentreAndFollowsEachSide)
+{
+  const cv::Mat prior = CenterPrior(cv::Size(201, 101), 0.2);
+  cv::Point at;
+  double hi = 0.0;
+  cv::minMaxLoc(prior, nullptr, &hi, nullptr, &at);
+  EXPECT_EQ(at, cv::Point(100, 50));
+  EXPECT_FLOAT_EQ(static_cast<float>(hi), 1.f);
+  // Sigma is 0.2 of each side: 40.2 pixels along x, 20.2 along y.
+  EXPECT_NEAR(prior.at<float>(50, 140), std::exp(-0.5 * std::pow(40 / 40.2, 2)), 1e-5);
+  EXPECT_NEAR(prior.at<float>(70, 100), std::exp(-0.5 * std::pow(20 / 20.2, 2)), 1e-5);
+}
+
+TEST(AttentionCore, AFaceBecomesABlobItsSize)
+{
+  const cv::Mat blob = FaceMap(cv::Size(200, 100), { { cv::Rect(40, 20, 40, 30), "frontal" } });
+  EXPECT_FLOAT_EQ(blob.at<float>(35, 60), 1.f);                     // the centre
+  EXPECT_NEAR(blob.at<float>(35, 100), std::exp(-0.5 * 4.0), 1e-5); // two sigmas right
+  EXPECT_LT(blob.at<float>(35, 180), 1e-4);
+  EXPECT_EQ(cv::countNonZero(FaceMap(cv::Size(20, 20), {})), 0);
+}
+
+TEST(AttentionCore, TheCuesModelWithoutCuesIsTheIttiMap)
+{
+  cv::Mat image(96, 128, CV_32FC3, cv::Scalar(0.2, 0.3, 0.4));
+  cv::circle(image, cv::Point(30, 40), 8, cv::Scalar(0.9, 0.1, 0.1), cv::FILLED);
+  AttentionParameters p;
+  p.FaceWeight = 0.0;
+  p.CenterWeight = 0.0;
+  const AttentionResult r = ComputeAttention(image, p);
+  EXPECT_TRUE(r.Faces.empty());
+  EXPECT_TRUE(r.CenterPrior.empty());
+  EXPECT_EQ(cv::norm(r.Attention, r.Itti.Saliency, cv::NORM_INF), 0.0);
+  // A missing cascade folder: a warning naming the package, the cue left out, no throw.
+  p.FaceWeight = 1.0;
+  p.Faces.CascadeDirectory = "/nonexistent";
+  const AttentionResult w = ComputeAttention(image, p);
+  ASSERT_FALSE(w.Warnings.empty());
+  EXPECT_NE(w.Warnings.back().find("opencv-data"), std::string::npos);
+  EXPECT_EQ(cv::countNonZero(w.Faces), 0);
 }
