@@ -76,6 +76,44 @@ cv::Mat BoxMask(const cv::Size& size, const cv::Rect2d& box)
   return mask;
 }
 
+cv::Rect2d CoreOfBox(const cv::Rect2d& box)
+{
+  return cv::Rect2d(
+    box.x + 0.25 * box.width, box.y + 0.25 * box.height, 0.5 * box.width, 0.5 * box.height);
+}
+
+double ToneCorrelation(const cv::Mat& pencil, const cv::Mat& photo, const cv::Mat& mask)
+{
+  cv::Mat grey = photo;
+  if (photo.channels() == 3)
+  {
+    cv::cvtColor(photo, grey, cv::COLOR_RGB2GRAY);
+  }
+  const double sigma = 0.01 * std::max(photo.cols, photo.rows);
+  cv::Mat a, b;
+  cv::GaussianBlur(pencil, a, cv::Size(), sigma);
+  cv::GaussianBlur(grey, b, cv::Size(), sigma);
+  std::vector<float> x, y;
+  for (int j = 0; j < mask.rows; ++j)
+  {
+    for (int i = 0; i < mask.cols; ++i)
+    {
+      if (mask.at<unsigned char>(j, i))
+      {
+        x.push_back(a.at<float>(j, i));
+        y.push_back(b.at<float>(j, i));
+      }
+    }
+  }
+  return Correlation(cv::Mat(x), cv::Mat(y));
+}
+
+double BlankShare(const cv::Mat& pencil, const cv::Mat& mask)
+{
+  const int inside = cv::countNonZero(mask);
+  return inside > 0 ? cv::countNonZero((pencil >= 0.8) & mask) / double(inside) : 0.0;
+}
+
 double InsideOverOutside(const cv::Mat& map, const cv::Mat& mask)
 {
   const double inside = cv::mean(map, mask)[0], outside = cv::mean(map, ~mask)[0];
@@ -157,8 +195,8 @@ void AddMask(vtkImageData* image, const cv::Mat& map)
 
 } // namespace
 
-vtkSmartPointer<vtkImageData> Draw(
-  const cv::Mat& photo, int attentionModel, const cv::Mat& saliency, bool uniform)
+vtkSmartPointer<vtkImageData> Draw(const cv::Mat& photo, int attentionModel,
+  const cv::Mat& saliency, bool uniform, const DrawOptions& options)
 {
   vtkSmartPointer<vtkImageData> image = ToVTK(photo);
   vtkNew<vtkAccentedPencilDrawing> drawing;
@@ -174,6 +212,16 @@ vtkSmartPointer<vtkImageData> Draw(
   }
   drawing->SetUniform(uniform);
   drawing->SetSeed(1);
+  if (options.DetailMapping >= 0)
+    drawing->SetDetailMapping(options.DetailMapping);
+  if (options.FullDetailShare >= 0)
+    drawing->SetFullDetailShare(options.FullDetailShare);
+  if (options.OmittedShare >= 0)
+    drawing->SetOmittedShare(options.OmittedShare);
+  if (options.ContrastTop >= 0)
+    drawing->SetContrastTop(options.ContrastTop);
+  if (options.ContrastBottom >= 0)
+    drawing->SetContrastBottom(options.ContrastBottom);
   drawing->SetInputData(image);
   drawing->Update();
   auto out = vtkSmartPointer<vtkImageData>::New();

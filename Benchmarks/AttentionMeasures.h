@@ -39,6 +39,20 @@ cv::Mat ReadPhoto(const std::string& path);
 /// 255 inside the box, 0 outside.
 cv::Mat BoxMask(const cv::Size& size, const cv::Rect2d& box);
 
+/// The core of a subject box: its central half in each direction (a box also holds some
+/// background, which should fade).
+cv::Rect2d CoreOfBox(const cv::Rect2d& box);
+
+/**
+ * How faithfully a drawing renders the photo's tone inside `mask`: the Pearson
+ * correlation of the drawing (Pencil) and the photo's grey, both blurred by a Gaussian of
+ * 1 % of the larger side (so strokes count by their tone, not their texture).
+ */
+double ToneCorrelation(const cv::Mat& pencil, const cv::Mat& photo, const cv::Mat& mask);
+
+/// The share of the pixels inside `mask` that are near-blank paper (Pencil >= 0.8).
+double BlankShare(const cv::Mat& pencil, const cv::Mat& mask);
+
 /// mean(map inside the mask) / mean(map outside).
 double InsideOverOutside(const cv::Mat& map, const cv::Mat& mask);
 
@@ -55,14 +69,22 @@ cv::Mat SpectralResidual(const cv::Mat& photo);
 /// The photo as a vtkImageData with unsigned char scalars "Photo" (VTK's row 0 at the bottom).
 vtkSmartPointer<vtkImageData> ToVTK(const cv::Mat& photo);
 
+/// Settings of the drawing that a benchmark varies; a negative value keeps the default.
+struct DrawOptions
+{
+  int DetailMapping = -1;
+  double FullDetailShare = -1.0, OmittedShare = -1.0;
+  double ContrastTop = -1.0, ContrastBottom = -1.0;
+};
+
 /**
  * The whole drawing (vtkAccentedPencilDrawing, seed 1) of a photo: with attention model
  * `attentionModel` (vtkSaliencyMap's values), or, when it is negative, with `saliency`
  * as the saliency (the user-focus mask in REPLACE mode: the same Draw Map and drawing
  * for any map). `uniform`: the drawing of Mao et al. 2001.
  */
-vtkSmartPointer<vtkImageData> Draw(
-  const cv::Mat& photo, int attentionModel, const cv::Mat& saliency, bool uniform);
+vtkSmartPointer<vtkImageData> Draw(const cv::Mat& photo, int attentionModel,
+  const cv::Mat& saliency, bool uniform, const DrawOptions& options = DrawOptions());
 
 /// A one-component point array of a drawing's output as a map, row 0 at the top.
 cv::Mat MapOf(vtkImageData* image, const char* name);

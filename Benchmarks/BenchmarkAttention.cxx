@@ -169,7 +169,8 @@ int main(int argc, char** argv)
 {
   std::string photos = std::string(ACCENTPENCIL_SOURCE_DIR) + "/Data/Photographs";
   std::string fixations = std::string(ACCENTPENCIL_SOURCE_DIR) + "/../shared/attention-train";
-  bool drawing = true, tune = false;
+  bool drawing = true, tune = false, accentuationOnly = false;
+  DrawOptions options;
   core::AttentionParameters cues; // the defaults, as the filters use them
   for (int a = 1; a < argc; ++a)
   {
@@ -187,6 +188,18 @@ int main(int argc, char** argv)
       drawing = false;
     else if (arg == "--tune")
       tune = true;
+    else if (arg == "--accentuation")
+      accentuationOnly = true;
+    else if (arg == "--detail-mapping")
+      options.DetailMapping = next() == "linear" ? 0 : 1;
+    else if (arg == "--full-detail-share")
+      options.FullDetailShare = std::stod(next());
+    else if (arg == "--omitted-share")
+      options.OmittedShare = std::stod(next());
+    else if (arg == "--contrast-top")
+      options.ContrastTop = std::stod(next());
+    else if (arg == "--contrast-bottom")
+      options.ContrastBottom = std::stod(next());
     else if (arg == "--photos")
       photos = next();
     else if (arg == "--fixations")
@@ -237,94 +250,141 @@ int main(int argc, char** argv)
 
   // 1. Labelled subjects.
   const std::vector<Subject> subjects = ReadSubjects(photos + "/subjects.json");
-  std::printf("Labelled subjects (%zu photos, %s/subjects.json): Draw Map mean inside the box / "
-              "outside%s\n",
-    subjects.size(), photos.c_str(),
-    drawing ? "; ink inside / outside (uniform drawing: ink)" : "");
-  std::printf("%-20s", "photo");
-  for (const Model& m : models)
+  if (!accentuationOnly)
   {
-    std::printf(" %18s", m.Name.c_str());
-  }
-  std::printf("%s\n", drawing ? "  | ink: uniform" : "");
-  std::vector<std::vector<double>> dmRatios(models.size()), inkRatios(models.size());
-  std::vector<double> uniformInk;
-  std::vector<double> times(models.size(), 0.0), medians(models.size(), 0.0);
-  for (const Subject& subject : subjects)
-  {
-    const cv::Mat photo = ReadPhoto(photos + "/" + subject.File);
-    if (photo.empty())
+    std::printf("Labelled subjects (%zu photos, %s/subjects.json): Draw Map mean inside the box / "
+                "outside%s\n",
+      subjects.size(), photos.c_str(),
+      drawing ? "; ink inside / outside (uniform drawing: ink)" : "");
+    std::printf("%-20s", "photo");
+    for (const Model& m : models)
     {
-      std::fprintf(stderr, "cannot read %s\n", subject.File.c_str());
-      return 1;
+      std::printf(" %18s", m.Name.c_str());
     }
-    const cv::Mat mask = BoxMask(photo.size(), subject.Box);
-    std::printf("%-20s", subject.File.c_str());
-    for (size_t k = 0; k < models.size(); ++k)
+    std::printf("%s\n", drawing ? "  | ink: uniform" : "");
+    std::vector<std::vector<double>> dmRatios(models.size()), inkRatios(models.size());
+    std::vector<double> uniformInk;
+    std::vector<double> times(models.size(), 0.0), medians(models.size(), 0.0);
+    for (const Subject& subject : subjects)
     {
-      const auto t0 = std::chrono::steady_clock::now();
-      const cv::Mat s = models[k].Saliency(photo);
-      times[k] += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const cv::Mat photo = ReadPhoto(photos + "/" + subject.File);
+      if (photo.empty())
       {
-        // How peaked the raw map is: its median as a share of its maximum.
-        std::vector<float> v(s.begin<float>(), s.end<float>());
-        std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-        double hi = 0.0;
-        cv::minMaxLoc(s, nullptr, &hi);
-        medians[k] += hi > 0.0 ? v[v.size() / 2] / hi / subjects.size() : 0.0;
+        std::fprintf(stderr, "cannot read %s\n", subject.File.c_str());
+        return 1;
       }
-      const double dm = InsideOverOutside(core::ComputeDrawMap(s, dmp), mask);
-      dmRatios[k].push_back(dm);
+      const cv::Mat mask = BoxMask(photo.size(), subject.Box);
+      std::printf("%-20s", subject.File.c_str());
+      for (size_t k = 0; k < models.size(); ++k)
+      {
+        const auto t0 = std::chrono::steady_clock::now();
+        const cv::Mat s = models[k].Saliency(photo);
+        times[k] += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        {
+          // How peaked the raw map is: its median as a share of its maximum.
+          std::vector<float> v(s.begin<float>(), s.end<float>());
+          std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+          double hi = 0.0;
+          cv::minMaxLoc(s, nullptr, &hi);
+          medians[k] += hi > 0.0 ? v[v.size() / 2] / hi / subjects.size() : 0.0;
+        }
+        const double dm = InsideOverOutside(core::ComputeDrawMap(s, dmp), mask);
+        dmRatios[k].push_back(dm);
+        if (drawing)
+        {
+          const double ink =
+            InsideOverOutside(Ink(Draw(photo, models[k].VTKModel, s, false)), mask);
+          inkRatios[k].push_back(ink);
+          std::printf("   %6.2f ink %6.2f", dm, ink);
+        }
+        else
+        {
+          std::printf(" %18.2f", dm);
+        }
+      }
       if (drawing)
       {
-        const double ink = InsideOverOutside(Ink(Draw(photo, models[k].VTKModel, s, false)), mask);
-        inkRatios[k].push_back(ink);
-        std::printf("   %6.2f ink %6.2f", dm, ink);
+        uniformInk.push_back(InsideOverOutside(Ink(Draw(photo, 0, cv::Mat(), true)), mask));
+        std::printf("  | %6.2f", uniformInk.back());
       }
-      else
+      std::printf("\n");
+      std::fflush(stdout);
+    }
+    auto summary = [](const std::vector<double>& v, double floor)
+    {
+      double sum = 0.0, lo = INFINITY;
+      int above = 0;
+      for (double x : v)
       {
-        std::printf(" %18.2f", dm);
+        sum += x;
+        lo = std::min(lo, x);
+        above += x >= floor;
       }
+      char text[96];
+      std::snprintf(text, sizeof text, "mean %.2f, min %.2f, %d/%zu >= %.1f",
+        v.empty() ? 0.0 : sum / v.size(), lo, above, v.size(), floor);
+      return std::string(text);
+    };
+    for (size_t k = 0; k < models.size(); ++k)
+    {
+      std::printf(
+        "  %-18s Draw Map: %s", models[k].Name.c_str(), summary(dmRatios[k], 1.2).c_str());
+      if (drawing)
+      {
+        std::printf("; ink: %s", summary(inkRatios[k], 1.2).c_str());
+      }
+      std::printf("; map %.0f ms per photo, median %.2f of its maximum\n",
+        1000.0 * times[k] / std::max<size_t>(1, subjects.size()), medians[k]);
     }
     if (drawing)
     {
-      uniformInk.push_back(InsideOverOutside(Ink(Draw(photo, 0, cv::Mat(), true)), mask));
-      std::printf("  | %6.2f", uniformInk.back());
+      std::printf("  %-18s ink: %s\n", "uniform drawing", summary(uniformInk, 1.2).c_str());
     }
-    std::printf("\n");
-    std::fflush(stdout);
-  }
-  auto summary = [](const std::vector<double>& v, double floor)
-  {
-    double sum = 0.0, lo = INFINITY;
-    int above = 0;
-    for (double x : v)
-    {
-      sum += x;
-      lo = std::min(lo, x);
-      above += x >= floor;
-    }
-    char text[96];
-    std::snprintf(text, sizeof text, "mean %.2f, min %.2f, %d/%zu >= %.1f",
-      v.empty() ? 0.0 : sum / v.size(), lo, above, v.size(), floor);
-    return std::string(text);
-  };
-  for (size_t k = 0; k < models.size(); ++k)
-  {
-    std::printf("  %-18s Draw Map: %s", models[k].Name.c_str(), summary(dmRatios[k], 1.2).c_str());
-    if (drawing)
-    {
-      std::printf("; ink: %s", summary(inkRatios[k], 1.2).c_str());
-    }
-    std::printf("; map %.0f ms per photo, median %.2f of its maximum\n",
-      1000.0 * times[k] / std::max<size_t>(1, subjects.size()), medians[k]);
-  }
-  if (drawing)
-  {
-    std::printf("  %-18s ink: %s\n", "uniform drawing", summary(uniformInk, 1.2).c_str());
   }
 
-  // 2. Eye fixations.
+  // 2. The accentuation with the default model, against the uniform drawing.
+  if (drawing)
+  {
+    std::printf("\nAccentuation (default model) against the uniform drawing (Mao 2001): tone "
+                "correlation with the photo in the core of the box, blank paper (Pencil >= 0.8) "
+                "outside the box, ink inside / outside\n");
+    std::printf("%-20s %10s %10s | %10s %10s | %10s %10s\n", "photo", "tone acc.", "uniform",
+      "blank acc.", "uniform", "ink acc.", "uniform");
+    double toneGap = INFINITY, sums[6] = { 0, 0, 0, 0, 0, 0 };
+    int blankWins = 0;
+    for (const Subject& subject : subjects)
+    {
+      const cv::Mat photo = ReadPhoto(photos + "/" + subject.File);
+      const cv::Mat box = BoxMask(photo.size(), subject.Box);
+      const cv::Mat core = BoxMask(photo.size(), CoreOfBox(subject.Box));
+      const cv::Mat a =
+        MapOf(Draw(photo, vtkSaliencyMap::ITTI_WITH_CUES, cv::Mat(), false, options), "Pencil");
+      const cv::Mat u =
+        MapOf(Draw(photo, vtkSaliencyMap::ITTI_WITH_CUES, cv::Mat(), true, options), "Pencil");
+      const double f[6] = { ToneCorrelation(a, photo, core), ToneCorrelation(u, photo, core),
+        BlankShare(a, ~box), BlankShare(u, ~box), InsideOverOutside(1.0 - a, box),
+        InsideOverOutside(1.0 - u, box) };
+      std::printf("%-20s %10.2f %10.2f | %10.2f %10.2f | %10.2f %10.2f\n", subject.File.c_str(),
+        f[0], f[1], f[2], f[3], f[4], f[5]);
+      for (int k = 0; k < 6; ++k)
+      {
+        sums[k] += f[k] / subjects.size();
+      }
+      toneGap = std::min(toneGap, f[0] - f[1]);
+      blankWins += f[2] >= f[3] + 0.2;
+    }
+    std::printf("%-20s %10.2f %10.2f | %10.2f %10.2f | %10.2f %10.2f\n", "mean", sums[0], sums[1],
+      sums[2], sums[3], sums[4], sums[5]);
+    std::printf("  tone: accentuated minus uniform at least %.2f; blank outside at least uniform "
+                "+ 0.2 on %d of %zu photos\n",
+      toneGap, blankWins, subjects.size());
+  }
+
+  // 3. Eye fixations.
+  if (accentuationOnly)
+  {
+    return 0;
+  }
   const std::vector<std::string> stimuli = ListJpegs(fixations + "/stimuli");
   if (stimuli.empty())
   {

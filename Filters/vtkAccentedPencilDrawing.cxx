@@ -3,6 +3,7 @@
 
 #include "AccentPencilImagePlumbing.h"
 #include "Core/Attention.h"
+#include "Core/DrawMap.h"
 #include "vtkDrawMap.h"
 #include "vtkGaborOrientationField.h"
 #include "vtkMultiResolutionImage.h"
@@ -30,9 +31,13 @@ vtkStandardNewMacro(vtkAccentedPencilDrawing);
 vtkAccentedPencilDrawing::vtkAccentedPencilDrawing()
 {
   const accentpencil::core::AttentionParameters attention;
+  const accentpencil::core::DetailParameters detail;
   this->AttentionModel = static_cast<int>(attention.Model);
   this->FaceWeight = attention.FaceWeight;
   this->CenterPriorWeight = attention.CenterWeight;
+  this->DetailMapping = static_cast<int>(detail.Mapping);
+  this->FullDetailShare = detail.FullDetailShare;
+  this->OmittedShare = detail.OmittedShare;
   this->SetNumberOfInputPorts(2);
   this->SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
@@ -125,6 +130,9 @@ int vtkAccentedPencilDrawing::RequestData(
   drawMap->SetInputConnection(saliency->GetOutputPort());
   drawMap->SetSigmaFraction(this->SigmaFraction);
   drawMap->SetUniform(this->Uniform);
+  drawMap->SetDetailMapping(this->DetailMapping);
+  drawMap->SetFullDetailShare(this->FullDetailShare);
+  drawMap->SetOmittedShare(this->OmittedShare);
   drawMap->SetFocusMode(this->FocusMode);
   drawMap->SetFocusPoint(this->FocusPoint);
   drawMap->SetFocusRadius(this->FocusRadius);
@@ -135,14 +143,17 @@ int vtkAccentedPencilDrawing::RequestData(
   field->SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, pixelsName.c_str());
   field->SetDepth(this->Depth);
-  field->SetSmoothing(this->FieldSmoothing);
+  // Uniform is Mao et al. 2001 as published, the baseline the accentuation is judged
+  // against: the paper's field (no smoothing) and the photo's contrast at every layer.
+  const bool published = this->Uniform != 0;
+  field->SetSmoothing(published ? 0.0 : this->FieldSmoothing);
   vtkNew<vtkMultiResolutionImage> multiResolution;
   multiResolution->SetInputConnection(field->GetOutputPort());
   multiResolution->SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, pixelsName.c_str());
   multiResolution->SetDepth(this->Depth);
-  multiResolution->SetContrastTop(this->ContrastTop);
-  multiResolution->SetContrastBottom(this->ContrastBottom);
+  multiResolution->SetContrastTop(published ? 1.0 : this->ContrastTop);
+  multiResolution->SetContrastBottom(published ? 1.0 : this->ContrastBottom);
   vtkNew<vtkPencilEdges> edges;
   edges->SetInputConnection(multiResolution->GetOutputPort());
   edges->SetOffset(this->EdgeOffset);
@@ -154,8 +165,8 @@ int vtkAccentedPencilDrawing::RequestData(
   strokes->SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, pixelsName.c_str());
   strokes->SetDepth(this->Depth);
-  strokes->SetContrastTop(this->ContrastTop);
-  strokes->SetContrastBottom(this->ContrastBottom);
+  strokes->SetContrastTop(published ? 1.0 : this->ContrastTop);
+  strokes->SetContrastBottom(published ? 1.0 : this->ContrastBottom);
   strokes->SetKernelHalfLength(this->StrokeLength);
   strokes->SetSeed(this->Seed);
   strokes->SetAlgorithm(this->LICAlgorithm);
@@ -216,6 +227,9 @@ void vtkAccentedPencilDrawing::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "AttentionModel: " << this->AttentionModel << "\n";
   os << indent << "FaceWeight: " << this->FaceWeight << "\n";
   os << indent << "CenterPriorWeight: " << this->CenterPriorWeight << "\n";
+  os << indent << "DetailMapping: " << this->DetailMapping << "\n";
+  os << indent << "FullDetailShare: " << this->FullDetailShare << "\n";
+  os << indent << "OmittedShare: " << this->OmittedShare << "\n";
   os << indent << "Depth: " << this->Depth << "\n";
   os << indent << "StrokeLength: " << this->StrokeLength << "\n";
   os << indent << "EdgeOffset: " << this->EdgeOffset << "\n";

@@ -50,6 +50,18 @@ public:
   ///@}
 
   ///@{
+  /// How the Draw Map becomes the level of detail (vtkDrawMap): vtkDrawMap::LINEAR (the
+  /// paper's r = DM N) or PLATEAU (default: the most-attended FullDetailShare in full
+  /// detail, the least-attended OmittedShare left as paper, a smooth band between).
+  vtkSetClampMacro(DetailMapping, int, 0, 1);
+  vtkGetMacro(DetailMapping, int);
+  vtkSetClampMacro(FullDetailShare, double, 0.0, 1.0);
+  vtkGetMacro(FullDetailShare, double);
+  vtkSetClampMacro(OmittedShare, double, 0.0, 1.0);
+  vtkGetMacro(OmittedShare, double);
+  ///@}
+
+  ///@{
   /// Pyramid depth N (layers 0..N). Default 3 (the paper).
   vtkSetClampMacro(Depth, int, 0, 8);
   vtkGetMacro(Depth, int);
@@ -127,7 +139,9 @@ public:
   ///@}
 
   ///@{
-  /// On: the uniform drawing of Mao et al. 2001 (no accentuation). Default off.
+  /// On: the uniform drawing of Mao et al. 2001 as published (no accentuation: every
+  /// pixel at layer N; no contrast gain; the paper's field, FieldSmoothing ignored),
+  /// the baseline the accentuated drawing is compared against. Default off.
   vtkSetMacro(Uniform, vtkTypeBool);
   vtkGetMacro(Uniform, vtkTypeBool);
   vtkBooleanMacro(Uniform, vtkTypeBool);
@@ -151,6 +165,9 @@ protected:
 
   // Defaults from the core's parameter structs, set in the constructor.
   int AttentionModel;
+  int DetailMapping;
+  double FullDetailShare;
+  double OmittedShare;
   double FaceWeight;
   double CenterPriorWeight;
   int Depth = 3;

@@ -18,8 +18,16 @@ namespace plumbing = accentpencil::plumbing;
 vtkStandardNewMacro(vtkDrawMap);
 
 //------------------------------------------------------------------------------
+static_assert(static_cast<int>(accentpencil::core::DetailMapping::Linear) == vtkDrawMap::LINEAR &&
+    static_cast<int>(accentpencil::core::DetailMapping::Plateau) == vtkDrawMap::PLATEAU,
+  "vtkDrawMap's enum names the core's values");
+
 vtkDrawMap::vtkDrawMap()
 {
+  const accentpencil::core::DetailParameters defaults; // the one source of the defaults
+  this->DetailMapping = static_cast<int>(defaults.Mapping);
+  this->FullDetailShare = defaults.FullDetailShare;
+  this->OmittedShare = defaults.OmittedShare;
   this->SetOutputArrayName("DrawMap");
   this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Saliency");
 }
@@ -91,10 +99,14 @@ bool vtkDrawMap::ExecuteStage(vtkInformationVector** inputVector, vtkImageData* 
   core::DrawMapParameters p;
   p.Exponent = this->Exponent;
   p.SigmaFraction = this->SigmaFraction;
+  core::DetailParameters detail;
+  detail.Mapping = static_cast<core::DetailMapping>(this->DetailMapping);
+  detail.FullDetailShare = this->FullDetailShare;
+  detail.OmittedShare = this->OmittedShare;
   const char* name = this->OutputArrayName ? this->OutputArrayName : "DrawMap";
   plumbing::AddMap(output, name,
     this->Uniform ? cv::Mat(saliency.size(), CV_32F, cv::Scalar(1.0))
-                  : core::ComputeDrawMap(saliency, p),
+                  : core::DetailLevel(core::ComputeDrawMap(saliency, p), detail),
     inExt, outExt);
   output->GetPointData()->SetActiveScalars(name);
   return true;
@@ -106,6 +118,10 @@ void vtkDrawMap::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Exponent: " << this->Exponent << "\n";
   os << indent << "SigmaFraction: " << this->SigmaFraction << "\n";
+  os << indent << "DetailMapping: " << (this->DetailMapping == LINEAR ? "LINEAR" : "PLATEAU")
+     << "\n";
+  os << indent << "FullDetailShare: " << this->FullDetailShare << "\n";
+  os << indent << "OmittedShare: " << this->OmittedShare << "\n";
   os << indent << "FocusMode: " << this->FocusMode << "\n";
   os << indent << "FocusPoint: " << this->FocusPoint[0] << ", " << this->FocusPoint[1] << ", "
      << this->FocusPoint[2] << "\n";

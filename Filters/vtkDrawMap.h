@@ -11,6 +11,12 @@
  * the periphery keeps context. A constant result (nothing stands out) becomes 1: draw
  * everything at full detail.
  *
+ * The array drives the level of detail of every later stage (layer r = DrawMap x N).
+ * DetailMapping LINEAR is the paper's: DrawMap = DM. PLATEAU (default) draws like an
+ * artist (the paper's Fig. 5): the most-attended FullDetailShare of the picture (default
+ * 0.4) is 1, full detail; the least-attended OmittedShare (default 0.3) is 0, left as
+ * paper; between them a smoothstep of DM. Filters/Core/DrawMap.h says why.
+ *
  * Beyond the paper, for users who know better than the model (the paper's Fig. 14
  * failure: the horse's flank instead of its head): a user focus F in [0, 1], made of a
  * Gaussian spot exp(-d^2 / (2 r^2)) around FocusPoint with r = FocusRadius (world
@@ -41,6 +47,34 @@ public:
     BLEND = 1,
     REPLACE = 2
   };
+
+  enum DetailMappings
+  {
+    LINEAR = 0, ///< the paper's r = DM N
+    PLATEAU = 1 ///< full-detail focus, omitted surround, smooth band between
+  };
+
+  ///@{
+  /// LINEAR (the paper) or PLATEAU (default): how DM becomes the level of detail.
+  vtkSetClampMacro(DetailMapping, int, LINEAR, PLATEAU);
+  vtkGetMacro(DetailMapping, int);
+  void SetDetailMappingToLinear() { this->SetDetailMapping(LINEAR); }
+  void SetDetailMappingToPlateau() { this->SetDetailMapping(PLATEAU); }
+  ///@}
+
+  ///@{
+  /// PLATEAU: the share of the picture drawn in full detail (the most-attended pixels).
+  /// Default 0.4.
+  vtkSetClampMacro(FullDetailShare, double, 0.0, 1.0);
+  vtkGetMacro(FullDetailShare, double);
+  ///@}
+
+  ///@{
+  /// PLATEAU: the share of the picture left as paper (the least-attended pixels).
+  /// Default 0.3; 0 omits nothing.
+  vtkSetClampMacro(OmittedShare, double, 0.0, 1.0);
+  vtkGetMacro(OmittedShare, double);
+  ///@}
 
   ///@{
   /// Exponent applied to the saliency before blurring. Default 0.5 (the square root).
@@ -109,6 +143,9 @@ protected:
 
   double Exponent = 0.5;
   double SigmaFraction = 1.0 / 12.0;
+  int DetailMapping; // defaults from core::DetailParameters, set in the constructor
+  double FullDetailShare;
+  double OmittedShare;
   int FocusMode = NO_FOCUS;
   double FocusPoint[3] = { 0.0, 0.0, 0.0 };
   double FocusRadius = 0.0;

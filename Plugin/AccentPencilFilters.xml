@@ -413,6 +413,30 @@
         </ArrayListDomain>
         <Documentation>The saliency array. Default Saliency.</Documentation>
       </StringVectorProperty>
+      <IntVectorProperty name="DetailMapping" label="Detail Mapping" command="SetDetailMapping"
+                         number_of_elements="1" default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Linear (the paper)"/>
+          <Entry value="1" text="Plateau: Focus, Band, Omitted"/>
+        </EnumerationDomain>
+        <Documentation>How the Draw Map becomes the level of detail. Linear is the paper's (layer = DM x N). Plateau (default) draws like an artist: the most-attended share in full detail, the least-attended share left as paper, a smooth band of rough strokes between.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="FullDetailShare" label="Full Detail Share" command="SetFullDetailShare"
+                            number_of_elements="1" default_values="0.4">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Plateau: the share of the picture (its most-attended pixels) drawn in full detail. Default 0.4.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="DetailMapping" value="1"/>
+        </Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="OmittedShare" label="Omitted Share" command="SetOmittedShare"
+                            number_of_elements="1" default_values="0.3">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Plateau: the share of the picture (its least-attended pixels) left as paper. Default 0.3; 0 omits nothing.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="DetailMapping" value="1"/>
+        </Hints>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="SigmaFraction" label="Sigma Fraction" command="SetSigmaFraction"
                             number_of_elements="1" default_values="0.0833333">
         <DoubleRangeDomain name="range" min="0" max="0.5"/>
@@ -533,9 +557,33 @@
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="AttentionModel" value="1"/>
         </Hints>
       </DoubleVectorProperty>
+      <IntVectorProperty name="DetailMapping" label="Detail Mapping" command="SetDetailMapping"
+                         number_of_elements="1" default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Linear (the paper)"/>
+          <Entry value="1" text="Plateau: Focus, Band, Omitted"/>
+        </EnumerationDomain>
+        <Documentation>How the Draw Map becomes the level of detail. Linear is the paper's (layer = DM x N). Plateau (default) draws like an artist: the most-attended share in full detail, the least-attended share left as paper, a smooth band of rough strokes between.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="FullDetailShare" label="Full Detail Share" command="SetFullDetailShare"
+                            number_of_elements="1" default_values="0.4">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Plateau: the share of the picture (its most-attended pixels) drawn in full detail. Default 0.4.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="DetailMapping" value="1"/>
+        </Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="OmittedShare" label="Omitted Share" command="SetOmittedShare"
+                            number_of_elements="1" default_values="0.3">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Plateau: the share of the picture (its least-attended pixels) left as paper. Default 0.3; 0 omits nothing.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="DetailMapping" value="1"/>
+        </Hints>
+      </DoubleVectorProperty>
       <IntVectorProperty name="Uniform" label="Uniform (Mao 2001)" command="SetUniform" number_of_elements="1" default_values="0">
         <BooleanDomain name="bool"/>
-        <Documentation>Draw every pixel at the top layer: the unaccentuated drawing the paper compares against.</Documentation>
+        <Documentation>Mao et al. 2001 as published: every pixel at the top layer, no contrast gain, the paper's field without smoothing. The unaccentuated drawing the paper compares against.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="Depth" label="Depth" command="SetDepth" number_of_elements="1" default_values="3">
         <IntRangeDomain name="range" min="0" max="6"/>
@@ -616,6 +664,9 @@
         <Property name="CenterPriorWeight"/>
       </PropertyGroup>
       <PropertyGroup label="Accentuation">
+        <Property name="DetailMapping"/>
+        <Property name="FullDetailShare"/>
+        <Property name="OmittedShare"/>
         <Property name="Uniform"/>
         <Property name="Depth"/>
         <Property name="SigmaFraction"/>

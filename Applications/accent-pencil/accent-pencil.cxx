@@ -55,6 +55,11 @@ options (defaults in brackets):
                             prior) or itti1998 (the paper's model exactly) [cues]
   --face-weight W           cues: weight of the faces found, 0 = none [1]
   --center-weight W         cues: weight of the centre prior, 0 = none [1]
+  --detail MAPPING          how the Draw Map becomes the level of detail: plateau (the
+                            most-attended share in full detail, the least-attended left
+                            as paper, a smooth band between) or linear (the paper's) [plateau]
+  --full-detail-share F     plateau: share of the picture in full detail [0.4]
+  --omitted-share F         plateau: share of the picture left as paper [0.3]
   --depth N                 pyramid depth [3]
   --stroke-length L         stroke LIC half length, layer pixels [10]
   --edge-offset E           adaptive-threshold offset: more E, fewer edges [0.03]
@@ -86,6 +91,7 @@ struct Options
   double Focus[3] = { 0, 0, 0 };
   std::string FocusMode;
   std::string Attention = "cues";
+  std::string Detail = "plateau";
 };
 
 [[noreturn]] void Fail(int code, const std::string& message)
@@ -115,7 +121,7 @@ Options Parse(int argc, char* argv[])
   const std::vector<std::string> numeric = { "--depth", "--stroke-length", "--edge-offset",
     "--edge-noise", "--edge-length", "--sigma-fraction", "--field-smoothing", "--contrast-top",
     "--contrast-bottom", "--focus-weight", "--paper-strength", "--seed", "--face-weight",
-    "--center-weight" };
+    "--center-weight", "--full-detail-share", "--omitted-share" };
   for (int a = 1; a < argc; ++a)
   {
     const std::string arg = argv[a];
@@ -155,6 +161,12 @@ Options Parse(int argc, char* argv[])
       o.Attention = value();
       if (o.Attention != "cues" && o.Attention != "itti1998")
         Fail(2, "--attention is cues or itti1998, not '" + o.Attention + "'");
+    }
+    else if (arg == "--detail")
+    {
+      o.Detail = value();
+      if (o.Detail != "plateau" && o.Detail != "linear")
+        Fail(2, "--detail is plateau or linear, not '" + o.Detail + "'");
     }
     else if (arg == "--focus")
     {
@@ -331,6 +343,9 @@ int main(int argc, char* argv[])
   };
   drawing->SetUniform(o.Uniform);
   drawing->SetAttentionModel(o.Attention == "itti1998" ? 0 : 1);
+  drawing->SetDetailMapping(o.Detail == "linear" ? 0 : 1);
+  drawing->SetFullDetailShare(number("--full-detail-share", drawing->GetFullDetailShare()));
+  drawing->SetOmittedShare(number("--omitted-share", drawing->GetOmittedShare()));
   drawing->SetFaceWeight(number("--face-weight", drawing->GetFaceWeight()));
   drawing->SetCenterPriorWeight(number("--center-weight", drawing->GetCenterPriorWeight()));
   drawing->SetDepth(static_cast<int>(number("--depth", 3)));

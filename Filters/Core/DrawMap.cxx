@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace accentpencil
 {
@@ -50,6 +51,61 @@ cv::Mat ComputeDrawMap(const cv::Mat& saliency, const DrawMapParameters& p)
   dm.convertTo(dm, CV_32F, 1.0 / (hi - lo), -lo / (hi - lo));
   cv::min(cv::max(dm, 0.0), 1.0, dm); // rounding must not leave [0, 1]
   return dm;
+}
+
+double MapQuantile(const cv::Mat& map, double share)
+{
+  constexpr int bins = 4096;
+  std::vector<long> histogram(bins, 0);
+  for (int j = 0; j < map.rows; ++j)
+  {
+    const float* row = map.ptr<float>(j);
+    for (int i = 0; i < map.cols; ++i)
+    {
+      const float v = std::min(1.f, std::max(0.f, row[i]));
+      ++histogram[std::min(bins - 1, static_cast<int>(v * bins))];
+    }
+  }
+  const double target = std::min(1.0, std::max(0.0, share)) * map.total();
+  double below = 0.0;
+  for (int b = 0; b < bins; ++b)
+  {
+    if (below + histogram[b] >= target && histogram[b] > 0)
+    {
+      // Interpolated inside the bin, as if its values were spread evenly.
+      return (b + (target - below) / histogram[b]) / bins;
+    }
+    below += histogram[b];
+  }
+  return 1.0;
+}
+
+cv::Mat DetailLevel(const cv::Mat& drawMap, const DetailParameters& p)
+{
+  if (p.Mapping == DetailMapping::Linear || drawMap.empty())
+  {
+    return drawMap.clone();
+  }
+  const double focus = MapQuantile(drawMap, 1.0 - p.FullDetailShare);
+  const double omit = std::min(focus, MapQuantile(drawMap, p.OmittedShare));
+  cv::Mat level(drawMap.size(), CV_32F);
+  const double span = focus - omit;
+  for (int j = 0; j < drawMap.rows; ++j)
+  {
+    const float* dm = drawMap.ptr<float>(j);
+    float* out = level.ptr<float>(j);
+    for (int i = 0; i < drawMap.cols; ++i)
+    {
+      if (!(span > 1e-6))
+      {
+        out[i] = dm[i] >= focus ? dm[i] : 0.f; // a constant map keeps its value
+        continue;
+      }
+      const double t = std::min(1.0, std::max(0.0, (dm[i] - omit) / span));
+      out[i] = static_cast<float>(t * t * (3.0 - 2.0 * t));
+    }
+  }
+  return level;
 }
 
 cv::Mat FocusSpot(const cv::Size& size, double cx, double cy, double radius)

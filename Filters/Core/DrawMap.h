@@ -7,6 +7,17 @@
  * the winner-take-all sharpening of the saliency map so the periphery keeps context) and
  * sigma = SigmaFraction x the image's larger side (1/12: +-3 sigma spans half the image).
  *
+ * The level of detail: the paper blends pyramid layers by r = DM N (DetailMapping
+ * Linear). With a min-max rescaled DM only its single peak reaches layer N, and a blur
+ * of 1/12 of the image leaves almost no pixel near 0: the focus is drawn lighter than
+ * the uniform drawing draws it, and little is left out. DetailMapping Plateau (default)
+ * maps DM to a level L in [0, 1] (r = L N) the way an artist's drawing is made (the
+ * paper's Fig. 5): the most-attended `FullDetailShare` of the picture gets layer N in
+ * full (a focus plateau), the least-attended `OmittedShare` gets layer 0, whose noise
+ * has no black, so only paper remains there; between them a smoothstep of DM rescaled
+ * between those two quantiles gives the rough, flat strokes of the periphery and smooth
+ * transitions.
+ *
  * Beyond the paper, a user focus F in [0, 1] (a Gaussian spot, a mask, or both: their
  * maximum) can replace the saliency (S' = F) or be blended into it
  * (S' = (1 - w) S + w F) before the Draw Map is formed.
@@ -26,6 +37,30 @@ struct DrawMapParameters
   double Exponent = 0.5;             ///< gamma
   double SigmaFraction = 1.0 / 12.0; ///< sigma / the image's larger side
 };
+
+/// How a Draw Map becomes the level of detail that blends the layers.
+enum class DetailMapping
+{
+  Linear = 0, ///< r = DM N, the paper's
+  Plateau = 1 ///< a full-detail focus, an omitted surround, a smooth band between
+};
+
+struct DetailParameters
+{
+  DetailMapping Mapping = DetailMapping::Plateau;
+  double FullDetailShare = 0.4; ///< the most-attended share of the picture, at layer N
+  double OmittedShare = 0.3;    ///< the least-attended share, left as paper (layer 0)
+};
+
+/**
+ * The level of detail L in [0, 1] (r = L N) of a Draw Map in [0, 1] (see the file
+ * comment). Linear returns the Draw Map. A Draw Map whose two quantiles coincide (a
+ * constant one: draw everything) keeps its values where it is at or above them and 0 below.
+ */
+cv::Mat DetailLevel(const cv::Mat& drawMap, const DetailParameters& parameters);
+
+/// The value below which `share` of the map's values lie (a 4096-bin histogram of [0, 1]).
+double MapQuantile(const cv::Mat& map, double share);
 
 /**
  * Gaussian blur for large sigma: blurred at a reduced size where sigma is 4 pixels

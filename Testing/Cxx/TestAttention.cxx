@@ -33,6 +33,8 @@ struct Drawn
 {
   double DrawMap, Ink, UniformInk, SpectralResidualDrawMap;
   double Edges, UniformEdges; ///< edge pixels (Edges < 0.5) inside / outside the box
+  double Tone, UniformTone;   ///< tone correlation with the photo in the box's core
+  double Blank, UniformBlank; ///< share of blank paper outside the box
   int Faces;
 };
 
@@ -54,7 +56,10 @@ std::map<std::string, Drawn> DrawnSubjects()
     vtkSmartPointer<vtkImageData> uniform =
       measures::Draw(photo, vtkSaliencyMap::ITTI_WITH_CUES, cv::Mat(), true);
     Drawn d;
-    d.DrawMap = measures::InsideOverOutside(measures::MapOf(drawing, "DrawMap"), box);
+    // The paper's Draw Map of the model's saliency (before the detail mapping), as
+    // spectral residual's below: the same yardstick for both models.
+    d.DrawMap = measures::InsideOverOutside(
+      core::ComputeDrawMap(measures::MapOf(drawing, "Saliency"), core::DrawMapParameters()), box);
     d.Ink = measures::InsideOverOutside(measures::Ink(drawing), box);
     d.UniformInk = measures::InsideOverOutside(measures::Ink(uniform), box);
     const auto edgeRatio = [&box](vtkImageData* image)
@@ -65,14 +70,20 @@ std::map<std::string, Drawn> DrawnSubjects()
     };
     d.Edges = edgeRatio(drawing);
     d.UniformEdges = edgeRatio(uniform);
+    const cv::Mat core = measures::BoxMask(photo.size(), measures::CoreOfBox(subject.Box));
+    d.Tone = measures::ToneCorrelation(measures::MapOf(drawing, "Pencil"), photo, core);
+    d.UniformTone = measures::ToneCorrelation(measures::MapOf(uniform, "Pencil"), photo, core);
+    d.Blank = measures::BlankShare(measures::MapOf(drawing, "Pencil"), ~box);
+    d.UniformBlank = measures::BlankShare(measures::MapOf(uniform, "Pencil"), ~box);
     d.SpectralResidualDrawMap = measures::InsideOverOutside(
       core::ComputeDrawMap(measures::SpectralResidual(photo), core::DrawMapParameters()), box);
     auto* faces = vtkIntArray::SafeDownCast(drawing->GetFieldData()->GetArray("FaceCount"));
     d.Faces = faces ? faces->GetValue(0) : -1;
     std::printf("%-20s Draw Map in/out %.2f (spectral residual %.2f), ink in/out %.2f "
-                "(uniform %.2f), edges in/out %.2f (uniform %.2f), faces %d\n",
+                "(uniform %.2f), edges in/out %.2f (uniform %.2f), tone in the core %.2f (uniform "
+                "%.2f), blank outside %.2f (uniform %.2f), faces %d\n",
       subject.File.c_str(), d.DrawMap, d.SpectralResidualDrawMap, d.Ink, d.UniformInk, d.Edges,
-      d.UniformEdges, d.Faces);
+      d.UniformEdges, d.Tone, d.UniformTone, d.Blank, d.UniformBlank, d.Faces);
     drawn[subject.File] = d;
   }
   return drawn;
@@ -113,7 +124,19 @@ TEST(Attention, LabelledSubjectsGetTheFocusTheInkAndTheEdges)
   EXPECT_GT(ink, 1.4) << "mean of accentuated / uniform ink ratios";
   EXPECT_GT(edges, 1.4) << "mean of accentuated / uniform edge ratios (each capped at 10)";
 
-  // 3. Faces in the portraits, and no spurious face in the photographs without one.
+  // 3. Like an artist's drawing: the subject's core drawn as faithfully as the uniform
+  //    drawing draws it, and the surround left as paper on most photographs.
+  int moreBlank = 0;
+  for (const auto& entry : drawn)
+  {
+    EXPECT_GE(entry.second.Tone, entry.second.UniformTone - 0.05)
+      << entry.first << ": tone in the core of the subject";
+    moreBlank += entry.second.Blank >= entry.second.UniformBlank + 0.2;
+  }
+  EXPECT_GE(moreBlank, static_cast<int>(drawn.size()) * 3 / 4)
+    << "photos whose surround is at least 0.2 more blank paper than the uniform drawing's";
+
+  // 4. Faces in the portraits, and no spurious face in the photographs without one.
   for (const char* portrait : { "astronaut.png", "grace_hopper.jpg" })
   {
     ASSERT_TRUE(drawn.count(portrait));

@@ -339,3 +339,30 @@ TEST(AttentionCore, TheCuesModelWithoutCuesIsTheIttiMap)
   EXPECT_NE(w.Warnings.back().find("opencv-data"), std::string::npos);
   EXPECT_EQ(cv::countNonZero(w.Faces), 0);
 }
+
+TEST(DrawMapCore, ThePlateauDrawsTheFocusInFullAndLeavesTheSurroundAsPaper)
+{
+  // A smooth ramp of attention: shares of the picture, not values, set the plateau.
+  cv::Mat ramp(50, 200, CV_32F);
+  for (int i = 0; i < ramp.cols; ++i)
+  {
+    ramp.col(i).setTo(std::pow(i / 199.0, 2.0));
+  }
+  DetailParameters p; // Plateau, 0.4 in full, 0.3 omitted
+  const cv::Mat level = DetailLevel(ramp, p);
+  const double full = cv::countNonZero(level >= 1.f) / double(level.total());
+  const double blank = cv::countNonZero(level <= 0.f) / double(level.total());
+  EXPECT_NEAR(full, p.FullDetailShare, 0.02);
+  EXPECT_NEAR(blank, p.OmittedShare, 0.02);
+  for (int i = 1; i < level.cols; ++i) // monotone and smooth: no step between columns
+  {
+    EXPECT_GE(level.at<float>(0, i), level.at<float>(0, i - 1));
+    EXPECT_LT(level.at<float>(0, i) - level.at<float>(0, i - 1), 0.1f);
+  }
+  // The paper's mapping is the Draw Map itself; a constant map (draw everything) stays.
+  p.Mapping = DetailMapping::Linear;
+  EXPECT_EQ(cv::norm(DetailLevel(ramp, p), ramp, cv::NORM_INF), 0.0);
+  p.Mapping = DetailMapping::Plateau;
+  EXPECT_EQ(cv::countNonZero(DetailLevel(cv::Mat(8, 8, CV_32F, cv::Scalar(1.0)), p) != 1.f), 0);
+  EXPECT_NEAR(MapQuantile(ramp, 0.5), std::pow(99.5 / 199.0, 2.0), 0.01);
+}

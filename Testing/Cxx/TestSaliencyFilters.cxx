@@ -173,6 +173,7 @@ TEST(DrawMap, UserFocusMovesTheMaximum)
   saliency->SetInputData(photo);
   vtkNew<vtkDrawMap> drawMap;
   drawMap->SetInputConnection(saliency->GetOutputPort());
+  drawMap->SetDetailMappingToLinear(); // one maximum (the plateau has many; checked below)
   drawMap->Update();
   const auto natural = ArgMax(drawMap->GetOutput(), "DrawMap");
   EXPECT_LT(std::abs(natural.first - 80), 30) << "the red disk at (80, 90) draws the eye";
@@ -190,6 +191,13 @@ TEST(DrawMap, UserFocusMovesTheMaximum)
   drawMap->Update();
   const auto blended = ArgMax(drawMap->GetOutput(), "DrawMap");
   EXPECT_GT(blended.first, natural.first + 60);
+  // With the plateau the focus point is drawn in full detail and the far corner omitted.
+  drawMap->SetFocusMode(vtkDrawMap::REPLACE);
+  drawMap->SetDetailMappingToPlateau();
+  drawMap->Update();
+  vtkDataArray* plateau = drawMap->GetOutput()->GetPointData()->GetArray("DrawMap");
+  EXPECT_EQ(plateau->GetComponent(40 * 240 + 200, 0), 1.0);
+  EXPECT_EQ(plateau->GetComponent(179 * 240 + 0, 0), 0.0);
 
   // A mask array does the same.
   vtkNew<vtkFloatArray> mask;
@@ -204,6 +212,7 @@ TEST(DrawMap, UserFocusMovesTheMaximum)
   masked->SetInputConnection(saliency->GetOutputPort());
   saliency->Modified();
   masked->SetFocusMode(vtkDrawMap::REPLACE);
+  masked->SetDetailMappingToLinear();
   masked->SetFocusMaskArrayName("Mask");
   masked->Update();
   const auto fromMask = ArgMax(masked->GetOutput(), "DrawMap");
