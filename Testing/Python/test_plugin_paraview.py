@@ -66,3 +66,32 @@ lo, hi = pd.GetArrayInformation("Pencil").GetComponentRange(0)
 if not (0.0 <= lo < 0.5 < hi <= 1.0):
     sys.exit(f"FAIL: Pencil range {lo} {hi}")
 print("PASS: 'Accentuated Pencil Drawing' made", sorted(names))
+
+# The attention model and the level of detail, by their ParaView names: the default
+# model's cues are there as arrays; the paper's model and linear mapping have none and
+# draw more of the surround.
+astronaut = PNGSeriesReader(FileNames=[os.path.join(source, "Data", "Photographs", "astronaut.png")])
+astronaut.UpdatePipeline()
+SetActiveSource(astronaut)  # array defaults come from the active source (see above)
+cues = AccentuatedPencilDrawing(Input=astronaut)  # noqa: F821
+if cues.AttentionModel != "Itti 1998 + Faces + Centre Prior" or cues.DetailMapping != "Plateau: Focus, Band, Omitted":
+    sys.exit(f"FAIL: defaults {cues.AttentionModel!r} {cues.DetailMapping!r}")
+cues.UpdatePipeline()
+pd = cues.GetDataInformation().GetPointDataInformation()
+for name in ("IttiSaliency", "FaceAttention", "CenterPrior"):
+    if pd.GetArrayInformation(name) is None:
+        sys.exit(f"FAIL: the default attention model gives no {name} array")
+if pd.GetArrayInformation("FaceAttention").GetComponentRange(0)[1] < 0.99:
+    sys.exit("FAIL: no face found in astronaut.png")
+SetActiveSource(astronaut)
+paper = AccentuatedPencilDrawing(Input=astronaut)  # noqa: F821
+paper.AttentionModel = "Itti 1998 (the paper)"
+paper.DetailMapping = "Linear (the paper)"
+paper.UpdatePipeline()
+if paper.GetDataInformation().GetPointDataInformation().GetArrayInformation("FaceAttention"):
+    sys.exit("FAIL: the paper's model has a face cue")
+fetched = [servermanager.Fetch(d) for d in (cues, paper)]
+blank = [(vtk_to_numpy(f.GetPointData().GetArray("Pencil")) >= 0.8).mean() for f in fetched]
+if not blank[0] > blank[1] + 0.1:
+    sys.exit(f"FAIL: the plateau should leave more blank paper than the linear mapping: {blank}")
+print("PASS: attention models and detail mappings by name; blank paper share", blank)
