@@ -86,7 +86,10 @@ set(_tmp "${CMAKE_BINARY_DIR}/Testing/Temporary")
 add_test(NAME CommandLine.DrawsAndSavesStages
   COMMAND sh -c "rm -rf '${_tmp}/cli' && mkdir -p '${_tmp}/cli' && '${_cli}' '${PROJECT_SOURCE_DIR}/Data/Photographs/rocket.jpg' -o '${_tmp}/cli/rocket.png' --quiet --save-stages '${_tmp}/cli/stages' && for f in rocket.png stages/saliency.png stages/drawmap.png stages/orientation.png stages/multiresolution.png stages/edges.png stages/strokes.png stages/pencil.png; do test -s '${_tmp}/cli/'$f || { echo missing $f; exit 1; }; done")
 add_test(NAME CommandLine.ClearErrors
-  COMMAND sh -c "'${_cli}' /nonexistent.png -o x.png; test $? -eq 1 || exit 1; '${_cli}' --frobnicate; test $? -eq 2 || exit 1; '${_cli}' '${PROJECT_SOURCE_DIR}/README.md' -o x.png; test $? -eq 1 || exit 1; '${_cli}' '${PROJECT_SOURCE_DIR}/Data/Photographs/camera.png'; test $? -eq 2 || exit 1; '${_cli}' --help | grep -q -- --uniform")
+  COMMAND sh -c "'${_cli}' /nonexistent.png -o x.png; test $? -eq 1 || exit 1; '${_cli}' --frobnicate; test $? -eq 2 || exit 1; '${_cli}' '${PROJECT_SOURCE_DIR}/README.md' -o x.png; test $? -eq 1 || exit 1; '${_cli}' '${PROJECT_SOURCE_DIR}/Data/Photographs/camera.png'; test $? -eq 2 || exit 1; '${_cli}' '${PROJECT_SOURCE_DIR}/Data/Photographs/camera.png' -o x.png --attention bogus; test $? -eq 2 || exit 1; '${_cli}' '${PROJECT_SOURCE_DIR}/Data/Photographs/camera.png' -o x.png --detail bogus; test $? -eq 2 || exit 1; '${_cli}' --help | grep -q -- --uniform")
+# The paper's own settings still draw, and save the attention cues' stages.
+add_test(NAME CommandLine.ThePapersSettingsAndTheCueStages
+  COMMAND sh -c "rm -rf '${_tmp}/cli_paper' && mkdir -p '${_tmp}/cli_paper' && '${_cli}' '${PROJECT_SOURCE_DIR}/Data/Photographs/astronaut.png' -o '${_tmp}/cli_paper/paper.png' --quiet --attention itti1998 --detail linear && test -s '${_tmp}/cli_paper/paper.png' && '${_cli}' '${PROJECT_SOURCE_DIR}/Data/Photographs/astronaut.png' -o '${_tmp}/cli_paper/cues.png' --quiet --save-stages '${_tmp}/cli_paper/stages' && for f in ittisaliency faces centerprior drawmap; do test -s '${_tmp}/cli_paper/stages/'$f.png || { echo missing $f; exit 1; }; done")
 
 # Pieces under MPI: 2 pvbatch ranks each ask for their own piece, as ParaView does.
 find_program(MPIEXEC_EXECUTABLE NAMES mpiexec mpirun)
