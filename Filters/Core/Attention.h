@@ -8,20 +8,23 @@
  * at. Two cues are known to predict gaze far better than low-level contrast alone:
  *
  * - Faces (Cerf, Harel, Einhäuser & Koch 2008; Judd, Ehinger, Durand & Torralba 2009):
- *   OpenCV's cascade detectors as Debian's `opencv-data` ships them, frontal and profile
- *   human faces (both directions) and frontal cat faces, run on a copy of the photo whose
- *   larger side is `DetectionSize` pixels. Each detection becomes a Gaussian blob the size
- *   of the face (sigma = half its width and height, peak 1); the cue is their maximum.
+ *   OpenCV's LBP cascade detectors as Debian's `opencv-data` ships them, frontal and
+ *   profile human faces (both directions; frontal cat faces optional), run on an upright,
+ *   histogram-equalized grey copy whose larger side is `DetectionSize` pixels (256: faces
+ *   down to about a tenth of that side), on a thread of their own beside the Itti map.
+ *   Each detection becomes a Gaussian blob the size of the face (sigma = half its width
+ *   and height, peak 1); the cue is their maximum.
  * - A centre prior (Tatler 2007; Judd et al. 2009: the strongest single predictor of
  *   fixations in photographs): exp(-(dx^2 / (2 (s W)^2) + dy^2 / (2 (s H)^2))) about the
  *   frame's centre, s = `CenterSigma` of each side.
  *
  * The model `IttiWithCues` combines them as Judd et al. do, linearly:
  * A = wS S + wF F + wC C, with S the Itti map (in [0, 1]), F the faces and C the centre
- * prior, divided by its maximum (so only the weights' ratios matter). A cue whose weight is 0 is
- * not computed. The weights and the normalization of S were chosen on the 50 training photographs
- * with eye fixations (MIT1003) and checked on the labelled subjects; the README gives the figures,
- * and `Benchmarks/BenchmarkAttention.cxx` reproduces them.
+ * prior, divided by its maximum (so only the weights' ratios matter). A cue whose weight
+ * is 0 is not computed. The weights (1 : 1 : 1), the centre prior's sigma (0.2) and the
+ * normalization of S (iterative, one round) were chosen by grid search on the 50 training
+ * photographs with eye fixations (MIT1003) and checked on the labelled subjects; the
+ * README gives the figures, and `accentpencil-attention --tune` reproduces them.
  */
 #ifndef accentpencil_core_Attention_h
 #define accentpencil_core_Attention_h

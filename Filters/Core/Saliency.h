@@ -28,12 +28,18 @@
  *   taken literally is |RG(c) + RG(s)|: no centre-surround contrast at all, a map bright
  *   wherever a large area is red or green. On photographs that made foliage, grass and
  *   sky the most salient things (a small animal among bright leaves lost to the leaves).
- * - N(.), the paper's (Normalization GLOBAL_1998): the map is scaled to [0, M] (M = 1); the local
- * maxima are the pixels not below any of their 8 neighbours and at least M/10 (so a flat background
- * or noise floor does not count: a threshold the paper does not give; iLab's toolkit uses the same
- * one); m̄ is the mean of the local maxima other than the global maximum (one pixel of it); the map
- * is multiplied by (M - m̄)^2. A map without contrast (max - min at most 1e-5 of its magnitude:
- * float rounding, not a feature) becomes zero. With no local maximum besides the global one, m̄ = 0.
+ * - N(.), the paper's (Normalization GLOBAL_1998): the map is scaled to [0, M] (M = 1);
+ *   the local maxima are the pixels not below any of their 8 neighbours and at least M/10
+ *   (so a flat background or noise floor does not count: a threshold the paper does not
+ *   give; iLab's toolkit uses the same one); m̄ is the mean of the local maxima other than
+ *   the global maximum (one pixel of it); the map is multiplied by (M - m̄)^2. A map
+ *   without contrast (max - min at most 1e-5 of its magnitude: float rounding, not a
+ *   feature) becomes zero. With no local maximum besides the global one, m̄ = 0.
+ *   Why the 1998 map is dense on photographs: with local maxima taken pixel by pixel, a
+ *   photo's feature map has hundreds of them, m̄ stays low, and the weights (M - m̄)^2 of
+ *   its maps barely differ (0.18-0.56 over the six intensity maps of five shipped
+ *   photos). S is then close to a plain mean of all 42 maps: its median is 0.25 of its
+ *   maximum on the 16 shipped photos (0.01 with the iterative normalization).
  * - N(.), iterative (Normalization ITERATIVE_2001; Itti & Koch, Vision Research 40, 2000,
  *   and J. Electronic Imaging 10(1), 2001, "A comparison of feature combination
  *   strategies"): the map is scaled to [0, 1], then `NormalizationIterations` times
