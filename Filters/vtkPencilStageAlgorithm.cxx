@@ -1,6 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkPencilStageAlgorithm.h"
 
+#include "vtkAbstractArray.h"
+#include "vtkInformationIntegerKey.h"
+#include "vtkPointData.h"
+
 #include "AccentPencilImagePlumbing.h"
 
 #include "vtkDataArray.h"
@@ -34,6 +38,8 @@ int vtkPencilStageAlgorithm::RequestUpdateExtent(
   return 1;
 }
 
+vtkInformationKeyMacro(vtkPencilStageAlgorithm, STAGE_OUTPUT, Integer);
+
 //------------------------------------------------------------------------------
 int vtkPencilStageAlgorithm::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
@@ -53,6 +59,22 @@ int vtkPencilStageAlgorithm::RequestData(
   this->UpdateProgress(0.0);
   const bool ok = this->ExecuteStage(
     inputVector, request.Input, request.Output, request.InputExtent, request.OutputExtent);
+  if (ok)
+  {
+    // Mark what this stage added: the output arrays with a name the input has not (a
+    // piece's passed arrays are copies, so pointers would not tell).
+    vtkPointData* in = request.Input->GetPointData();
+    vtkPointData* out = request.Output->GetPointData();
+    for (int a = 0; a < out->GetNumberOfArrays(); ++a)
+    {
+      vtkAbstractArray* array = out->GetAbstractArray(a);
+      const char* name = array ? array->GetName() : nullptr;
+      if (name && !in->GetAbstractArray(name))
+      {
+        array->GetInformation()->Set(vtkPencilStageAlgorithm::STAGE_OUTPUT(), 1);
+      }
+    }
+  }
   this->UpdateProgress(1.0);
   return ok ? 1 : 0;
 }

@@ -17,12 +17,21 @@
 #include "vtkImageAlgorithm.h"
 
 class vtkDataArray;
+class vtkInformationIntegerKey;
 
 class ACCENTPENCILFILTERS_EXPORT vtkPencilStageAlgorithm : public vtkImageAlgorithm
 {
 public:
   vtkTypeMacro(vtkPencilStageAlgorithm, vtkImageAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /**
+   * Set (to 1) in the information of every array a stage adds. The plugin's image-array
+   * selectors reject arrays that carry it, so in ParaView a stage's photograph selector
+   * defaults to the photograph, not to an earlier stage's output (which each stage makes
+   * the active scalars, so that it shows on Apply).
+   */
+  static vtkInformationIntegerKey* STAGE_OUTPUT();
 
 protected:
   vtkPencilStageAlgorithm();

@@ -213,7 +213,7 @@
       </InputProperty>
       <StringVectorProperty name="ImageArray" label="Image Array" command="SetInputArrayToProcess"
                             number_of_elements="5" element_types="0 0 0 0 2" animateable="0">
-        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_image">
+        <ArrayListDomain name="array_list" key_locations="vtkPencilStageAlgorithm vtkAbstractArray" key_names="STAGE_OUTPUT GUI_HIDE" key_strategies="reject_key reject_key" attribute_type="Scalars" input_domain_name="input_image">
           <RequiredProperties>
             <Property name="Input" function="Input"/>
           </RequiredProperties>
@@ -405,7 +405,7 @@
         <Documentation>An image with a saliency array (the output of Saliency Map).</Documentation>
       </InputProperty>
       <StringVectorProperty name="SaliencyArray" label="Saliency Array" command="SetInputArrayToProcess"
-                            number_of_elements="5" element_types="0 0 0 0 2" animateable="0">
+                            number_of_elements="5" element_types="0 0 0 0 2" default_values_delimiter=";" default_values="0;0;0;0;Saliency" animateable="0">
         <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_saliency">
           <RequiredProperties>
             <Property name="Input" function="Input"/>
@@ -529,7 +529,7 @@
       </InputProperty>
       <StringVectorProperty name="ImageArray" label="Image Array" command="SetInputArrayToProcess"
                             number_of_elements="5" element_types="0 0 0 0 2" default_values="0" animateable="0">
-        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_image">
+        <ArrayListDomain name="array_list" key_locations="vtkPencilStageAlgorithm vtkAbstractArray" key_names="STAGE_OUTPUT GUI_HIDE" key_strategies="reject_key reject_key" attribute_type="Scalars" input_domain_name="input_image">
           <RequiredProperties>
             <Property name="Input" function="Input"/>
           </RequiredProperties>
@@ -714,7 +714,7 @@
       </InputProperty>
       <StringVectorProperty name="ImageArray" label="Image Array" command="SetInputArrayToProcess"
                             number_of_elements="5" element_types="0 0 0 0 2" default_values="0" animateable="0">
-        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_image">
+        <ArrayListDomain name="array_list" key_locations="vtkPencilStageAlgorithm vtkAbstractArray" key_names="STAGE_OUTPUT GUI_HIDE" key_strategies="reject_key reject_key" attribute_type="Scalars" input_domain_name="input_image">
           <RequiredProperties>
             <Property name="Input" function="Input"/>
           </RequiredProperties>
@@ -722,7 +722,7 @@
         <Documentation>The photograph's pixel array.</Documentation>
       </StringVectorProperty>
       <StringVectorProperty name="DrawMapArray" label="Draw Map Array" command="SetInputArrayToProcess"
-                            number_of_elements="5" element_types="0 0 0 0 2" default_values="1" animateable="0">
+                            number_of_elements="5" element_types="0 0 0 0 2" default_values_delimiter=";" default_values="1;0;0;0;DrawMap" animateable="0">
         <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_image">
           <RequiredProperties>
             <Property name="Input" function="Input"/>
@@ -772,7 +772,7 @@
       </InputProperty>
       <StringVectorProperty name="ImageArray" label="Image Array" command="SetInputArrayToProcess"
                             number_of_elements="5" element_types="0 0 0 0 2" default_values="0" animateable="0">
-        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_image">
+        <ArrayListDomain name="array_list" key_locations="vtkPencilStageAlgorithm vtkAbstractArray" key_names="STAGE_OUTPUT GUI_HIDE" key_strategies="reject_key reject_key" attribute_type="Scalars" input_domain_name="input_image">
           <RequiredProperties>
             <Property name="Input" function="Input"/>
           </RequiredProperties>
@@ -780,7 +780,7 @@
         <Documentation>The photograph's pixel array.</Documentation>
       </StringVectorProperty>
       <StringVectorProperty name="DrawMapArray" label="Draw Map Array" command="SetInputArrayToProcess"
-                            number_of_elements="5" element_types="0 0 0 0 2" default_values="1" animateable="0">
+                            number_of_elements="5" element_types="0 0 0 0 2" default_values_delimiter=";" default_values="1;0;0;0;DrawMap" animateable="0">
         <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_image">
           <RequiredProperties>
             <Property name="Input" function="Input"/>
@@ -821,7 +821,7 @@
         <Documentation>An image with MultiResolution and Orientation arrays.</Documentation>
       </InputProperty>
       <StringVectorProperty name="MultiResolutionArray" label="Multi-Resolution Array" command="SetInputArrayToProcess"
-                            number_of_elements="5" element_types="0 0 0 0 2" default_values="0" animateable="0">
+                            number_of_elements="5" element_types="0 0 0 0 2" default_values_delimiter=";" default_values="0;0;0;0;MultiResolution" animateable="0">
         <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_arrays">
           <RequiredProperties>
             <Property name="Input" function="Input"/>
@@ -830,7 +830,7 @@
         <Documentation>The MI array. Default MultiResolution.</Documentation>
       </StringVectorProperty>
       <StringVectorProperty name="OrientationArray" label="Orientation Array" command="SetInputArrayToProcess"
-                            number_of_elements="5" element_types="0 0 0 0 2" default_values="1" animateable="0">
+                            number_of_elements="5" element_types="0 0 0 0 2" default_values_delimiter=";" default_values="1;0;0;0;Orientation" animateable="0">
         <ArrayListDomain name="array_list" attribute_type="Vectors" input_domain_name="input_arrays">
           <RequiredProperties>
             <Property name="Input" function="Input"/>
@@ -879,7 +879,7 @@
       </InputProperty>
       <StringVectorProperty name="ImageArray" label="Image Array" command="SetInputArrayToProcess"
                             number_of_elements="5" element_types="0 0 0 0 2" default_values="0" animateable="0">
-        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_image">
+        <ArrayListDomain name="array_list" key_locations="vtkPencilStageAlgorithm vtkAbstractArray" key_names="STAGE_OUTPUT GUI_HIDE" key_strategies="reject_key reject_key" attribute_type="Scalars" input_domain_name="input_image">
           <RequiredProperties>
             <Property name="Input" function="Input"/>
           </RequiredProperties>
@@ -887,7 +887,7 @@
         <Documentation>The photograph's pixel array.</Documentation>
       </StringVectorProperty>
       <StringVectorProperty name="DrawMapArray" label="Draw Map Array" command="SetInputArrayToProcess"
-                            number_of_elements="5" element_types="0 0 0 0 2" default_values="1" animateable="0">
+                            number_of_elements="5" element_types="0 0 0 0 2" default_values_delimiter=";" default_values="1;0;0;0;DrawMap" animateable="0">
         <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_image">
           <RequiredProperties>
             <Property name="Input" function="Input"/>
@@ -896,7 +896,7 @@
         <Documentation>The Draw Map array. Default DrawMap.</Documentation>
       </StringVectorProperty>
       <StringVectorProperty name="OrientationArray" label="Orientation Array" command="SetInputArrayToProcess"
-                            number_of_elements="5" element_types="0 0 0 0 2" default_values="2" animateable="0">
+                            number_of_elements="5" element_types="0 0 0 0 2" default_values_delimiter=";" default_values="2;0;0;0;Orientation" animateable="0">
         <ArrayListDomain name="array_list" attribute_type="Vectors" input_domain_name="input_image">
           <RequiredProperties>
             <Property name="Input" function="Input"/>
@@ -965,7 +965,7 @@
         <Documentation>Optional paper texture (any image, tiled).</Documentation>
       </InputProperty>
       <StringVectorProperty name="EdgesArray" label="Edges Array" command="SetInputArrayToProcess"
-                            number_of_elements="5" element_types="0 0 0 0 2" default_values="0" animateable="0">
+                            number_of_elements="5" element_types="0 0 0 0 2" default_values_delimiter=";" default_values="0;0;0;0;Edges" animateable="0">
         <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_arrays">
           <RequiredProperties>
             <Property name="Input" function="Input"/>
@@ -974,7 +974,7 @@
         <Documentation>The edge array. Default Edges.</Documentation>
       </StringVectorProperty>
       <StringVectorProperty name="StrokesArray" label="Strokes Array" command="SetInputArrayToProcess"
-                            number_of_elements="5" element_types="0 0 0 0 2" default_values="1" animateable="0">
+                            number_of_elements="5" element_types="0 0 0 0 2" default_values_delimiter=";" default_values="1;0;0;0;Strokes" animateable="0">
         <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_arrays">
           <RequiredProperties>
             <Property name="Input" function="Input"/>
