@@ -1,7 +1,9 @@
 """Run inside the ParaView GUI (paraview --script=this --exit, under Xvfb): the plugin
 is auto-loaded from PV_PLUGIN_PATH, the filter runs and renders, and a screenshot is
-saved. Writes ACCENTPENCIL_GUI_MARKER only if all of that worked."""
+saved; the seven pencil stages chain with their defaults into the whole drawing.
+Writes ACCENTPENCIL_GUI_MARKER only if all of that worked."""
 import os
+import sys
 
 from paraview.simple import (ColorBy, GetActiveView, Render, ResetCamera, SaveScreenshot,
                              Show, XMLImageDataReader)
@@ -22,6 +24,10 @@ Render()
 shot = os.path.join(os.path.dirname(marker), "paraview_gui_lic.png")
 SaveScreenshot(shot, view)
 info = lic.GetDataInformation().GetPointDataInformation().GetArrayInformation("LIC")
+sys.path.insert(0, os.path.join(source, "Testing", "Python"))
+from stage_chain import check_stage_chain  # noqa: E402
+
+chain = check_stage_chain(source, vars(simple))
 if info is not None and os.path.getsize(shot) > 10000:
     with open(marker, "w") as f:
-        f.write(f"LIC range {info.GetComponentRange(0)}; screenshot {shot}\n")
+        f.write(f"LIC range {info.GetComponentRange(0)}; screenshot {shot}; {chain}\n")

@@ -96,38 +96,8 @@ if not blank[0] > blank[1] + 0.1:
     sys.exit(f"FAIL: the plateau should leave more blank paper than the linear mapping: {blank}")
 print("PASS: attention models and detail mappings by name; blank paper share", blank)
 
-# The seven stages chained in ParaView with their defaults, each created while the
-# previous one is active as in the GUI: every selector takes its documented array (the
-# photograph, never an earlier stage's output), and the chain draws the whole filter's
-# drawing.
-chelsea = PNGSeriesReader(FileNames=[os.path.join(source, "Data", "Photographs", "chelsea.png")])
-chelsea.UpdatePipeline()
-SetActiveSource(chelsea)
-stage = chelsea
-expected = {
-    "SaliencyMap": {"ImageArray": "PNGImage"},
-    "DrawMap": {"SaliencyArray": "Saliency"},
-    "GaborOrientationField": {"ImageArray": "PNGImage", "DrawMapArray": "DrawMap"},
-    "MultiResolutionImage": {"ImageArray": "PNGImage", "DrawMapArray": "DrawMap"},
-    "PencilEdges": {"MultiResolutionArray": "MultiResolution", "OrientationArray": "Orientation"},
-    "PencilStrokes": {"ImageArray": "PNGImage", "DrawMapArray": "DrawMap",
-                      "OrientationArray": "Orientation"},
-    "PencilComposite": {"EdgesArray": "Edges", "StrokesArray": "Strokes"},
-}
-for name, selectors in expected.items():
-    stage = globals()[name](Input=stage)
-    for prop, want in selectors.items():
-        got = stage.GetPropertyValue(prop)
-        if got[1] != want:
-            sys.exit(f"FAIL: {name}.{prop} defaults to {got}, not {want}")
-    stage.UpdatePipeline()
-    SetActiveSource(stage)
-SetActiveSource(chelsea)
-whole = AccentuatedPencilDrawing(Input=chelsea)  # noqa: F821
-chain_pencil = vtk_to_numpy(servermanager.Fetch(stage).GetPointData().GetArray("Pencil"))
-whole_pencil = vtk_to_numpy(servermanager.Fetch(whole).GetPointData().GetArray("Pencil"))
-difference = abs(chain_pencil - whole_pencil).max()
-print("chain of the seven stages against the whole drawing: max |difference|", difference)
-if difference > 1e-6:
-    sys.exit(f"FAIL: the chain of stages differs from the whole drawing by {difference}")
-print("PASS: the stage chain with its defaults gives the whole drawing")
+# The seven stages chained with their defaults (shared with the GUI test).
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from stage_chain import check_stage_chain  # noqa: E402
+
+print(check_stage_chain(source, globals()))
