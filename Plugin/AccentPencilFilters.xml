@@ -458,10 +458,15 @@
       </IntVectorProperty>
       <DoubleVectorProperty name="FocusPoint" label="Focus Point" command="SetFocusPoint"
                             number_of_elements="3" default_values="0 0 0">
+        <Documentation>Centre of the focus spot, world coordinates.</Documentation>
+        <BoundsDomain name="range" mode="normal" default_mode="mid">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </BoundsDomain>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="FocusMode" value="0" inverse="1"/>
         </Hints>
-        <Documentation>Centre of the focus spot, world coordinates.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="FocusRadius" label="Focus Radius" command="SetFocusRadius"
                             number_of_elements="1" default_values="0">
@@ -474,6 +479,9 @@
       <StringVectorProperty name="FocusMaskArrayName" label="Focus Mask Array" command="SetFocusMaskArrayName"
                             number_of_elements="1" default_values="" panel_visibility="advanced">
         <Documentation>Optional point array with a focus mask in [0, 1] (combined with the spot by their maximum).</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="FocusMode" value="0" inverse="1"/>
+        </Hints>
       </StringVectorProperty>
       <DoubleVectorProperty name="FocusWeight" label="Focus Weight" command="SetFocusWeight"
                             number_of_elements="1" default_values="0.5">
@@ -487,9 +495,14 @@
                             number_of_elements="1" default_values="DrawMap" panel_visibility="advanced">
         <Documentation>Name of the output array. Default DrawMap.</Documentation>
       </StringVectorProperty>
+      <PropertyGroup label="Focus Point" panel_widget="InteractiveHandle">
+        <Property function="WorldPosition" name="FocusPoint"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="FocusMode" value="0" inverse="1"/>
+        </Hints>
+      </PropertyGroup>
       <PropertyGroup label="User Focus">
         <Property name="FocusMode"/>
-        <Property name="FocusPoint"/>
         <Property name="FocusRadius"/>
         <Property name="FocusWeight"/>
         <Property name="FocusMaskArrayName"/>
@@ -631,24 +644,44 @@
       </IntVectorProperty>
       <DoubleVectorProperty name="FocusPoint" label="Focus Point" command="SetFocusPoint" number_of_elements="3" default_values="0 0 0">
         <Documentation>Centre of the focus spot, world coordinates.</Documentation>
+        <BoundsDomain name="range" mode="normal" default_mode="mid">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </BoundsDomain>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="FocusMode" value="0" inverse="1"/>
+        </Hints>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="FocusRadius" label="Focus Radius" command="SetFocusRadius" number_of_elements="1" default_values="0">
-        <DoubleRangeDomain name="range" min="0" max="100000"/>
+        <BoundsDomain name="range" mode="scaled_extent" scale_factor="0.5">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </BoundsDomain>
         <Documentation>Gaussian radius of the focus spot, world units; 0 = no spot.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="FocusMode" value="0" inverse="1"/>
+        </Hints>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="FocusWeight" label="Focus Weight" command="SetFocusWeight" number_of_elements="1" default_values="0.5">
         <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>Blend weight of the focus. Default 0.5.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="FocusMode" value="1"/>
+        </Hints>
       </DoubleVectorProperty>
       <StringVectorProperty name="FocusMaskArrayName" label="Focus Mask Array" command="SetFocusMaskArrayName" number_of_elements="1" default_values="" panel_visibility="advanced">
         <Documentation>Optional point array with a focus mask in [0, 1].</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="FocusMode" value="0" inverse="1"/>
+        </Hints>
       </StringVectorProperty>
       <DoubleVectorProperty name="PaperStrength" label="Paper Strength" command="SetPaperStrength" number_of_elements="1" default_values="0.15">
         <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>How much the paper grain shows. Default 0.15.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="Seed" label="Seed" command="SetSeed" number_of_elements="1" default_values="1">
-        <IntRangeDomain name="range" min="0" max="2147483647"/>
         <Documentation>Seed of the dithering and the paper: the same seed gives the same drawing.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="LICAlgorithm" label="LIC Algorithm" command="SetLICAlgorithm" number_of_elements="1" default_values="1" panel_visibility="advanced">
@@ -681,9 +714,14 @@
         <Property name="FieldSmoothing"/>
         <Property name="LICAlgorithm"/>
       </PropertyGroup>
+      <PropertyGroup label="Focus Point" panel_widget="InteractiveHandle">
+        <Property function="WorldPosition" name="FocusPoint"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="FocusMode" value="0" inverse="1"/>
+        </Hints>
+      </PropertyGroup>
       <PropertyGroup label="User Focus">
         <Property name="FocusMode"/>
-        <Property name="FocusPoint"/>
         <Property name="FocusRadius"/>
         <Property name="FocusWeight"/>
         <Property name="FocusMaskArrayName"/>

@@ -101,3 +101,16 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from stage_chain import check_stage_chain  # noqa: E402
 
 print(check_stage_chain(source, globals()))
+
+# User focus in the panel: the point defaults to the image's centre (a handle widget in
+# the GUI), the radius slider spans half the image, and the seed is a plain entry.
+SetActiveSource(astronaut)
+focus = AccentuatedPencilDrawing(Input=astronaut)  # noqa: F821
+if list(focus.FocusPoint) != [255.5, 255.5, 0.0]:
+    sys.exit(f"FAIL: FocusPoint defaults to {list(focus.FocusPoint)}, not the centre of the 512 x 512 photo")
+radius = focus.GetProperty("FocusRadius").SMProperty.GetDomain("range")
+if radius is None or abs(radius.GetMaximum(0) - 255.5) > 1e-6:
+    sys.exit("FAIL: the Focus Radius range does not follow the image size")
+if focus.GetProperty("Seed").SMProperty.GetDomain("range") is not None:
+    sys.exit("FAIL: Seed still has a slider range")
+print("PASS: focus point at the centre, radius range from the image, seed a plain entry")
