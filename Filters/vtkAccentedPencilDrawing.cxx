@@ -184,10 +184,15 @@ int vtkAccentedPencilDrawing::RequestData(
   // Each stage's progress is a share of ours; errors surface as ours.
   vtkAlgorithm* stages[] = { saliency, drawMap, field, multiResolution, edges, strokes, composite };
   const double shares[] = { 0.1, 0.02, 0.2, 0.03, 0.2, 0.4, 0.05 };
+  // What a user reads beside the progress bar (ParaView shows the progress text).
+  const char* labels[] = { "Pencil drawing: saliency map", "Pencil drawing: Draw Map",
+    "Pencil drawing: orientation field", "Pencil drawing: multi-resolution image",
+    "Pencil drawing: edges", "Pencil drawing: strokes", "Pencil drawing: composite" };
   struct Relay
   {
     vtkAccentedPencilDrawing* Self;
     double Start, Share;
+    const char* Label;
   };
   std::vector<Relay> relays;
   relays.reserve(7);
@@ -195,7 +200,7 @@ int vtkAccentedPencilDrawing::RequestData(
   std::vector<vtkSmartPointer<vtkCallbackCommand>> callbacks;
   for (int s = 0; s < 7; ++s)
   {
-    relays.push_back({ this, start, shares[s] });
+    relays.push_back({ this, start, shares[s], labels[s] });
     start += shares[s];
     auto cb = vtkSmartPointer<vtkCallbackCommand>::New();
     cb->SetClientData(&relays.back());
@@ -203,6 +208,7 @@ int vtkAccentedPencilDrawing::RequestData(
       [](vtkObject* caller, unsigned long, void* client, void*)
       {
         auto* relay = static_cast<Relay*>(client);
+        relay->Self->SetProgressText(relay->Label);
         relay->Self->UpdateProgress(
           relay->Start + relay->Share * static_cast<vtkAlgorithm*>(caller)->GetProgress());
       });
@@ -210,6 +216,7 @@ int vtkAccentedPencilDrawing::RequestData(
     callbacks.push_back(cb);
   }
   composite->Update();
+  this->SetProgressText(nullptr);
   vtkImageData* drawing = composite->GetOutput();
   if (!drawing || !drawing->GetPointData()->GetArray("PencilRGB"))
   {

@@ -11,6 +11,7 @@
 #include "vtkPencilStrokes.h"
 #include "vtkSaliencyMap.h"
 
+#include "vtkCallbackCommand.h"
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -22,6 +23,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 
 namespace t = accentpencil::testing;
@@ -171,4 +173,45 @@ TEST(AccentedPencilDrawing, TinyThinAndVolumeInputs)
   drawing->SetInputData(volume);
   drawing->Update();
   EXPECT_NE(errors->Errors.find("3D volume"), std::string::npos) << errors->Errors;
+}
+
+TEST(AccentedPencilDrawing, ProgressNamesEachStageInOrder)
+{
+  // ParaView shows the progress text beside its bar: a user reads which stage runs.
+  auto photo = t::ReadPhotograph("chelsea.png");
+  vtkNew<vtkAccentedPencilDrawing> drawing;
+  drawing->SetInputData(photo);
+  std::vector<std::string> texts;
+  double last = -1.0;
+  bool monotone = true;
+  vtkNew<vtkCallbackCommand> observer;
+  struct Record
+  {
+    std::vector<std::string>* Texts;
+    double* Last;
+    bool* Monotone;
+  } record{ &texts, &last, &monotone };
+  observer->SetClientData(&record);
+  observer->SetCallback(
+    [](vtkObject* caller, unsigned long, void* client, void*)
+    {
+      auto* r = static_cast<Record*>(client);
+      auto* algorithm = static_cast<vtkAlgorithm*>(caller);
+      const char* text = algorithm->GetProgressText();
+      if (text && (r->Texts->empty() || r->Texts->back() != text))
+      {
+        r->Texts->push_back(text);
+      }
+      *r->Monotone = *r->Monotone && algorithm->GetProgress() >= *r->Last - 1e-12;
+      *r->Last = algorithm->GetProgress();
+    });
+  drawing->AddObserver(vtkCommand::ProgressEvent, observer);
+  drawing->Update();
+  const std::vector<std::string> expected = { "Pencil drawing: saliency map",
+    "Pencil drawing: Draw Map", "Pencil drawing: orientation field",
+    "Pencil drawing: multi-resolution image", "Pencil drawing: edges", "Pencil drawing: strokes",
+    "Pencil drawing: composite" };
+  EXPECT_EQ(texts, expected);
+  EXPECT_TRUE(monotone);
+  EXPECT_EQ(drawing->GetProgressText(), nullptr); // cleared once the drawing is done
 }
