@@ -110,8 +110,8 @@ std::vector<FaceDetection> DetectFaces(
   if (p.HumanFaces)
   {
     // LBP cascades: on a 320-pixel photo about 20 ms (frontal) and 17 ms (profile)
-    // against 51 and 82 ms for Debian's Haar ones, which found no more faces that moved
-    // the fixation scores.
+    // against 51 and 82 ms for Debian's Haar ones; the fixation CC was 0.409 with either
+    // frontal cascade. (The "improved" LBP frontal cascade missed astronaut.png at 256.)
     specs.push_back({ "lbpcascades/lbpcascade_frontalface.xml", "frontal", false });
     specs.push_back({ "lbpcascades/lbpcascade_profileface.xml", "profile", true });
   }
@@ -139,8 +139,8 @@ std::vector<FaceDetection> DetectFaces(
   }
 
   // The detectors run on an 8-bit grey copy, reduced so the larger side is DetectionSize
-  // (faces smaller than about 1/13 of that side are not looked for), histogram-equalized
-  // as the cascades were trained.
+  // (faces under the cascades' 24-pixel window, about a tenth of that side, are not
+  // looked for), histogram-equalized as the cascades were trained.
   cv::Mat grey, bytes;
   if (image.channels() == 3)
   {
