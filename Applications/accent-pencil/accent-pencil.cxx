@@ -383,10 +383,14 @@ int main(int argc, char* argv[])
   progress->SetCallback(
     [](vtkObject* caller, unsigned long, void*, void*)
     {
-      const double f = static_cast<vtkAlgorithm*>(caller)->GetProgress();
+      auto* algorithm = static_cast<vtkAlgorithm*>(caller);
+      const double f = algorithm->GetProgress();
+      const char* stage = algorithm->GetProgressText();
       const int width = 40, done = static_cast<int>(f * width + 0.5);
-      std::fprintf(stderr, "\r[%s%s] %3d%%", std::string(done, '#').c_str(),
-        std::string(width - done, ' ').c_str(), static_cast<int>(f * 100 + 0.5));
+      // The stage's name, padded so a shorter one overwrites a longer one.
+      std::fprintf(stderr, "\r[%s%s] %3d%% %-40s", std::string(done, '#').c_str(),
+        std::string(width - done, ' ').c_str(), static_cast<int>(f * 100 + 0.5),
+        stage ? stage : "");
       std::fflush(stderr);
     });
   if (!o.Quiet)
