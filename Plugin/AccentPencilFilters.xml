@@ -190,11 +190,12 @@
         opencv-data, a blob the size of each face, output as FaceAttention) and a
         Gaussian centre prior (CenterPrior), summed with their weights (Judd et al. 2009)
         and scaled to [0, 1]; the Itti map alone is output as IttiSaliency. Model
-        "Itti 1998" with the "Global (1998)" normalization is the paper's model exactly.
+        "Itti 1998" with the "Global N(.) (1998)" normalization is the paper's model exactly.
         The saliency model of Itti, Koch and Niebur (1998) in full: 9-level Gaussian
         pyramids of intensity, broadly tuned colour (red-green and blue-yellow double
         opponency) and Gabor orientation (0, 45, 90, 135 degrees); 42 centre-surround
-        feature maps; the N(.) normalization that promotes maps with one strong peak; sums
+        feature maps; the N(.) normalization that promotes maps with one strong peak (or, by
+        default, Itti and Koch's 2001 iterative competition, which gives sparser maps); sums
         at scale 4; S = the mean of the three normalized conspicuity maps, up-sampled to the
         image and scaled to [0, 1]. A grey image leaves colour out. The whole image is
         needed (N(.) is global), so every piece of a split run gets its part of one map.
