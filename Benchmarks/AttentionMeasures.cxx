@@ -252,11 +252,5 @@ cv::Mat MapOf(vtkImageData* image, const char* name)
   return map;
 }
 
-cv::Mat Ink(vtkImageData* drawing)
-{
-  cv::Mat pencil = MapOf(drawing, "Pencil");
-  return pencil.empty() ? pencil : cv::Mat(1.0 - pencil);
-}
-
 } // namespace measures
 } // namespace accentpencil

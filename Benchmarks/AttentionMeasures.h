@@ -89,9 +89,6 @@ vtkSmartPointer<vtkImageData> Draw(const cv::Mat& photo, int attentionModel,
 /// A one-component point array of a drawing's output as a map, row 0 at the top.
 cv::Mat MapOf(vtkImageData* image, const char* name);
 
-/// The drawing's ink, 1 - Pencil.
-cv::Mat Ink(vtkImageData* drawing);
-
 } // namespace measures
 } // namespace accentpencil
 

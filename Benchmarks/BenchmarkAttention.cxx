@@ -23,13 +23,8 @@
 #include "Core/Attention.h"
 #include "Core/DrawMap.h"
 
-#include "vtkAccentedPencilDrawing.h"
-#include "vtkFloatArray.h"
 #include "vtkImageData.h"
-#include "vtkNew.h"
-#include "vtkPointData.h"
 #include "vtkSaliencyMap.h"
-#include "vtkUnsignedCharArray.h"
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -39,12 +34,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <dirent.h>
-#include <fstream>
 #include <functional>
-#include <regex>
-#include <sstream>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -248,7 +240,8 @@ int main(int argc, char** argv)
   };
   const core::DrawMapParameters dmp;
 
-  // 1. Labelled subjects.
+  // 1. Labelled subjects. The default model's and the uniform drawings are kept for 2.
+  std::map<std::string, cv::Mat> accentuated, uniform;
   const std::vector<Subject> subjects = ReadSubjects(photos + "/subjects.json");
   if (!accentuationOnly)
   {
@@ -292,8 +285,13 @@ int main(int argc, char** argv)
         dmRatios[k].push_back(dm);
         if (drawing)
         {
-          const double ink =
-            InsideOverOutside(Ink(Draw(photo, models[k].VTKModel, s, false)), mask);
+          const cv::Mat pencil =
+            MapOf(Draw(photo, models[k].VTKModel, s, false, options), "Pencil");
+          if (models[k].VTKModel == vtkSaliencyMap::ITTI_WITH_CUES)
+          {
+            accentuated[subject.File] = pencil; // reused by the accentuation table
+          }
+          const double ink = InsideOverOutside(1.0 - pencil, mask);
           inkRatios[k].push_back(ink);
           std::printf("   %6.2f ink %6.2f", dm, ink);
         }
@@ -304,7 +302,8 @@ int main(int argc, char** argv)
       }
       if (drawing)
       {
-        uniformInk.push_back(InsideOverOutside(Ink(Draw(photo, 0, cv::Mat(), true)), mask));
+        uniform[subject.File] = MapOf(Draw(photo, 0, cv::Mat(), true, options), "Pencil");
+        uniformInk.push_back(InsideOverOutside(1.0 - uniform[subject.File], mask));
         std::printf("  | %6.2f", uniformInk.back());
       }
       std::printf("\n");
@@ -357,10 +356,18 @@ int main(int argc, char** argv)
       const cv::Mat photo = ReadPhoto(photos + "/" + subject.File);
       const cv::Mat box = BoxMask(photo.size(), subject.Box);
       const cv::Mat core = BoxMask(photo.size(), CoreOfBox(subject.Box));
-      const cv::Mat a =
-        MapOf(Draw(photo, vtkSaliencyMap::ITTI_WITH_CUES, cv::Mat(), false, options), "Pencil");
-      const cv::Mat u =
-        MapOf(Draw(photo, vtkSaliencyMap::ITTI_WITH_CUES, cv::Mat(), true, options), "Pencil");
+      // The drawings of section 1 when it ran, else drawn here.
+      const auto drawn = [&](std::map<std::string, cv::Mat>& cache, bool isUniform)
+      {
+        cv::Mat& pencil = cache[subject.File];
+        if (pencil.empty())
+        {
+          pencil = MapOf(
+            Draw(photo, vtkSaliencyMap::ITTI_WITH_CUES, cv::Mat(), isUniform, options), "Pencil");
+        }
+        return pencil;
+      };
+      const cv::Mat a = drawn(accentuated, false), u = drawn(uniform, true);
       const double f[6] = { ToneCorrelation(a, photo, core), ToneCorrelation(u, photo, core),
         BlankShare(a, ~box), BlankShare(u, ~box), InsideOverOutside(1.0 - a, box),
         InsideOverOutside(1.0 - u, box) };

@@ -90,21 +90,27 @@ cv::Mat DetailLevel(const cv::Mat& drawMap, const DetailParameters& p)
   const double omit = std::min(focus, MapQuantile(drawMap, p.OmittedShare));
   cv::Mat level(drawMap.size(), CV_32F);
   const double span = focus - omit;
-  for (int j = 0; j < drawMap.rows; ++j)
+  if (!(span > 1e-6))
   {
-    const float* dm = drawMap.ptr<float>(j);
-    float* out = level.ptr<float>(j);
-    for (int i = 0; i < drawMap.cols; ++i)
-    {
-      if (!(span > 1e-6))
-      {
-        out[i] = dm[i] >= focus ? dm[i] : 0.f; // a constant map keeps its value
-        continue;
-      }
-      const double t = std::min(1.0, std::max(0.0, (dm[i] - omit) / span));
-      out[i] = static_cast<float>(t * t * (3.0 - 2.0 * t));
-    }
+    // The two quantiles coincide (a constant map): keep the values at or above them.
+    level = drawMap.clone();
+    level.setTo(0.f, drawMap < focus);
+    return level;
   }
+  cv::parallel_for_(cv::Range(0, drawMap.rows),
+    [&](const cv::Range& rows)
+    {
+      for (int j = rows.start; j < rows.end; ++j)
+      {
+        const float* dm = drawMap.ptr<float>(j);
+        float* out = level.ptr<float>(j);
+        for (int i = 0; i < drawMap.cols; ++i)
+        {
+          const double t = std::min(1.0, std::max(0.0, (dm[i] - omit) / span));
+          out[i] = static_cast<float>(t * t * (3.0 - 2.0 * t));
+        }
+      }
+    });
   return level;
 }
 

@@ -189,7 +189,7 @@ cv::Mat NormalizeMap(const cv::Mat& map)
   return scaled;
 }
 
-cv::Mat NormalizeMapIteratively(const cv::Mat& map, int iterations, bool rescale)
+cv::Mat NormalizeMapIteratively(const cv::Mat& map, int iterations)
 {
   double lo = 0.0, hi = 0.0;
   cv::minMaxLoc(map, &lo, &hi);
@@ -198,14 +198,7 @@ cv::Mat NormalizeMapIteratively(const cv::Mat& map, int iterations, bool rescale
   {
     return m; // as N(.): no contrast, nothing stands out
   }
-  if (rescale)
-  {
-    map.convertTo(m, CV_32F, 1.0 / (hi - lo), -lo / (hi - lo));
-  }
-  else
-  {
-    cv::max(map, 0.0, m);
-  }
+  map.convertTo(m, CV_32F, 1.0 / (hi - lo), -lo / (hi - lo));
   const double sigmaEx = 0.02 * map.cols, sigmaInh = 0.25 * map.cols;
   const double cEx2 = 0.5 * 0.5, cInh2 = 1.5 * 1.5, cInhGlobal = 0.02;
   cv::Mat excitation, inhibition;
@@ -329,18 +322,15 @@ SaliencyResult ComputeSaliency(const cv::Mat& image, const SaliencyParameters& p
     {
       return NormalizeMap(map);
     }
-    if (map.size() == outSize)
+    cv::Mat reduced = map;
+    if (map.size() != outSize)
     {
-      return NormalizeMapIteratively(map, iterations, true);
+      cv::resize(map, reduced, outSize, 0, 0, cv::INTER_AREA);
     }
-    cv::Mat reduced;
-    cv::resize(map, reduced, outSize, 0, 0, cv::INTER_AREA);
-    return NormalizeMapIteratively(reduced, iterations, true);
+    return NormalizeMapIteratively(reduced, iterations);
   };
-  // N(.) of a sum of normalized feature maps, which weighs the channels against each
-  // other: the 1998 operator in both modes (see the file comment).
-  const auto NSum = [&](const cv::Mat& sum, int) { return NormalizeMap(sum); };
-  const int pairCount = static_cast<int>(pairs.size());
+  // The sums of normalized feature maps take the 1998 N(.) in both modes: it weighs the
+  // channels against each other (see the file comment).
   cv::Mat Ibar, Cbar, Obar;
   std::array<cv::Mat, GaborOrientations> Otheta;
   for (const auto& cs : pairs)
@@ -364,11 +354,11 @@ SaliencyResult ComputeSaliency(const cv::Mat& image, const SaliencyParameters& p
   }
   for (int o = 0; o < GaborOrientations; ++o)
   {
-    AcrossScaleAdd(Obar, NSum(Otheta[o], pairCount), outSize);
+    AcrossScaleAdd(Obar, NormalizeMap(Otheta[o]), outSize);
   }
 
-  const cv::Mat nI = NSum(Ibar, pairCount), nO = NSum(Obar, GaborOrientations);
-  cv::Mat nC = result.UsedColor ? NSum(Cbar, 2 * pairCount) : cv::Mat();
+  const cv::Mat nI = NormalizeMap(Ibar), nO = NormalizeMap(Obar);
+  cv::Mat nC = result.UsedColor ? NormalizeMap(Cbar) : cv::Mat();
   double weights =
     p.IntensityWeight + p.OrientationWeight + (result.UsedColor ? p.ColorWeight : 0.0);
   cv::Mat S = p.IntensityWeight * nI + p.OrientationWeight * nO;

@@ -145,9 +145,8 @@ SaliencyResult ComputeSaliency(
 cv::Mat NormalizeMap(const cv::Mat& map);
 
 /// The iterative normalization of Itti & Koch 2001 (see the file comment): `iterations`
-/// rounds of DoG competition on the map scaled to [0, 1] (`rescale`), or on the map as it
-/// is (negative values clamped to 0).
-cv::Mat NormalizeMapIteratively(const cv::Mat& map, int iterations, bool rescale = true);
+/// rounds of DoG competition on the map scaled to [0, 1].
+cv::Mat NormalizeMapIteratively(const cv::Mat& map, int iterations);
 
 } // namespace core
 } // namespace accentpencil

@@ -60,8 +60,10 @@ std::map<std::string, Drawn> DrawnSubjects()
     // spectral residual's below: the same yardstick for both models.
     d.DrawMap = measures::InsideOverOutside(
       core::ComputeDrawMap(measures::MapOf(drawing, "Saliency"), core::DrawMapParameters()), box);
-    d.Ink = measures::InsideOverOutside(measures::Ink(drawing), box);
-    d.UniformInk = measures::InsideOverOutside(measures::Ink(uniform), box);
+    const cv::Mat pencil = measures::MapOf(drawing, "Pencil");
+    const cv::Mat uniformPencil = measures::MapOf(uniform, "Pencil");
+    d.Ink = measures::InsideOverOutside(1.0 - pencil, box);
+    d.UniformInk = measures::InsideOverOutside(1.0 - uniformPencil, box);
     const auto edgeRatio = [&box](vtkImageData* image)
     {
       cv::Mat edgePixels;
@@ -71,10 +73,10 @@ std::map<std::string, Drawn> DrawnSubjects()
     d.Edges = edgeRatio(drawing);
     d.UniformEdges = edgeRatio(uniform);
     const cv::Mat core = measures::BoxMask(photo.size(), measures::CoreOfBox(subject.Box));
-    d.Tone = measures::ToneCorrelation(measures::MapOf(drawing, "Pencil"), photo, core);
-    d.UniformTone = measures::ToneCorrelation(measures::MapOf(uniform, "Pencil"), photo, core);
-    d.Blank = measures::BlankShare(measures::MapOf(drawing, "Pencil"), ~box);
-    d.UniformBlank = measures::BlankShare(measures::MapOf(uniform, "Pencil"), ~box);
+    d.Tone = measures::ToneCorrelation(pencil, photo, core);
+    d.UniformTone = measures::ToneCorrelation(uniformPencil, photo, core);
+    d.Blank = measures::BlankShare(pencil, ~box);
+    d.UniformBlank = measures::BlankShare(uniformPencil, ~box);
     d.SpectralResidualDrawMap = measures::InsideOverOutside(
       core::ComputeDrawMap(measures::SpectralResidual(photo), core::DrawMapParameters()), box);
     auto* faces = vtkIntArray::SafeDownCast(drawing->GetFieldData()->GetArray("FaceCount"));
