@@ -14,7 +14,7 @@ if (NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
 endif ()
 
 find_package(ParaView 5.11 REQUIRED)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc objdetect)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs objdetect)
 # The face cascades of the attention model (Debian: opencv-data). Found at configure
 # time; a build without them still works, and the face cue warns at run time.
 find_path(ACCENTPENCIL_OPENCV_DATA_DIR haarcascades/haarcascade_frontalface_alt2.xml

@@ -8,7 +8,8 @@ set(classes
   vtkPencilStrokes
   vtkDrawMap
   vtkLineIntegralConvolution
-  vtkSaliencyMap)
+  vtkSaliencyMap
+  vtkPhotographReader)
 
 vtk_module_add_module(AccentPencil::Filters
   CLASSES ${classes}

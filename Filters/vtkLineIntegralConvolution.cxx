@@ -174,6 +174,12 @@ int vtkLineIntegralConvolution::RequestData(
     int texAssociation = -1;
     vtkDataArray* tex =
       texImage ? this->GetInputArrayToProcess(1, texImage, texAssociation) : nullptr;
+    if (!tex && texImage && texImage->GetPointData()->GetScalars())
+    {
+      // No array named (ParaView's hidden selector leaves it empty): the active scalars.
+      tex = texImage->GetPointData()->GetScalars();
+      texAssociation = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+    }
     int texExt[6] = { 0, -1, 0, -1, 0, -1 };
     if (texImage)
     {

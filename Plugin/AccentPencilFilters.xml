@@ -1,9 +1,41 @@
 <ServerManagerConfiguration>
+  <ProxyGroup name="sources">
+    <!-- ================================================================== -->
+    <!-- Named to sort first: ParaView 5.11 lists (and OpenDataFile picks) the readers of
+         a file in the order of their proxy names, and GDAL's, which comes before the PNG,
+         JPEG and TIFF series readers, makes a photo one band of cell data. -->
+    <SourceProxy name="AccentPencilPhotographReader" class="vtkPhotographReader"
+                 label="Photograph Reader">
+      <Documentation
+        short_help="Reads a photograph for the pencil drawing."
+        long_help="Reads a PNG, JPEG, TIFF, BMP, WebP or PNM photograph as a 2D image, upright.">
+        Reads a photograph, decoded by OpenCV, as a 2D image in the orientation it is seen
+        in (EXIF orientation applied for JPEG, the top of the photograph at the top of the
+        view), with the point array "Photograph" (R, G, B, or grey) as the active scalars.
+        Transparency is composited on white paper; 16-bit and float files are brought to
+        8 bits. Every AccentPencil filter takes its output directly.
+      </Documentation>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1" animateable="0">
+        <FileListDomain name="files"/>
+        <Documentation>The photograph to read.</Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="MaximumPixels" label="Maximum Pixels" command="SetMaximumPixels"
+                            number_of_elements="1" default_values="268435456" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1"/>
+        <Documentation>Larger photographs are refused with a message. Default 2^28 (16384 x 16384).</Documentation>
+      </DoubleVectorProperty>
+      <Hints>
+        <ReaderFactory extensions="png jpg jpeg jpe jfif tif tiff bmp dib webp pnm pgm ppm pbm"
+                       file_description="Photograph (AccentPencil)"/>
+        <AccentPencilDisplay colors="direct"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
   <ProxyGroup name="filters">
     <!-- ================================================================== -->
     <SourceProxy name="AccentPencilLineIntegralConvolution"
                  class="vtkLineIntegralConvolution"
-                 label="Line Integral Convolution">
+                 label="LIC (Line Integral Convolution)">
       <Documentation
         short_help="CPU line integral convolution of a 2D image along a vector field."
         long_help="Convolves a texture (seeded white noise, or a scalar image) along the streamlines of a vector field on a 2D image.">
@@ -51,14 +83,14 @@
         <Documentation>The vector field to convolve along (point data, 2 or 3 components; with 3, the two in the image plane are used).</Documentation>
       </StringVectorProperty>
       <StringVectorProperty name="TextureArray" label="Texture Array" command="SetInputArrayToProcess"
-                            number_of_elements="5" element_types="0 0 0 0 2"
-                            default_values="1" animateable="0">
+                            number_of_elements="5" element_types="0 0 0 0 2" panel_visibility="advanced"
+                            default_values_delimiter=";" default_values="1;0;0;0;" animateable="0">
         <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_texture">
           <RequiredProperties>
             <Property name="Texture" function="Input"/>
           </RequiredProperties>
         </ArrayListDomain>
-        <Documentation>The scalar array of the Texture input to convolve.</Documentation>
+        <Documentation>The scalar array of the Texture input to convolve. Empty (default): the texture's active scalars.</Documentation>
       </StringVectorProperty>
       <IntVectorProperty name="KernelHalfLength" label="Kernel Half Length" command="SetKernelHalfLength"
                          number_of_elements="1" default_values="10">
@@ -89,13 +121,13 @@
         <Documentation>Velocity (default): a signed field. Orientation: a sign-free line field (eigenvectors, Gabor or polarization orientations): each lookup is flipped to agree with the previous step.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="ContrastEnhancement" label="Contrast Enhancement" command="SetContrastEnhancement"
-                         number_of_elements="1" default_values="0">
+                         number_of_elements="1" default_values="2">
         <EnumerationDomain name="enum">
           <Entry value="0" text="None"/>
           <Entry value="1" text="Min-Max Stretch"/>
           <Entry value="2" text="Histogram Equalization"/>
         </EnumerationDomain>
-        <Documentation>Contrast enhancement after the convolution, to [0, 1]. It needs global statistics, so the whole image is requested when it is on. Default None.</Documentation>
+        <Documentation>Contrast enhancement after the convolution, to [0, 1]. It needs global statistics, so the whole image is requested when it is on. Default here Histogram Equalization, which reads well on screen (the VTK class defaults to None, the raw convolution).</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="NumberOfIterations" label="Number Of Iterations" command="SetNumberOfIterations"
                          number_of_elements="1" default_values="1">
@@ -178,6 +210,7 @@
       </PropertyGroup>
       <Hints>
         <ShowInMenu category="AccentPencil"/>
+        <AccentPencilDisplay colors="grey"/>
       </Hints>
     </SourceProxy>
     <!-- ================================================================== -->
@@ -733,6 +766,7 @@
       </PropertyGroup>
       <Hints>
         <ShowInMenu category="AccentPencil"/>
+        <AccentPencilDisplay colors="direct"/>
       </Hints>
     </SourceProxy>
     <!-- ================================================================== -->
@@ -841,6 +875,7 @@
       </DoubleVectorProperty>
       <Hints>
         <ShowInMenu category="AccentPencil"/>
+        <AccentPencilDisplay colors="grey"/>
       </Hints>
     </SourceProxy>
     <!-- ================================================================== -->
@@ -898,6 +933,7 @@
       </IntVectorProperty>
       <Hints>
         <ShowInMenu category="AccentPencil"/>
+        <AccentPencilDisplay colors="grey"/>
       </Hints>
     </SourceProxy>
     <!-- ================================================================== -->
@@ -972,6 +1008,7 @@
       </IntVectorProperty>
       <Hints>
         <ShowInMenu category="AccentPencil"/>
+        <AccentPencilDisplay colors="grey"/>
       </Hints>
     </SourceProxy>
     <!-- ================================================================== -->
@@ -1031,6 +1068,7 @@
       </IntVectorProperty>
       <Hints>
         <ShowInMenu category="AccentPencil"/>
+        <AccentPencilDisplay colors="direct"/>
       </Hints>
     </SourceProxy>
   </ProxyGroup>

@@ -1,6 +1,36 @@
+# The grey "Pencil" preset, embedded so the plugin's initializer applies it by default,
+# and installed beside the plugin so a user can import it (Choose Preset > Import).
+file(READ "${CMAKE_CURRENT_SOURCE_DIR}/Presets/AccentPencilPresets.json" accentpencil_presets)
+configure_file(AccentPencilPresets.h.in "${CMAKE_CURRENT_BINARY_DIR}/AccentPencilPresets.h" @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS Presets/AccentPencilPresets.json)
+
+set(ui_interfaces)
+set(ui_sources)
+if (PARAVIEW_USE_QT)
+  # In the GUI: on Apply, the drawing shows as a drawing (no colour legend, photos in
+  # their own colours, a lone 2D image in 2D mode with the camera fitted).
+  paraview_plugin_add_auto_start(
+    CLASS_NAME pqAccentPencilDisplayBehavior
+    INTERFACES ui_interfaces
+    SOURCES ui_sources)
+  list(APPEND ui_sources pqAccentPencilDisplayBehavior.cxx pqAccentPencilDisplayBehavior.h)
+endif ()
+
 # The module is built (and Python-wrapped) at the top level; naming it in MODULES
 # gives it client-server wrapping, so one library serves C++, Python and ParaView.
 paraview_add_plugin(AccentPencil
   VERSION "${PROJECT_VERSION}"
   MODULES AccentPencil::Filters
-  SERVER_MANAGER_XML AccentPencilFilters.xml)
+  SERVER_MANAGER_XML AccentPencilFilters.xml
+  SOURCES AccentPencilDisplaySettings.cxx AccentPencilDisplaySettings.h ${ui_sources}
+  UI_INTERFACES ${ui_interfaces}
+  INITIALIZERS AccentPencilRegisterDisplaySettings
+  EXTRA_INCLUDES AccentPencilDisplaySettings.h)
+target_include_directories(AccentPencil PRIVATE "${CMAKE_CURRENT_BINARY_DIR}")
+target_link_libraries(AccentPencil PRIVATE ParaView::RemotingServerManager VTK::jsoncpp)
+if (PARAVIEW_USE_QT)
+  target_link_libraries(AccentPencil PRIVATE ParaView::pqApplicationComponents
+    ParaView::RemotingViews)
+endif ()
+install(FILES Presets/AccentPencilPresets.json
+  DESTINATION "${CMAKE_INSTALL_DATADIR}/accentpencil")

@@ -8,7 +8,8 @@ add_library(AccentPencilCore STATIC
   Pencil.cxx
   Pyramid.cxx
   Saliency.cxx
-  Attention.cxx)
+  Attention.cxx
+  Photograph.cxx)
 add_library(AccentPencil::Core ALIAS AccentPencilCore)
 set_target_properties(AccentPencilCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(AccentPencilCore

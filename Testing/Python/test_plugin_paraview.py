@@ -12,7 +12,7 @@ source = os.environ["ACCENTPENCIL_SOURCE_DIR"]
 LoadPlugin(plugin, ns=globals())
 
 reader = XMLImageDataReader(FileName=[os.path.join(source, "Data", "Flow", "vortex_street.vti")])
-lic = LineIntegralConvolution(Input=reader)  # noqa: F821 (defined by LoadPlugin)
+lic = LICLineIntegralConvolution(Input=reader)  # noqa: F821 (defined by LoadPlugin)
 lic.Vectors = ["POINTS", "Velocity"]
 lic.KernelHalfLength = 15
 lic.ContrastEnhancement = "Histogram Equalization"
@@ -114,3 +114,43 @@ if radius is None or abs(radius.GetMaximum(0) - 255.5) > 1e-6:
 if focus.GetProperty("Seed").SMProperty.GetDomain("range") is not None:
     sys.exit("FAIL: Seed still has a slider range")
 print("PASS: focus point at the centre, radius range from the image, seed a plain entry")
+
+# Photographs open with the plugin's reader, whatever the format, upright: pixel for
+# pixel what VTK's own PNG reader gives (bottom row first), and RGB (GDAL, which sorts
+# before the series readers, gives one band of cell data).
+from paraview.simple import GetColorTransferFunction, OpenDataFile  # noqa: E402
+from vtkmodules.vtkIOImage import vtkPNGReader  # noqa: E402
+
+for name in ("astronaut.png", "boats.jpg"):
+    opened = OpenDataFile(os.path.join(source, "Data", "Photographs", name))
+    if opened.GetXMLName() != "AccentPencilPhotographReader":
+        sys.exit(f"FAIL: OpenDataFile({name}) picked {opened.GetXMLName()}")
+    image = servermanager.Fetch(opened)
+    scalars = image.GetPointData().GetScalars()
+    if scalars is None or scalars.GetName() != "Photograph" or scalars.GetNumberOfComponents() != 3:
+        sys.exit(f"FAIL: {name} did not open as an RGB point-data image")
+png = vtkPNGReader()
+png.SetFileName(os.path.join(source, "Data", "Photographs", "astronaut.png"))
+png.Update()
+opened = servermanager.Fetch(OpenDataFile(os.path.join(source, "Data", "Photographs", "astronaut.png")))
+ours = vtk_to_numpy(opened.GetPointData().GetScalars())
+theirs = vtk_to_numpy(png.GetOutput().GetPointData().GetScalars())[:, :3]
+if ours.shape != theirs.shape or (ours != theirs).any():
+    sys.exit("FAIL: the photograph reader's pixels or orientation differ from vtkPNGReader's")
+print("PASS: photographs open with the AccentPencil reader, upright, RGB")
+
+# The grey outputs get the grey Pencil colour map (R = G = B at every point of the ramp),
+# with the drawing's range fixed to paper (1) .. graphite (0); LIC defaults to histogram
+# equalization here.
+for name, fixed in (("Pencil", True), ("Strokes", True), ("Edges", True), ("LIC", False),
+                    ("PencilRGB", True)):
+    lut = GetColorTransferFunction(name)
+    points = list(lut.RGBPoints)
+    grey = all(points[i + 1] == points[i + 2] == points[i + 3] for i in range(0, len(points), 4))
+    if not grey or lut.ColorSpace != "RGB":
+        sys.exit(f"FAIL: the colour map of {name} is not the grey Pencil ramp: {points}")
+    if fixed and lut.AutomaticRescaleRangeMode != "Never":
+        sys.exit(f"FAIL: the colour map of {name} rescales ({lut.AutomaticRescaleRangeMode})")
+if LICLineIntegralConvolution(Input=reader).ContrastEnhancement != "Histogram Equalization":  # noqa: F821
+    sys.exit("FAIL: LIC does not default to histogram equalization in ParaView")
+print("PASS: grey colour maps for Pencil, Strokes, Edges, LIC, PencilRGB; LIC equalized by default")
