@@ -30,7 +30,21 @@ target_include_directories(AccentPencil PRIVATE "${CMAKE_CURRENT_BINARY_DIR}")
 target_link_libraries(AccentPencil PRIVATE ParaView::RemotingServerManager VTK::jsoncpp)
 if (PARAVIEW_USE_QT)
   target_link_libraries(AccentPencil PRIVATE ParaView::pqApplicationComponents
-    ParaView::RemotingViews)
+    ParaView::pqPython ParaView::RemotingViews ${CMAKE_DL_LIBS})
 endif ()
 install(FILES Presets/AccentPencilPresets.json
   DESTINATION "${CMAKE_INSTALL_DATADIR}/accentpencil")
+
+# The macros, and the flow they draw, where the plugin's GUI behaviour looks for them:
+# <prefix>/share/accentpencil, in the build tree as in an install.
+set(accentpencil_macros
+  "Macros/Photo to Pencil Drawing.py"
+  "Macros/Flow LIC of the Vortex Street.py")
+foreach (macro IN LISTS accentpencil_macros)
+  configure_file("${macro}" "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_DATADIR}/accentpencil/${macro}" COPYONLY)
+endforeach ()
+configure_file("${PROJECT_SOURCE_DIR}/Data/Flow/vortex_street.vti"
+  "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_DATADIR}/accentpencil/Data/Flow/vortex_street.vti" COPYONLY)
+install(FILES ${accentpencil_macros} DESTINATION "${CMAKE_INSTALL_DATADIR}/accentpencil/Macros")
+install(FILES "${PROJECT_SOURCE_DIR}/Data/Flow/vortex_street.vti"
+  DESTINATION "${CMAKE_INSTALL_DATADIR}/accentpencil/Data/Flow")

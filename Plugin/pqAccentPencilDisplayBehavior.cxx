@@ -3,7 +3,9 @@
 
 #include "pqApplicationCore.h"
 #include "pqDataRepresentation.h"
+#include "pqPVApplicationCore.h"
 #include "pqPipelineSource.h"
+#include "pqPythonManager.h"
 #include "pqRenderView.h"
 #include "pqServerManagerModel.h"
 #include "vtkPVDataInformation.h"
@@ -13,9 +15,14 @@
 #include "vtkSMPropertyHelper.h"
 #include "vtkSMSourceProxy.h"
 
+#include <QDir>
+#include <QFileInfo>
 #include <QPointer>
 #include <QTimer>
 
+#include <dlfcn.h>
+
+#include <cstdlib>
 #include <cstring>
 
 pqAccentPencilDisplayBehavior::pqAccentPencilDisplayBehavior(QObject* parent)
@@ -25,8 +32,53 @@ pqAccentPencilDisplayBehavior::pqAccentPencilDisplayBehavior(QObject* parent)
 
 pqAccentPencilDisplayBehavior::~pqAccentPencilDisplayBehavior() = default;
 
+namespace
+{
+// The plugin's macros (Macros menu) live in <prefix>/share/accentpencil/Macros, the
+// plugin in <prefix>/lib[/<multiarch>]/paraview-5.11/plugins/AccentPencil: found from the
+// plugin's own path, so the build tree and any install prefix work alike.
+QString FindMacroDirectory()
+{
+  Dl_info info;
+  if (!dladdr(reinterpret_cast<void*>(&FindMacroDirectory), &info) || !info.dli_fname)
+  {
+    return QString();
+  }
+  QDir dir = QFileInfo(QString::fromLocal8Bit(info.dli_fname)).absoluteDir();
+  for (int up = 0; up < 6 && dir.cdUp(); ++up)
+  {
+    const QString candidate = dir.filePath("share/accentpencil/Macros");
+    if (QFileInfo(candidate).isDir())
+    {
+      return candidate;
+    }
+  }
+  return QString();
+}
+}
+
 void pqAccentPencilDisplayBehavior::startup()
 {
+  // ParaView reads PV_MACRO_PATH each time it rebuilds the Macros menu; adding the
+  // folder there (in this process only) keeps the macros through every rebuild.
+  // Deferred: a plugin found on PV_PLUGIN_PATH starts before the Macros menu is built.
+  QTimer::singleShot(0, this,
+    []()
+    {
+      const QString macros = FindMacroDirectory();
+      pqPythonManager* python = pqPVApplicationCore::instance()
+        ? pqPVApplicationCore::instance()->pythonManager()
+        : nullptr;
+      if (macros.isEmpty() || !python)
+      {
+        return;
+      }
+      const char* current = std::getenv("PV_MACRO_PATH");
+      const QString path =
+        current && *current ? QString::fromLocal8Bit(current) + ":" + macros : macros;
+      setenv("PV_MACRO_PATH", path.toLocal8Bit().constData(), 1);
+      python->updateMacroList();
+    });
   QObject::connect(pqApplicationCore::instance()->getServerManagerModel(),
     &pqServerManagerModel::representationAdded, this,
     &pqAccentPencilDisplayBehavior::onRepresentationAdded);

@@ -11,7 +11,8 @@
  * (colors="direct": Map Scalars off) and, when the image is alone in a render view,
  * switches the view to 2D interaction (parallel projection) and fits the camera to it.
  * The grey colour map itself comes from AccentPencilDisplaySettings, so it also holds
- * in pvpython and pvbatch.
+ * in pvpython and pvbatch. At startup it also puts the plugin's macros ("Photo to
+ * Pencil Drawing", "Flow LIC of the Vortex Street") in the Macros menu.
  */
 #ifndef pqAccentPencilDisplayBehavior_h
 #define pqAccentPencilDisplayBehavior_h

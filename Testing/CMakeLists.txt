@@ -16,8 +16,12 @@ target_include_directories(AccentPencilTestHelpers PUBLIC Cxx)
 add_executable(TestAccentPencilCore
   Cxx/TestLineIntegralConvolutionCore.cxx
   Cxx/TestSaliencyCore.cxx
-  Cxx/TestPencilCore.cxx)
+  Cxx/TestPencilCore.cxx
+  Cxx/TestPhotograph.cxx)
 target_link_libraries(TestAccentPencilCore PRIVATE AccentPencil::Core GTest::gtest_main)
+target_compile_definitions(TestAccentPencilCore PRIVATE
+  "ACCENTPENCIL_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\""
+  "ACCENTPENCIL_BINARY_DIR=\"${PROJECT_BINARY_DIR}\"")
 gtest_discover_tests(TestAccentPencilCore TEST_PREFIX "Core." DISCOVERY_TIMEOUT 60)
 
 # The VTK filters.

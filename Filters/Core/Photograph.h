@@ -34,7 +34,8 @@ bool IsPhotographFile(const std::string& path);
 /**
  * Decode the image file at `path` into an 8-bit top-down image: CV_8UC1 for a grey
  * photograph, CV_8UC3 in R, G, B order otherwise. Images larger than `maxPixels`
- * are refused before their pixels are decoded (a hostile header can claim gigapixels).
+ * are refused (OpenCV itself refuses headers claiming more than 2^30 pixels before
+ * decoding them).
  * An empty Mat and a message in `error` for a missing, unreadable or undecodable file.
  */
 cv::Mat DecodePhotograph(const std::string& path, std::string& error,
