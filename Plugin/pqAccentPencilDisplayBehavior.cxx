@@ -22,6 +22,7 @@
 
 #include <dlfcn.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <cstring>
 
@@ -110,6 +111,29 @@ bool IsFlatImage(pqDataRepresentation* representation)
 }
 }
 
+namespace
+{
+// ResetCamera frames the bounding sphere, which leaves a wide margin around a flat
+// image; a drawing is looked at whole, edge to edge (2% margin).
+void FitParallelScale(vtkSMProxy* viewProxy, const double bounds[6])
+{
+  int size[2] = { 0, 0 };
+  vtkSMPropertyHelper(viewProxy, "ViewSize").Get(size, 2);
+  if (size[0] <= 0 || size[1] <= 0)
+  {
+    return;
+  }
+  const double halfWidth = 0.5 * (bounds[1] - bounds[0]);
+  const double halfHeight = 0.5 * (bounds[3] - bounds[2]);
+  const double scale = 1.02 * std::max(halfHeight, halfWidth * size[1] / size[0]);
+  if (scale > 0.0)
+  {
+    vtkSMPropertyHelper(viewProxy, "CameraParallelScale").Set(scale);
+    viewProxy->UpdateVTKObjects();
+  }
+}
+}
+
 void pqAccentPencilDisplayBehavior::onRepresentationAdded(pqRepresentation* added)
 {
   // Deferred: on Apply, ParaView shows the colour legend after creating the
@@ -145,8 +169,12 @@ void pqAccentPencilDisplayBehavior::onRepresentationAdded(pqRepresentation* adde
       {
         vtkSMProxy* viewProxy = renderView->getProxy();
         vtkSMPropertyHelper(viewProxy, "InteractionMode").Set(vtkPVRenderView::INTERACTION_MODE_2D);
+        // 2D mode projects in parallel; the property says so too, so a switch to 3D
+        // rotation keeps the drawing undistorted.
+        vtkSMPropertyHelper(viewProxy, "CameraParallelProjection").Set(1);
         viewProxy->UpdateVTKObjects();
         renderView->resetDisplay();
+        FitParallelScale(viewProxy, representation->getInputDataInformation()->GetBounds());
       }
       view->render();
     });

@@ -82,6 +82,13 @@ if (PARAVIEW_EXECUTABLE AND XVFB_RUN_EXECUTABLE)
     COMMAND sh -c "rm -f '${_gui_marker}' && '${XVFB_RUN_EXECUTABLE}' -a -s '-screen 0 1280x1024x24' '${PARAVIEW_EXECUTABLE}' --script='${CMAKE_CURRENT_SOURCE_DIR}/Python/test_plugin_gui.py' --exit && cat '${_gui_marker}'")
   set_tests_properties(ParaView.PluginInGUI PROPERTIES TIMEOUT 300 ENVIRONMENT
     "ACCENTPENCIL_SOURCE_DIR=${PROJECT_SOURCE_DIR};ACCENTPENCIL_GUI_MARKER=${_gui_marker};PV_PLUGIN_PATH=$<TARGET_FILE_DIR:AccentPencil>")
+  # Apply clicked as a user clicks it (QtTesting events), then what is on screen checked
+  # by a macro. --dr (no user settings) keeps --exit from waiting on them at the end.
+  set(_apply_marker "${CMAKE_BINARY_DIR}/Testing/Temporary/paraview_gui_apply.ok")
+  add_test(NAME ParaView.ApplyInGUI
+    COMMAND sh -c "rm -f '${_apply_marker}' '${_apply_marker}.failed' && '${XVFB_RUN_EXECUTABLE}' -a -s '-screen 0 1280x1024x24' '${PARAVIEW_EXECUTABLE}' --dr --test-script='${CMAKE_CURRENT_SOURCE_DIR}/Python/gui_apply_events.xml' --exit; cat '${_apply_marker}' || { cat '${_apply_marker}.failed'; exit 1; }")
+  set_tests_properties(ParaView.ApplyInGUI PROPERTIES TIMEOUT 300 ENVIRONMENT
+    "ACCENTPENCIL_SOURCE_DIR=${PROJECT_SOURCE_DIR};ACCENTPENCIL_GUI_MARKER=${_apply_marker};PV_MACRO_PATH=${CMAKE_CURRENT_SOURCE_DIR}/Python/GuiMacros;PV_PLUGIN_PATH=$<TARGET_FILE_DIR:AccentPencil>")
 endif ()
 
 # The command line: a drawing, the stages, and the errors a user can make.
