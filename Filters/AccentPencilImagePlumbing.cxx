@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "AccentPencilImagePlumbing.h"
 
+#include "vtkAlgorithm.h"
 #include "vtkArrayDispatch.h"
 #include "vtkCellData.h"
 #include "vtkDataArrayRange.h"
@@ -496,6 +497,16 @@ void AddField(vtkImageData* output, const char* name, const cv::Mat& field, vtkI
     vectors->SetTypedTuple(i, t);
   }
   output->GetPointData()->AddArray(vectors);
+}
+
+int EndAborted(vtkAlgorithm* algorithm, vtkDataObject* output)
+{
+  if (output)
+  {
+    output->Initialize();
+  }
+  algorithm->SetAbortExecute(0);
+  return 1;
 }
 
 void PassImageData(vtkImageData* input, vtkImageData* output)

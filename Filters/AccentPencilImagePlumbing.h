@@ -21,6 +21,7 @@
 
 class vtkAlgorithm;
 class vtkDataArray;
+class vtkDataObject;
 class vtkFloatArray;
 class vtkImageData;
 class vtkInformation;
@@ -74,6 +75,14 @@ bool ExtractComponent(
  * data: shallow copies if the extents agree, else the arrays cropped to the output.
  */
 void PassImageData(vtkImageData* input, vtkImageData* output);
+
+/**
+ * End a RequestData the user aborted (AbortExecute): no half result is left in
+ * `output` (emptied), and the flag is cleared, since it stops one run, not the filter
+ * (VTK 9.2's executive does not clear it). The next update computes again: an empty
+ * output does not hold the requested extent. Returns 1: an abort is not a failure.
+ */
+int EndAborted(vtkAlgorithm* algorithm, vtkDataObject* output);
 
 /**
  * A float array named `name` holding the part of a window buffer (laid out on

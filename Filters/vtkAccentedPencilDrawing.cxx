@@ -208,15 +208,25 @@ int vtkAccentedPencilDrawing::RequestData(
       [](vtkObject* caller, unsigned long, void* client, void*)
       {
         auto* relay = static_cast<Relay*>(client);
+        auto* stage = static_cast<vtkAlgorithm*>(caller);
         relay->Self->SetProgressText(relay->Label);
-        relay->Self->UpdateProgress(
-          relay->Start + relay->Share * static_cast<vtkAlgorithm*>(caller)->GetProgress());
+        relay->Self->UpdateProgress(relay->Start + relay->Share * stage->GetProgress());
+        // After our own progress event, so an abort asked in answer to it (ParaView's
+        // Abort, a script's observer) stops the running stage at once.
+        if (relay->Self->GetAbortExecute())
+        {
+          stage->SetAbortExecute(1);
+        }
       });
     stages[s]->AddObserver(vtkCommand::ProgressEvent, cb);
     callbacks.push_back(cb);
   }
   composite->Update();
   this->SetProgressText(nullptr);
+  if (this->GetAbortExecute())
+  {
+    return plumbing::EndAborted(this, request.Output);
+  }
   vtkImageData* drawing = composite->GetOutput();
   if (!drawing || !drawing->GetPointData()->GetArray("PencilRGB"))
   {

@@ -256,10 +256,11 @@ int vtkLineIntegralConvolution::RequestData(
     });
   if (!done)
   {
-    if (!this->GetAbortExecute())
+    if (this->GetAbortExecute())
     {
-      vtkErrorMacro("The LIC kernel rejected its arguments.");
+      return plumbing::EndAborted(this, output);
     }
+    vtkErrorMacro("The LIC kernel rejected its arguments.");
     return 0;
   }
 

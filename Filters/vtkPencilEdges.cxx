@@ -40,8 +40,12 @@ bool vtkPencilEdges::ExecuteStage(vtkInformationVector** inputVector, vtkImageDa
   p.NoiseThreshold = this->NoiseThreshold;
   p.KernelHalfLength = this->KernelHalfLength;
   p.Algorithm = static_cast<core::LICAlgorithm>(this->Algorithm);
-  const cv::Mat edges =
-    core::PencilEdges(plumbing::ArrayToMap(mi, w, h), plumbing::ArrayToField(field, input), p);
+  const cv::Mat edges = core::PencilEdges(plumbing::ArrayToMap(mi, w, h),
+    plumbing::ArrayToField(field, input), p, [this](double f) { return this->ReportProgress(f); });
+  if (edges.empty())
+  {
+    return this->StageStopped();
+  }
   plumbing::AddMap(output, "Edges", edges, inExt, outExt);
   output->GetPointData()->SetActiveScalars("Edges");
   return true;

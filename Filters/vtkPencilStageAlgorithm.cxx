@@ -57,8 +57,13 @@ int vtkPencilStageAlgorithm::RequestData(
     return 1; // an empty piece is no error
   }
   this->UpdateProgress(0.0);
-  const bool ok = this->ExecuteStage(
-    inputVector, request.Input, request.Output, request.InputExtent, request.OutputExtent);
+  const bool ok = !this->GetAbortExecute() &&
+    this->ExecuteStage(
+      inputVector, request.Input, request.Output, request.InputExtent, request.OutputExtent);
+  if (this->GetAbortExecute())
+  {
+    return plumbing::EndAborted(this, request.Output);
+  }
   if (ok)
   {
     // Mark what this stage added: the output arrays with a name the input has not (a
@@ -77,6 +82,24 @@ int vtkPencilStageAlgorithm::RequestData(
   }
   this->UpdateProgress(1.0);
   return ok ? 1 : 0;
+}
+
+//------------------------------------------------------------------------------
+bool vtkPencilStageAlgorithm::ReportProgress(double fraction)
+{
+  this->UpdateProgress(fraction);
+  return !this->GetAbortExecute();
+}
+
+//------------------------------------------------------------------------------
+bool vtkPencilStageAlgorithm::StageStopped()
+{
+  if (!this->GetAbortExecute())
+  {
+    vtkErrorMacro(
+      "Cannot compute " << this->GetStageName() << ": the LIC kernel rejected its arguments.");
+  }
+  return false;
 }
 
 //------------------------------------------------------------------------------

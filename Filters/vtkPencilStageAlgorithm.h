@@ -59,6 +59,18 @@ protected:
     const char* defaultName, const char* role, int components1, int components2 = 0,
     int components3 = 0, int components4 = 0);
 
+  /**
+   * Report `fraction` of the stage done; false once the user asked to abort
+   * (AbortExecute). Long loops pass it to the core as their progress callback.
+   */
+  bool ReportProgress(double fraction);
+
+  /**
+   * What ExecuteStage returns when a core kernel gave no result: false, with an error
+   * unless the run was aborted (then RequestData leaves the output empty, no error).
+   */
+  bool StageStopped();
+
   /// The name used in error messages ("Cannot compute <StageName>: ...").
   virtual const char* GetStageName() = 0;
 

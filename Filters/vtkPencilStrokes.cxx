@@ -55,7 +55,12 @@ bool vtkPencilStrokes::ExecuteStage(vtkInformationVector** inputVector, vtkImage
   sp.Seed = static_cast<std::uint64_t>(this->Seed);
   sp.Algorithm = static_cast<core::LICAlgorithm>(this->Algorithm);
   const cv::Mat strokes = core::PencilStrokes(core::MultiContrastPyramid(grey, mp),
-    plumbing::ArrayToField(field, input), plumbing::ArrayToMap(drawMap, w, h), sp);
+    plumbing::ArrayToField(field, input), plumbing::ArrayToMap(drawMap, w, h), sp, nullptr,
+    [this](double f) { return this->ReportProgress(f); });
+  if (strokes.empty())
+  {
+    return this->StageStopped();
+  }
   plumbing::AddMap(output, "Strokes", strokes, inExt, outExt);
   output->GetPointData()->SetActiveScalars("Strokes");
   return true;

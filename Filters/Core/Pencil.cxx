@@ -189,12 +189,14 @@ cv::Mat AdaptiveThresholdEdges(const cv::Mat& multiResolution, const EdgeParamet
   return out;
 }
 
-cv::Mat PencilEdges(const cv::Mat& multiResolution, const cv::Mat& field, const EdgeParameters& p)
+cv::Mat PencilEdges(const cv::Mat& multiResolution, const cv::Mat& field, const EdgeParameters& p,
+  const LICProgress& progress)
 {
   LICParameters lic;
   lic.KernelHalfLength = p.KernelHalfLength;
   lic.Algorithm = p.Algorithm;
-  return ConvolveAlongField(AdaptiveThresholdEdges(multiResolution, p), field, lic);
+  return ConvolveAlongField(
+    AdaptiveThresholdEdges(multiResolution, p), field, lic, cv::Rect(0, 0, -1, -1), progress);
 }
 
 std::vector<cv::Mat> NoisePyramid(const std::vector<cv::Mat>& pyramid, std::uint64_t seed)
@@ -225,7 +227,8 @@ std::vector<cv::Mat> NoisePyramid(const std::vector<cv::Mat>& pyramid, std::uint
 }
 
 cv::Mat PencilStrokes(const std::vector<cv::Mat>& pyramid, const cv::Mat& field,
-  const cv::Mat& drawMap, const StrokeParameters& p, std::vector<cv::Mat>* noiseOut)
+  const cv::Mat& drawMap, const StrokeParameters& p, std::vector<cv::Mat>* noiseOut,
+  const LICProgress& progress)
 {
   std::vector<cv::Mat> noise = NoisePyramid(pyramid, p.Seed);
   LICParameters lic;
@@ -234,6 +237,11 @@ cv::Mat PencilStrokes(const std::vector<cv::Mat>& pyramid, const cv::Mat& field,
   std::vector<cv::Mat> layers(noise.size());
   const int depth = static_cast<int>(noise.size()) - 1;
   const cv::Mat doubled = ToDoubledAngle(field); // once, for every layer's resampling
+  double total = 0.0, done = 0.0; // pixels, for the progress: layer n is 4^-n of layer 0
+  for (const cv::Mat& layer : noise)
+  {
+    total += static_cast<double>(layer.total());
+  }
   for (int n = 0; n <= depth; ++n)
   {
     // Only where the blend uses layer n (the LIC of a region equals that region of the
@@ -246,7 +254,18 @@ cv::Mat PencilStrokes(const std::vector<cv::Mat>& pyramid, const cv::Mat& field,
       cv::resize(doubled, resized, noise[n].size(), 0, 0, cv::INTER_AREA);
       layerField = FromDoubledAngle(resized);
     }
-    layers[n] = ConvolveAlongField(noise[n], layerField, lic, support);
+    const double share = static_cast<double>(noise[n].total()) / total;
+    LICProgress layerProgress;
+    if (progress)
+    {
+      layerProgress = [&](double f) { return progress((done + share * f)); };
+    }
+    layers[n] = ConvolveAlongField(noise[n], layerField, lic, support, layerProgress);
+    if (layers[n].empty())
+    {
+      return cv::Mat(); // aborted
+    }
+    done += share;
   }
   if (noiseOut)
   {
@@ -280,8 +299,8 @@ cv::Mat PencilComposite(
   return out;
 }
 
-cv::Mat ConvolveAlongField(
-  const cv::Mat& texture, const cv::Mat& field, LICParameters p, cv::Rect region)
+cv::Mat ConvolveAlongField(const cv::Mat& texture, const cv::Mat& field, LICParameters p,
+  cv::Rect region, const LICProgress& progress)
 {
   CV_Assert(
     texture.type() == CV_32FC1 && field.type() == CV_32FC2 && texture.size() == field.size());
@@ -291,11 +310,11 @@ cv::Mat ConvolveAlongField(
   const cv::Rect all(0, 0, texture.cols, texture.rows);
   region = region.width < 0 ? all : (region & all);
   cv::Mat out(texture.size(), CV_32F, cv::Scalar(1.0));
-  ComputeLineIntegralConvolution(LICWindow{ texture.cols, texture.rows, 0, 0 },
+  const bool done = ComputeLineIntegralConvolution(LICWindow{ texture.cols, texture.rows, 0, 0 },
     vectors.ptr<float>(), tex.ptr<float>(), p,
     LICRegion{ region.x, region.x + region.width, region.y, region.y + region.height },
-    out.ptr<float>());
-  return out;
+    out.ptr<float>(), progress);
+  return done ? out : cv::Mat();
 }
 
 } // namespace core

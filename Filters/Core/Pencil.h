@@ -94,7 +94,9 @@ struct EdgeParameters
 cv::Mat AdaptiveThresholdEdges(const cv::Mat& multiResolution, const EdgeParameters& p);
 
 /// The pencil edges: ATH convolved along the (orientation) field: grey lines on white.
-cv::Mat PencilEdges(const cv::Mat& multiResolution, const cv::Mat& field, const EdgeParameters& p);
+/// `progress` as for the LIC; an aborted run returns an empty Mat.
+cv::Mat PencilEdges(const cv::Mat& multiResolution, const cv::Mat& field, const EdgeParameters& p,
+  const LICProgress& progress = LICProgress());
 
 // --- Steps 6-7: strokes ---------------------------------------------------------------
 
@@ -116,10 +118,12 @@ std::vector<cv::Mat> NoisePyramid(const std::vector<cv::Mat>& pyramid, std::uint
 /**
  * The strokes: each noise layer convolved along the field resampled to that layer, the
  * layers up-sampled and blended by the Draw Map (the multi-resolution LIC). Also
- * returns the noise pyramid and the LIC layers when asked.
+ * returns the noise pyramid when asked. `progress` is told the fraction of the layers'
+ * pixels done; when it returns false the run stops and an empty Mat is returned.
  */
 cv::Mat PencilStrokes(const std::vector<cv::Mat>& pyramid, const cv::Mat& field,
-  const cv::Mat& drawMap, const StrokeParameters& p, std::vector<cv::Mat>* noise = nullptr);
+  const cv::Mat& drawMap, const StrokeParameters& p, std::vector<cv::Mat>* noise = nullptr,
+  const LICProgress& progress = LICProgress());
 
 // --- Steps 8-9: composite -------------------------------------------------------------
 
@@ -135,8 +139,9 @@ cv::Mat PencilComposite(
 
 /// LIC of a grey image along an orientation field of the same size (the one LIC kernel),
 /// in orientation mode; only `region` is computed (default: all), the rest is 1 (paper).
+/// An empty Mat if `progress` asked to stop.
 cv::Mat ConvolveAlongField(const cv::Mat& texture, const cv::Mat& field, LICParameters p,
-  cv::Rect region = cv::Rect(0, 0, -1, -1));
+  cv::Rect region = cv::Rect(0, 0, -1, -1), const LICProgress& progress = LICProgress());
 
 } // namespace core
 } // namespace accentpencil

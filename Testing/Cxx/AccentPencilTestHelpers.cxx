@@ -2,6 +2,7 @@
 #include "AccentPencilTestHelpers.h"
 
 #include "vtkAlgorithm.h"
+#include "vtkCallbackCommand.h"
 #include "vtkDataArray.h"
 #include "vtkExecutive.h"
 #include "vtkImageClip.h"
@@ -264,6 +265,29 @@ vtkSmartPointer<ErrorRecorder> RecordErrors(vtkObject* object)
     algorithm->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, recorder);
   }
   return recorder;
+}
+
+vtkSmartPointer<vtkCallbackCommand> AbortWhenPast(AbortAt& when)
+{
+  auto observer = vtkSmartPointer<vtkCallbackCommand>::New();
+  observer->SetClientData(&when);
+  observer->SetCallback(
+    [](vtkObject* caller, unsigned long, void* client, void*)
+    {
+      auto* w = static_cast<AbortAt*>(client);
+      auto* algorithm = static_cast<vtkAlgorithm*>(caller);
+      const double progress = algorithm->GetProgress();
+      if (progress < w->Below)
+      {
+        w->MaxBeforeEnd = std::max(w->MaxBeforeEnd, progress);
+      }
+      if (w->AbortedAt < 0.0 && progress > w->At)
+      {
+        w->AbortedAt = progress;
+        algorithm->SetAbortExecute(1);
+      }
+    });
+  return observer;
 }
 
 } // namespace testing

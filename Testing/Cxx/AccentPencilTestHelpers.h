@@ -22,6 +22,7 @@
 #include <string>
 
 class vtkAlgorithm;
+class vtkCallbackCommand;
 class vtkImageData;
 
 namespace accentpencil
@@ -60,6 +61,18 @@ public:
 
 /// Attach a new recorder to `object`'s (and its executive's) error and warning events.
 vtkSmartPointer<ErrorRecorder> RecordErrors(vtkObject* object);
+
+/// When to abort an algorithm (as ParaView's Abort or a script would), and what it did.
+struct AbortAt
+{
+  double At;                 ///< abort at the first progress report past this
+  double Below = 1.0;        ///< only reports short of this count for MaxBeforeEnd
+  double AbortedAt = -1.0;   ///< the progress the abort was asked at (-1: never)
+  double MaxBeforeEnd = 0.0; ///< the furthest progress reported short of Below
+};
+
+/// A ProgressEvent observer that sets AbortExecute as `when` says, and records.
+vtkSmartPointer<vtkCallbackCommand> AbortWhenPast(AbortAt& when);
 
 } // namespace testing
 } // namespace accentpencil

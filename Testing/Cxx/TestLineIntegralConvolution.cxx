@@ -4,6 +4,7 @@
 #include "AccentPencilTestHelpers.h"
 #include "vtkLineIntegralConvolution.h"
 
+#include "vtkCallbackCommand.h"
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -335,6 +336,36 @@ TEST(LineIntegralConvolution, BadInputGivesAClearErrorNotACrash)
         ASSERT_TRUE(std::isfinite(a->GetComponent(i, 0))) << c.what;
       }
     }
+  }
+}
+
+TEST(LineIntegralConvolution, AbortLeavesNoHalfPictureAndRerunsWhole)
+{
+  auto image = MakeField(400, 300, 2, Swirl);
+  vtkNew<vtkLineIntegralConvolution> lic;
+  lic->SetKernelHalfLength(30);
+  auto whole = RunLIC(image, lic);
+  ASSERT_NE(whole, nullptr);
+  vtkNew<vtkFloatArray> reference;
+  reference->DeepCopy(whole);
+  lic->Modified();
+  t::AbortAt when{ 0.01 };
+  when.Below = 0.999; // the executive's final report
+  const unsigned long tag = lic->AddObserver(vtkCommand::ProgressEvent, t::AbortWhenPast(when));
+  auto errors = t::RecordErrors(lic);
+  lic->Update();
+  ASSERT_GT(when.AbortedAt, 0.0) << "the LIC reported no progress inside its loop";
+  EXPECT_EQ(when.MaxBeforeEnd, when.AbortedAt) << "the LIC ran on after the abort";
+  EXPECT_EQ(lic->GetOutput()->GetNumberOfPoints(), 0) << "an aborted LIC left data";
+  EXPECT_TRUE(errors->Errors.empty()) << errors->Errors;
+  lic->RemoveObserver(tag);
+  lic->Update();
+  vtkDataArray* again = lic->GetOutput()->GetPointData()->GetArray("LIC");
+  ASSERT_NE(again, nullptr);
+  ASSERT_EQ(again->GetNumberOfTuples(), reference->GetNumberOfTuples());
+  for (vtkIdType i = 0; i < again->GetNumberOfTuples(); ++i)
+  {
+    ASSERT_EQ(again->GetComponent(i, 0), reference->GetComponent(i, 0)) << "pixel " << i;
   }
 }
 

@@ -215,3 +215,59 @@ TEST(AccentedPencilDrawing, ProgressNamesEachStageInOrder)
   EXPECT_TRUE(monotone);
   EXPECT_EQ(drawing->GetProgressText(), nullptr); // cleared once the drawing is done
 }
+
+TEST(AccentedPencilDrawing, AbortStopsInsideAStageLeavesNothingHalfAndRerunsWhole)
+{
+  auto photo = t::ReadPhotograph("chelsea.png");
+  const auto whole = Draw(photo, false);
+  vtkNew<vtkAccentedPencilDrawing> drawing;
+  drawing->SetInputData(photo);
+  // Just past 0.55, the strokes have begun (0.55 .. 0.95 of the drawing's progress): the
+  // abort must reach the LIC loop of the running stage, not wait for it to end.
+  t::AbortAt when{ 0.551 };
+  when.Below = 0.949; // the strokes' end (reported, ended early or not) and the composite
+  auto observer = t::AbortWhenPast(when);
+  const unsigned long tag = drawing->AddObserver(vtkCommand::ProgressEvent, observer);
+  auto errors = t::RecordErrors(drawing);
+  drawing->Update();
+  ASSERT_GT(when.AbortedAt, 0.0);
+  // Stopping inside the strokes: not one report of their layers' LICs after the abort.
+  EXPECT_EQ(when.MaxBeforeEnd, when.AbortedAt) << "the strokes ran on after the abort";
+  EXPECT_EQ(drawing->GetOutput()->GetNumberOfPoints(), 0) << "an aborted drawing left data";
+  EXPECT_EQ(drawing->GetOutput()->GetPointData()->GetArray("PencilRGB"), nullptr);
+  EXPECT_TRUE(errors->Errors.empty()) << errors->Errors;
+
+  // The next update draws again, in full, exactly as a run that was never aborted.
+  drawing->RemoveObserver(tag);
+  drawing->Update();
+  vtkDataArray* again = drawing->GetOutput()->GetPointData()->GetArray("Pencil");
+  vtkDataArray* reference = whole->GetPointData()->GetArray("Pencil");
+  ASSERT_NE(again, nullptr);
+  ASSERT_EQ(again->GetNumberOfTuples(), reference->GetNumberOfTuples());
+  for (vtkIdType i = 0; i < again->GetNumberOfTuples(); ++i)
+  {
+    ASSERT_EQ(again->GetComponent(i, 0), reference->GetComponent(i, 0)) << "pixel " << i;
+  }
+}
+
+TEST(PencilStages, AbortedStrokesGiveNoStrokesAndNoError)
+{
+  auto photo = t::ReadPhotograph("chelsea.png");
+  vtkNew<vtkSaliencyMap> saliency;
+  saliency->SetInputData(photo);
+  vtkNew<vtkDrawMap> drawMap;
+  drawMap->SetInputConnection(saliency->GetOutputPort());
+  vtkNew<vtkGaborOrientationField> field;
+  field->SetInputConnection(drawMap->GetOutputPort());
+  vtkNew<vtkPencilStrokes> strokes;
+  strokes->SetInputConnection(field->GetOutputPort());
+  t::AbortAt when{ 0.2 };
+  auto observer = t::AbortWhenPast(when);
+  strokes->AddObserver(vtkCommand::ProgressEvent, observer);
+  auto errors = t::RecordErrors(strokes);
+  strokes->Update();
+  ASSERT_GT(when.AbortedAt, 0.0) << "the strokes reported no progress inside their loop";
+  EXPECT_LT(when.AbortedAt, 1.0);
+  EXPECT_EQ(strokes->GetOutput()->GetPointData()->GetArray("Strokes"), nullptr);
+  EXPECT_TRUE(errors->Errors.empty()) << errors->Errors;
+}
