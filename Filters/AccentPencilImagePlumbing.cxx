@@ -160,7 +160,8 @@ bool FindImagePlane(const int extent[6], ImagePlane& plane, std::string& error)
   error = "the input is a 3D volume (" + std::to_string(n[0]) + " x " + std::to_string(n[1]) +
     " x " + std::to_string(n[2]) +
     "); this filter works on 2D images in the XY, XZ or YZ plane: take a slice first "
-    "(e.g. vtkExtractVOI, or ParaView's Slice / Extract Subset)";
+    "(e.g. vtkExtractVOI, or ParaView's Extract Subset; the LIC filter also takes "
+    "ParaView's Slice directly)";
   return false;
 }
 
@@ -420,7 +421,7 @@ bool CheckInputArray(vtkDataArray* array, int association, const char* role,
 }
 
 vtkDataArray* FallBackToDefaultArray(vtkDataArray* found, vtkInformation* arrayInfo,
-  vtkImageData* input, int attribute, const char* fallbackName, int& association)
+  vtkDataSet* input, int attribute, const char* fallbackName, int& association)
 {
   if (found || !input)
   {

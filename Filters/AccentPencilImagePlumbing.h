@@ -22,6 +22,7 @@
 class vtkAlgorithm;
 class vtkDataArray;
 class vtkDataObject;
+class vtkDataSet;
 class vtkFloatArray;
 class vtkImageData;
 class vtkInformation;
@@ -172,7 +173,7 @@ bool CheckInputArray(vtkDataArray* array, int association, const char* role,
  * VECTORS): so a script that makes the whole pipeline at once still works.
  */
 vtkDataArray* FallBackToDefaultArray(vtkDataArray* found, vtkInformation* arrayInfo,
-  vtkImageData* input, int attribute, const char* fallbackName, int& association);
+  vtkDataSet* input, int attribute, const char* fallbackName, int& association);
 
 /// Add a W x H CV_32F map laid out on `inputExtent` to `output` as float array `name`,
 /// cropped to `outputExtent`.

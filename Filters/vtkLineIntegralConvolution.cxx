@@ -5,17 +5,28 @@
 #include "Core/ContrastEnhancement.h"
 #include "Core/LineIntegralConvolution.h"
 
+#include "vtkCellArray.h"
 #include "vtkDataArray.h"
 #include "vtkDataSetAttributes.h"
+#include "vtkFieldData.h"
 #include "vtkFloatArray.h"
+#include "vtkIdList.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkMath.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkProbeFilter.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
+#include <opencv2/imgproc.hpp>
+
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 namespace core = accentpencil::core;
@@ -63,9 +74,62 @@ vtkLineIntegralConvolution::~vtkLineIntegralConvolution()
 int vtkLineIntegralConvolution::FillInputPortInformation(int port, vtkInformation* info)
 {
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  if (port == 0)
+  {
+    info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData"); // a planar slice
+  }
   if (port == 1)
   {
     info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkLineIntegralConvolution::FillOutputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkDataSet"); // the input's type
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+vtkTypeBool vtkLineIntegralConvolution::ProcessRequest(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkInformation* inInfo = inputVector[0]->GetNumberOfInformationObjects() > 0
+    ? inputVector[0]->GetInformationObject(0)
+    : nullptr;
+  vtkDataObject* input = inInfo ? inInfo->Get(vtkDataObject::DATA_OBJECT()) : nullptr;
+  const bool surface = vtkPolyData::SafeDownCast(input) != nullptr;
+  if (request->Has(vtkDemandDrivenPipeline::REQUEST_DATA_OBJECT()))
+  {
+    // The output is of the input's type: an image, or the planar surface with its LIC.
+    vtkInformation* outInfo = outputVector->GetInformationObject(0);
+    vtkDataObject* output = outInfo->Get(vtkDataObject::DATA_OBJECT());
+    const char* type = surface ? "vtkPolyData" : "vtkImageData";
+    if (!output || !output->IsA(type))
+    {
+      vtkSmartPointer<vtkDataObject> created;
+      if (surface)
+      {
+        created = vtkSmartPointer<vtkPolyData>::New();
+      }
+      else
+      {
+        created = vtkSmartPointer<vtkImageData>::New();
+      }
+      outInfo->Set(vtkDataObject::DATA_OBJECT(), created);
+    }
+    return 1;
+  }
+  if (!surface)
+  {
+    return this->Superclass::ProcessRequest(request, inputVector, outputVector);
+  }
+  // A surface: no extents to translate (the executive passes the requested piece on).
+  if (request->Has(vtkDemandDrivenPipeline::REQUEST_DATA()))
+  {
+    return this->RequestSurfaceData(inputVector, outputVector);
   }
   return 1;
 }
@@ -281,6 +345,292 @@ int vtkLineIntegralConvolution::RequestData(
 }
 
 //------------------------------------------------------------------------------
+namespace
+{
+// The plane a surface lies in: a point on it, its unit normal and two in-plane axes.
+// The axes follow the world's where they can (a z-normal slice gets u = x, v = y), so
+// an axis-aligned slice is resampled unrotated.
+struct SurfacePlane
+{
+  double Center[3], Normal[3], U[3], V[3];
+  double Flatness = 0.0; ///< the largest distance of a point from the plane
+};
+
+SurfacePlane FitPlane(vtkPoints* points)
+{
+  SurfacePlane plane{};
+  const vtkIdType n = points->GetNumberOfPoints();
+  double c[3] = { 0, 0, 0 };
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double p[3];
+    points->GetPoint(i, p);
+    for (int k = 0; k < 3; ++k)
+    {
+      c[k] += p[k] / n;
+    }
+  }
+  double cov[3][3] = {};
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double p[3];
+    points->GetPoint(i, p);
+    for (int a = 0; a < 3; ++a)
+    {
+      for (int b = 0; b < 3; ++b)
+      {
+        cov[a][b] += (p[a] - c[a]) * (p[b] - c[b]);
+      }
+    }
+  }
+  double* rows[3] = { cov[0], cov[1], cov[2] };
+  double values[3], vectorsStore[3][3];
+  double* vectors[3] = { vectorsStore[0], vectorsStore[1], vectorsStore[2] };
+  vtkMath::Jacobi(rows, values, vectors); // sorted by decreasing eigenvalue, in columns
+  double* normal = plane.Normal;
+  for (int k = 0; k < 3; ++k)
+  {
+    normal[k] = vectors[k][2];
+  }
+  // A canonical sign: the dominant component positive.
+  int dominant = 0, least = 0;
+  for (int k = 1; k < 3; ++k)
+  {
+    dominant = std::abs(normal[k]) > std::abs(normal[dominant]) ? k : dominant;
+    least = std::abs(normal[k]) < std::abs(normal[least]) ? k : least;
+  }
+  if (normal[dominant] < 0)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      normal[k] = -normal[k];
+    }
+  }
+  double axis[3] = { 0, 0, 0 };
+  axis[least] = 1.0;
+  const double along = vtkMath::Dot(axis, normal);
+  for (int k = 0; k < 3; ++k)
+  {
+    plane.U[k] = axis[k] - along * normal[k];
+    plane.Center[k] = c[k];
+  }
+  vtkMath::Normalize(plane.U);
+  vtkMath::Cross(normal, plane.U, plane.V);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double p[3];
+    points->GetPoint(i, p);
+    const double d[3] = { p[0] - c[0], p[1] - c[1], p[2] - c[2] };
+    plane.Flatness = std::max(plane.Flatness, std::abs(vtkMath::Dot(d, normal)));
+  }
+  return plane;
+}
+
+// The area of the surface's polygons projected on the plane (fans from each first
+// point; degenerate slivers, common in Slice output, just add nothing).
+double SurfaceArea(vtkPolyData* surface, const double normal[3])
+{
+  double area = 0.0;
+  vtkCellArray* polys = surface->GetPolys();
+  vtkNew<vtkIdList> ids;
+  for (polys->InitTraversal(); polys->GetNextCell(ids);)
+  {
+    double p0[3], a[3], b[3];
+    surface->GetPoint(ids->GetId(0), p0);
+    for (vtkIdType k = 1; k + 1 < ids->GetNumberOfIds(); ++k)
+    {
+      surface->GetPoint(ids->GetId(k), a);
+      surface->GetPoint(ids->GetId(k + 1), b);
+      const double da[3] = { a[0] - p0[0], a[1] - p0[1], a[2] - p0[2] };
+      const double db[3] = { b[0] - p0[0], b[1] - p0[1], b[2] - p0[2] };
+      double cross[3];
+      vtkMath::Cross(da, db, cross);
+      area += 0.5 * std::abs(vtkMath::Dot(cross, normal));
+    }
+  }
+  return area;
+}
+} // namespace
+
+int vtkLineIntegralConvolution::RequestSurfaceData(
+  vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  output->ShallowCopy(input);
+  const vtkIdType count = input->GetNumberOfPoints();
+  if (count == 0)
+  {
+    return 1; // an empty piece is no error
+  }
+  if (this->GetNumberOfInputConnections(1) > 0)
+  {
+    vtkErrorMacro("Cannot compute a LIC on a surface with a texture input: the texture is "
+                  "for image input; on a surface the LIC convolves seeded noise.");
+    return 0;
+  }
+  int association = -1;
+  vtkDataArray* vectors = plumbing::FallBackToDefaultArray(
+    this->GetInputArrayToProcess(0, inputVector, association), this->GetInputArrayInformation(0),
+    input, vtkDataSetAttributes::VECTORS, nullptr, association);
+  std::string error;
+  if (!plumbing::CheckInputArray(vectors, association, "vector", { 3 }, error))
+  {
+    vtkErrorMacro("Cannot compute a LIC on the surface: " << error << ".");
+    return 0;
+  }
+  const SurfacePlane plane = FitPlane(input->GetPoints());
+  const double diagonal = std::max(input->GetLength(), 1e-300);
+  if (plane.Flatness > 1e-4 * diagonal || input->GetNumberOfPolys() == 0)
+  {
+    vtkErrorMacro("Cannot compute a LIC on this surface: it is not a planar set of polygons ("
+      << plane.Flatness << " from its best plane). The LIC works on 2D images and on planar "
+      << "slices (ParaView's Slice); for a curved surface use ParaView's Surface LIC "
+      << "representation.");
+    return 0;
+  }
+
+  // The points in the plane's coordinates (s along U, t along V).
+  std::vector<float> s(count), t(count);
+  double s0 = VTK_DOUBLE_MAX, s1 = -VTK_DOUBLE_MAX, t0 = VTK_DOUBLE_MAX, t1 = -VTK_DOUBLE_MAX;
+  for (vtkIdType i = 0; i < count; ++i)
+  {
+    double p[3];
+    input->GetPoint(i, p);
+    const double d[3] = { p[0] - plane.Center[0], p[1] - plane.Center[1], p[2] - plane.Center[2] };
+    const double a = vtkMath::Dot(d, plane.U), b = vtkMath::Dot(d, plane.V);
+    s[i] = static_cast<float>(a);
+    t[i] = static_cast<float>(b);
+    s0 = std::min(s0, a), s1 = std::max(s1, a), t0 = std::min(t0, b), t1 = std::max(t1, b);
+  }
+  // The grid: SliceResolution, else the surface's own point spacing.
+  constexpr int largest = 8192;
+  const double pointSpacing =
+    std::sqrt(std::max(SurfaceArea(input, plane.Normal), 1e-300) / static_cast<double>(count));
+  int size[2];
+  const double extent[2] = { s1 - s0, t1 - t0 };
+  double h = 0.0;
+  for (int a = 0; a < 2; ++a)
+  {
+    size[a] = this->SliceResolution[a] > 0
+      ? this->SliceResolution[a]
+      : static_cast<int>(std::ceil(extent[a] / pointSpacing)) + 1;
+    size[a] = std::max(2, std::min(size[a], largest));
+    h = std::max(h, extent[a] / (size[a] - 1)); // square pixels covering both sides
+  }
+  if (!(h > 0.0))
+  {
+    vtkErrorMacro("Cannot compute a LIC on a surface of zero extent.");
+    return 0;
+  }
+  for (int a = 0; a < 2; ++a)
+  {
+    size[a] = std::min(largest, static_cast<int>(std::ceil(extent[a] / h - 1e-9)) + 1);
+  }
+  const int w = size[0], gh = size[1];
+
+  // Probe the surface's vectors at the grid's points, placed in 3D on the plane.
+  vtkNew<vtkPoints> gridPoints;
+  gridPoints->SetDataTypeToDouble();
+  gridPoints->SetNumberOfPoints(static_cast<vtkIdType>(w) * gh);
+  for (int j = 0; j < gh; ++j)
+  {
+    for (int i = 0; i < w; ++i)
+    {
+      const double a = s0 + i * h, b = t0 + j * h;
+      gridPoints->SetPoint(static_cast<vtkIdType>(j) * w + i,
+        plane.Center[0] + a * plane.U[0] + b * plane.V[0],
+        plane.Center[1] + a * plane.U[1] + b * plane.V[1],
+        plane.Center[2] + a * plane.U[2] + b * plane.V[2]);
+    }
+  }
+  vtkNew<vtkPolyData> grid;
+  grid->SetPoints(gridPoints);
+  vtkNew<vtkPolyData> source;
+  source->CopyStructure(input);
+  source->GetPointData()->AddArray(vectors);
+  vtkNew<vtkProbeFilter> probe;
+  probe->SetInputData(grid);
+  probe->SetSourceData(source);
+  probe->Update();
+  vtkDataArray* sampled = probe->GetOutput()->GetPointData()->GetArray(vectors->GetName());
+  vtkDataArray* valid =
+    probe->GetOutput()->GetPointData()->GetArray(probe->GetValidPointMaskArrayName());
+  if (!sampled || !valid)
+  {
+    vtkErrorMacro("Cannot compute a LIC on the surface: resampling its vectors failed.");
+    return 0;
+  }
+
+  // The in-plane vectors in grid pixels, zero off the surface (streamlines stop there).
+  core::LICInput licInput(w, gh);
+  for (int j = 0; j < gh; ++j)
+  {
+    float* row = licInput.VectorRow(j);
+    for (int i = 0; i < w; ++i)
+    {
+      const vtkIdType id = static_cast<vtkIdType>(j) * w + i;
+      double v[3] = { 0, 0, 0 };
+      if (valid->GetComponent(id, 0) != 0.0)
+      {
+        sampled->GetTuple(id, v);
+      }
+      row[2 * i] = static_cast<float>(vtkMath::Dot(v, plane.U) / h);
+      row[2 * i + 1] = static_cast<float>(vtkMath::Dot(v, plane.V) / h);
+    }
+  }
+  licInput.FillTextureWithWhiteNoise(0, 0, 0, static_cast<std::uint64_t>(this->Seed));
+  plumbing::ScopedThreadCount threads(this->NumberOfThreads);
+  cv::Mat image(gh, w, CV_32F);
+  this->UpdateProgress(0.0);
+  const bool done = core::ComputeLineIntegralConvolution(core::LICWindow{ w, gh, 0, 0 }, licInput,
+    MakeParameters(this), core::LICRegion{ 0, w, 0, gh }, image.ptr<float>(),
+    [this](double f)
+    {
+      this->UpdateProgress(0.95 * f);
+      return !this->GetAbortExecute();
+    });
+  if (!done)
+  {
+    if (this->GetAbortExecute())
+    {
+      return plumbing::EndAborted(this, output);
+    }
+    vtkErrorMacro("The LIC kernel rejected its arguments.");
+    return 0;
+  }
+
+  // Back onto the surface's points, bilinearly.
+  cv::Mat mapX(static_cast<int>(count), 1, CV_32F), mapY(static_cast<int>(count), 1, CV_32F);
+  for (vtkIdType i = 0; i < count; ++i)
+  {
+    mapX.at<float>(static_cast<int>(i)) = static_cast<float>((s[i] - s0) / h);
+    mapY.at<float>(static_cast<int>(i)) = static_cast<float>((t[i] - t0) / h);
+  }
+  cv::Mat onSurface;
+  cv::remap(image, onSurface, mapX, mapY, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+  vtkNew<vtkFloatArray> result;
+  result->SetName(this->OutputArrayName ? this->OutputArrayName : "LIC");
+  result->SetNumberOfTuples(count);
+  std::copy(onSurface.ptr<float>(), onSurface.ptr<float>() + count, result->GetPointer(0));
+  if (this->ContrastEnhancement != NO_ENHANCEMENT)
+  {
+    core::EnhanceContrast(result->GetPointer(0), count,
+      static_cast<core::ContrastEnhancement>(this->ContrastEnhancement));
+  }
+  output->GetPointData()->AddArray(result);
+  output->GetPointData()->SetActiveScalars(result->GetName());
+  // The grid the slice was drawn on, for the user (Information panel) and for tests.
+  vtkNew<vtkIntArray> resolution;
+  resolution->SetName("LICSliceResolution");
+  resolution->SetNumberOfComponents(2);
+  resolution->InsertNextTypedTuple(size);
+  output->GetFieldData()->AddArray(resolution);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
 const char* vtkLineIntegralConvolution::GetTracerName()
 {
   switch (core::LICFastestTracer())
@@ -313,5 +663,7 @@ void vtkLineIntegralConvolution::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "OutputArrayName: " << (this->OutputArrayName ? this->OutputArrayName : "(none)")
      << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
+  os << indent << "SliceResolution: " << this->SliceResolution[0] << " x "
+     << this->SliceResolution[1] << "\n";
   os << indent << "Tracer (this CPU): " << vtkLineIntegralConvolution::GetTracerName() << "\n";
 }

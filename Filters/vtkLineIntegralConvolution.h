@@ -33,6 +33,16 @@
  * works in tiles aligned to the global pixel grid and also gives piece- and
  * thread-independent results; it approximates PerPixel (see Algorithm).
  *
+ * Planar surfaces: the input may also be a planar vtkPolyData (ParaView's Slice of a
+ * volume, in any orientation) with a 3-component point vector array. The filter then
+ * resamples the vectors (their in-plane part) onto an image in the surface's plane
+ * (vtkProbeFilter), convolves there, samples the LIC back at the surface's points
+ * (bilinearly) and returns the surface with the LIC array. The contrast enhancement
+ * uses the statistics of the surface's points. See SliceResolution; the grid used is
+ * reported in the output's field data array "LICSliceResolution". A texture input is
+ * for images only. Each piece of a surface is resampled on its own (pieces of a split
+ * slice meet with a seam).
+ *
  * @sa vtkImageDataLIC2D
  */
 #ifndef vtkLineIntegralConvolution_h
@@ -225,11 +235,28 @@ public:
   vtkGetMacro(NumberOfThreads, int);
   ///@}
 
+  ///@{
+  /**
+   * Planar-surface input only: the size in pixels of the image the surface is resampled
+   * onto (along the plane's two in-plane axes). 0 (default, per axis): from the surface's
+   * extent and its point spacing (the square root of its area per point, so a slice of an
+   * image gets about the image's resolution), at most 8192.
+   */
+  vtkSetVector2Macro(SliceResolution, int);
+  vtkGetVector2Macro(SliceResolution, int);
+  ///@}
+
+  vtkTypeBool ProcessRequest(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+
 protected:
   vtkLineIntegralConvolution();
   ~vtkLineIntegralConvolution() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
+  /// The planar-surface path of RequestData.
+  int RequestSurfaceData(vtkInformationVector** inputVector, vtkInformationVector* outputVector);
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
@@ -248,6 +275,7 @@ protected:
   int Seed = 1;
   char* OutputArrayName = nullptr;
   int NumberOfThreads = 0;
+  int SliceResolution[2] = { 0, 0 };
 
 private:
   vtkLineIntegralConvolution(const vtkLineIntegralConvolution&) = delete;

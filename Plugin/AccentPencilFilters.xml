@@ -42,7 +42,9 @@
         Line Integral Convolution draws a 2D vector field as streaks: each pixel is the
         kernel-weighted mean of a texture sampled along the streamline through it. It runs
         on the CPU on all cores (no OpenGL context needed), works on images in the XY, XZ or
-        YZ plane (slice a 3D volume first), respects the image spacing, and adds a float
+        YZ plane, or directly on the output of Slice (any orientation: the slice is
+        resampled onto an image in its plane, see Slice Resolution, and the LIC comes back
+        on the slice), respects the image spacing, and adds a float
         point array (default "LIC") to the input's arrays. Streaming and MPI runs give the
         same picture as a single run: every piece is padded by what the kernel can reach.
         Periodic boundaries and contrast enhancement need the whole image.
@@ -54,9 +56,10 @@
         </ProxyGroupDomain>
         <DataTypeDomain name="input_type">
           <DataType value="vtkImageData"/>
+          <DataType value="vtkPolyData"/>
         </DataTypeDomain>
         <InputArrayDomain name="input_vectors" attribute_type="point" number_of_components="2,3"/>
-        <Documentation>A 2D image with a point-data vector array (2 or 3 components).</Documentation>
+        <Documentation>A 2D image with a point-data vector array (2 or 3 components), or a planar surface (the output of Slice, any orientation) with a 3-component point vector array.</Documentation>
       </InputProperty>
       <InputProperty name="Texture" port_index="1" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -177,6 +180,13 @@
         </Hints>
         <Documentation>Streamline Reuse only: samples traced past the kernel at each end, i.e. how many pixels one streamline serves. Default 96.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="SliceResolution" label="Slice Resolution" command="SetSliceResolution"
+                         number_of_elements="2" default_values="0 0">
+        <Hints>
+          <PropertyWidgetDecorator type="InputDataTypeDecorator" mode="visibility" name="vtkPolyData"/>
+        </Hints>
+        <Documentation>For a slice (planar surface) input: the size in pixels of the image the slice is resampled onto, along its two in-plane axes. 0 (default): from the slice's extent and its point spacing (about the resolution of the data it was cut from), at most 8192.</Documentation>
+      </IntVectorProperty>
       <StringVectorProperty name="OutputArrayName" label="Output Array Name" command="SetOutputArrayName"
                             number_of_elements="1" default_values="LIC" panel_visibility="advanced">
         <Documentation>Name of the output array. Default LIC.</Documentation>
@@ -199,6 +209,7 @@
         <Property name="Boundary"/>
       </PropertyGroup>
       <PropertyGroup label="Output">
+        <Property name="SliceResolution"/>
         <Property name="ContrastEnhancement"/>
         <Property name="Seed"/>
         <Property name="OutputArrayName"/>

@@ -95,5 +95,87 @@ class LineIntegralConvolutionFromPython(unittest.TestCase):
         self.assertTrue(any("No vector array" in str(m) for m in messages) or messages)
 
 
+def surface_of(image):
+    """The image as a planar triangulated vtkPolyData (its points, in the same order)."""
+    geometry = vtk.vtkImageDataGeometryFilter()
+    geometry.SetInputData(image)
+    triangles = vtk.vtkTriangleFilter()
+    triangles.SetInputConnection(geometry.GetOutputPort())
+    triangles.Update()
+    return triangles.GetOutput()
+
+
+def surface_lic_of(surface, **settings):
+    lic = vtkLineIntegralConvolution()
+    lic.SetInputData(surface)
+    lic.SetInputArrayToProcess(0, 0, 0, vtk.vtkDataObject.FIELD_ASSOCIATION_POINTS, "Velocity")
+    for name, value in settings.items():
+        getattr(lic, "Set" + name)(value)
+    lic.Update()
+    out = lic.GetOutputDataObject(0)
+    return lic, out, vtk_to_numpy(out.GetPointData().GetArray("LIC"))
+
+
+class LineIntegralConvolutionOnPlanarSurfaces(unittest.TestCase):
+    """A planar surface (ParaView's Slice) is resampled onto an image in its plane."""
+
+    def setUp(self):
+        y, x = np.mgrid[0:60, 0:80].astype(np.float64)
+        swirl = np.zeros((60, 80, 3))
+        swirl[..., 0], swirl[..., 1] = -(y - 30), (x - 40)
+        self.image = image_with_vectors(swirl)
+
+    def test_a_surface_made_of_an_images_pixels_gets_that_images_lic(self):
+        _, expected = lic_of(self.image, ContrastEnhancement=2)
+        lic, out, values = surface_lic_of(surface_of(self.image), ContrastEnhancement=2,
+                                          SliceResolution=(80, 60))
+        self.assertTrue(out.IsA("vtkPolyData"))
+        self.assertEqual(values.shape[0], 80 * 60)
+        self.assertLess(np.abs(values - expected.ravel()).max(), 1e-3)
+        # Left to itself, the grid follows the surface's point spacing: about the image's.
+        _, auto, _ = surface_lic_of(surface_of(self.image))
+        w, h = vtk_to_numpy(auto.GetFieldData().GetArray("LICSliceResolution"))[0]
+        self.assertLess(abs(w - 80) / 80, 0.05, w)
+        self.assertLess(abs(h - 60) / 60, 0.05, h)
+
+    def test_a_tilted_slice_has_streaks_along_its_field(self):
+        # A uniform field along x on a plane, tilted out of every world axis.
+        field = np.zeros((60, 80, 3))
+        field[..., 0] = 1.0
+        surface = surface_of(image_with_vectors(field))
+        surface.GetPointData().SetActiveVectors("Velocity")  # what the transform turns
+        rotate = vtk.vtkTransform()
+        rotate.RotateWXYZ(50, 1, 2, 0.5)
+        moved = vtk.vtkTransformPolyDataFilter()
+        moved.SetTransform(rotate)
+        moved.SetInputData(surface)
+        moved.Update()
+        _, out, values = surface_lic_of(moved.GetOutput(), ContrastEnhancement=2, KernelHalfLength=8)
+        self.assertGreater(values.std(), 0.2, "the LIC on the slice is flat")
+        grid = values.reshape(60, 80)[5:-5, 10:-10]  # the points keep the image's order
+        along = np.abs(np.diff(grid, axis=1)).mean()
+        across = np.abs(np.diff(grid, axis=0)).mean()
+        self.assertLess(along, 0.5 * across, f"streaks do not follow the field: {along} vs {across}")
+
+    def test_a_curved_surface_is_refused_with_advice(self):
+        sphere = vtk.vtkSphereSource()
+        sphere.Update()
+        vectors = numpy_to_vtk(np.ones((sphere.GetOutput().GetNumberOfPoints(), 3)), deep=1)
+        vectors.SetName("Velocity")
+        sphere.GetOutput().GetPointData().AddArray(vectors)
+        lic = vtkLineIntegralConvolution()
+        lic.SetInputData(sphere.GetOutput())
+        lic.SetInputArrayToProcess(0, 0, 0, vtk.vtkDataObject.FIELD_ASSOCIATION_POINTS, "Velocity")
+        messages = []
+
+        @vtk.calldata_type(vtk.VTK_STRING)
+        def record(caller, event, message):
+            messages.append(message)
+
+        lic.AddObserver("ErrorEvent", record)
+        self.assertEqual(lic.GetExecutive().Update(), 0, "a curved surface must be refused")
+        self.assertTrue(any("not a planar" in m and "Surface LIC" in m for m in messages), messages)
+
+
 if __name__ == "__main__":
     unittest.main()

@@ -154,3 +154,30 @@ for name, fixed in (("Pencil", True), ("Strokes", True), ("Edges", True), ("LIC"
 if LICLineIntegralConvolution(Input=reader).ContrastEnhancement != "Histogram Equalization":  # noqa: F821
     sys.exit("FAIL: LIC does not default to histogram equalization in ParaView")
 print("PASS: grey colour maps for Pencil, Strokes, Edges, LIC, PencilRGB; LIC equalized by default")
+
+# LIC on ParaView's Slice of a volume, in an oblique plane: the slice comes back with
+# the LIC on its points (resampled onto an image in its plane inside the filter).
+from paraview.simple import Gradient, Slice, Wavelet  # noqa: E402
+
+volume = Gradient(Input=Wavelet())
+volume.ScalarArray = ["POINTS", "RTData"]
+cut = Slice(Input=volume)
+cut.SliceType.Normal = [1.0, 1.0, 0.3]
+cut.UpdatePipeline()
+SetActiveSource(cut)
+slice_lic = LICLineIntegralConvolution(Input=cut)  # noqa: F821
+slice_lic.Vectors = ["POINTS", "Gradient"]
+slice_lic.UpdatePipeline()
+sliced = servermanager.Fetch(slice_lic)
+streaks = sliced.GetPointData().GetArray("LIC") if sliced.IsA("vtkPolyData") else None
+if streaks is None or streaks.GetNumberOfTuples() != sliced.GetNumberOfPoints():
+    sys.exit(f"FAIL: LIC on a Slice gave {sliced.GetClassName()} without a LIC on its points")
+values = vtk_to_numpy(streaks)
+if not (values.min() >= 0.0 and values.max() <= 1.0 and values.std() > 0.2):
+    sys.exit(f"FAIL: LIC on the slice out of range or flat: {values.min()} {values.max()} {values.std()}")
+# Resampled at about the volume's resolution (21^3 points: an oblique cut ~ 25 across).
+grid = vtk_to_numpy(sliced.GetFieldData().GetArray("LICSliceResolution"))[0]
+if not (grid.min() >= 15 and grid.max() <= 60):
+    sys.exit(f"FAIL: the slice was resampled on a {grid} grid, not about the volume's resolution")
+print("PASS: LIC on an oblique Slice,", sliced.GetNumberOfPoints(), "points, grid", list(grid),
+      "std", round(float(values.std()), 3))
