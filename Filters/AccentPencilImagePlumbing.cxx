@@ -504,10 +504,27 @@ int EndAborted(vtkAlgorithm* algorithm, vtkDataObject* output)
 {
   if (output)
   {
+    // An image keeps the requested extent: with a smaller one the pipeline would run
+    // the filter again at once, in the same update, and the abort would be a restart.
+    int extent[6] = { 0, -1, 0, -1, 0, -1 };
+    auto* image = vtkImageData::SafeDownCast(output);
+    if (image)
+    {
+      image->GetExtent(extent);
+    }
     output->Initialize();
+    if (image)
+    {
+      image->SetExtent(extent);
+    }
   }
   algorithm->SetAbortExecute(0);
   return 1;
+}
+
+void ClearStaleAbort(vtkAlgorithm* algorithm)
+{
+  algorithm->SetAbortExecute(0);
 }
 
 void PassImageData(vtkImageData* input, vtkImageData* output)

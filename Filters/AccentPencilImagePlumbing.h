@@ -79,11 +79,20 @@ void PassImageData(vtkImageData* input, vtkImageData* output);
 
 /**
  * End a RequestData the user aborted (AbortExecute): no half result is left in
- * `output` (emptied), and the flag is cleared, since it stops one run, not the filter
- * (VTK 9.2's executive does not clear it). The next update computes again: an empty
- * output does not hold the requested extent. Returns 1: an abort is not a failure.
+ * `output` (no arrays; an image keeps its extent), and the flag is cleared, since it
+ * stops one run, not the filter (VTK 9.2's executive does not clear it). As for any VTK
+ * 9.2 filter, the aborted output counts as up to date: the filter runs again once it
+ * is modified (ParaView's Apply, a changed parameter, Modified()). Returns 1: an abort
+ * is not a failure.
  */
 int EndAborted(vtkAlgorithm* algorithm, vtkDataObject* output);
+
+/**
+ * Call first in RequestData: an abort asked while the algorithm was idle (ParaView's
+ * Abort reaches every filter of the plugin) must not stop its next run, and VTK 9.2's
+ * executive does not clear the flag when a run starts.
+ */
+void ClearStaleAbort(vtkAlgorithm* algorithm);
 
 /**
  * A float array named `name` holding the part of a window buffer (laid out on

@@ -77,6 +77,7 @@ int vtkAccentedPencilDrawing::RequestUpdateExtent(
 int vtkAccentedPencilDrawing::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  plumbing::ClearStaleAbort(this);
   plumbing::ImageRequest request;
   std::string error;
   const int begun = plumbing::BeginImageRequest(inputVector, outputVector, request, error);

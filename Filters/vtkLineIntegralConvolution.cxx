@@ -188,6 +188,7 @@ int vtkLineIntegralConvolution::RequestUpdateExtent(
 int vtkLineIntegralConvolution::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  plumbing::ClearStaleAbort(this);
   plumbing::ImageRequest request;
   std::string error;
   const int begun = plumbing::BeginImageRequest(inputVector, outputVector, request, error);
@@ -455,6 +456,7 @@ double SurfaceArea(vtkPolyData* surface, const double normal[3])
 int vtkLineIntegralConvolution::RequestSurfaceData(
   vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  plumbing::ClearStaleAbort(this);
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   output->ShallowCopy(input);

@@ -44,6 +44,7 @@ vtkInformationKeyMacro(vtkPencilStageAlgorithm, STAGE_OUTPUT, Integer);
 int vtkPencilStageAlgorithm::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  plumbing::ClearStaleAbort(this);
   plumbing::ImageRequest request;
   std::string error;
   const int begun = plumbing::BeginImageRequest(inputVector, outputVector, request, error);

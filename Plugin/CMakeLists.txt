@@ -10,10 +10,10 @@ if (PARAVIEW_USE_QT)
   # In the GUI: on Apply, the drawing shows as a drawing (no colour legend, photos in
   # their own colours, a lone 2D image in 2D mode with the camera fitted).
   paraview_plugin_add_auto_start(
-    CLASS_NAME pqAccentPencilDisplayBehavior
+    CLASS_NAME pqAccentPencilBehavior
     INTERFACES ui_interfaces
     SOURCES ui_sources)
-  list(APPEND ui_sources pqAccentPencilDisplayBehavior.cxx pqAccentPencilDisplayBehavior.h)
+  list(APPEND ui_sources pqAccentPencilBehavior.cxx pqAccentPencilBehavior.h)
 endif ()
 
 # The module is built (and Python-wrapped) at the top level; naming it in MODULES

@@ -339,7 +339,7 @@ TEST(LineIntegralConvolution, BadInputGivesAClearErrorNotACrash)
   }
 }
 
-TEST(LineIntegralConvolution, AbortLeavesNoHalfPictureAndRerunsWhole)
+TEST(LineIntegralConvolution, AbortLeavesNoHalfPictureAndRunsWholeWhenModified)
 {
   auto image = MakeField(400, 300, 2, Swirl);
   vtkNew<vtkLineIntegralConvolution> lic;
@@ -356,9 +356,16 @@ TEST(LineIntegralConvolution, AbortLeavesNoHalfPictureAndRerunsWhole)
   lic->Update();
   ASSERT_GT(when.AbortedAt, 0.0) << "the LIC reported no progress inside its loop";
   EXPECT_EQ(when.MaxBeforeEnd, when.AbortedAt) << "the LIC ran on after the abort";
-  EXPECT_EQ(lic->GetOutput()->GetNumberOfPoints(), 0) << "an aborted LIC left data";
+  EXPECT_EQ(lic->GetOutput()->GetPointData()->GetNumberOfArrays(), 0)
+    << "an aborted LIC left a half picture";
   EXPECT_TRUE(errors->Errors.empty()) << errors->Errors;
   lic->RemoveObserver(tag);
+  // As any VTK 9.2 filter, the aborted output stands until something changes (in
+  // ParaView, the plugin lights Apply up); not at once, in the same update.
+  lic->Update();
+  EXPECT_EQ(lic->GetOutput()->GetPointData()->GetNumberOfArrays(), 0)
+    << "the aborted LIC ran again by itself";
+  lic->Modified();
   lic->Update();
   vtkDataArray* again = lic->GetOutput()->GetPointData()->GetArray("LIC");
   ASSERT_NE(again, nullptr);
@@ -367,6 +374,12 @@ TEST(LineIntegralConvolution, AbortLeavesNoHalfPictureAndRerunsWhole)
   {
     ASSERT_EQ(again->GetComponent(i, 0), reference->GetComponent(i, 0)) << "pixel " << i;
   }
+  // An abort asked while idle (ParaView's Abort reaches every filter) stops nothing.
+  lic->SetAbortExecute(1);
+  lic->Modified();
+  lic->Update();
+  EXPECT_NE(lic->GetOutput()->GetPointData()->GetArray("LIC"), nullptr)
+    << "a stale abort flag stopped the next run";
 }
 
 TEST(LineIntegralConvolution, FlowExampleMatchesItsBaseline)

@@ -216,7 +216,7 @@ TEST(AccentedPencilDrawing, ProgressNamesEachStageInOrder)
   EXPECT_EQ(drawing->GetProgressText(), nullptr); // cleared once the drawing is done
 }
 
-TEST(AccentedPencilDrawing, AbortStopsInsideAStageLeavesNothingHalfAndRerunsWhole)
+TEST(AccentedPencilDrawing, AbortStopsInsideAStageLeavesNothingHalfAndDrawsWholeWhenModified)
 {
   auto photo = t::ReadPhotograph("chelsea.png");
   const auto whole = Draw(photo, false);
@@ -233,12 +233,17 @@ TEST(AccentedPencilDrawing, AbortStopsInsideAStageLeavesNothingHalfAndRerunsWhol
   ASSERT_GT(when.AbortedAt, 0.0);
   // Stopping inside the strokes: not one report of their layers' LICs after the abort.
   EXPECT_EQ(when.MaxBeforeEnd, when.AbortedAt) << "the strokes ran on after the abort";
-  EXPECT_EQ(drawing->GetOutput()->GetNumberOfPoints(), 0) << "an aborted drawing left data";
-  EXPECT_EQ(drawing->GetOutput()->GetPointData()->GetArray("PencilRGB"), nullptr);
+  EXPECT_EQ(drawing->GetOutput()->GetPointData()->GetNumberOfArrays(), 0)
+    << "an aborted drawing left half a drawing";
   EXPECT_TRUE(errors->Errors.empty()) << errors->Errors;
 
-  // The next update draws again, in full, exactly as a run that was never aborted.
+  // The aborted output stands until something changes (an abort is not a restart);
+  // then the drawing is made in full, exactly as a run that was never aborted.
   drawing->RemoveObserver(tag);
+  drawing->Update();
+  EXPECT_EQ(drawing->GetOutput()->GetPointData()->GetNumberOfArrays(), 0)
+    << "the aborted drawing ran again by itself";
+  drawing->Modified();
   drawing->Update();
   vtkDataArray* again = drawing->GetOutput()->GetPointData()->GetArray("Pencil");
   vtkDataArray* reference = whole->GetPointData()->GetArray("Pencil");
