@@ -89,6 +89,12 @@ if (PARAVIEW_EXECUTABLE AND XVFB_RUN_EXECUTABLE)
     COMMAND sh -c "rm -f '${_apply_marker}' '${_apply_marker}.failed' && '${XVFB_RUN_EXECUTABLE}' -a -s '-screen 0 1280x1024x24' '${PARAVIEW_EXECUTABLE}' --dr --test-script='${CMAKE_CURRENT_SOURCE_DIR}/Python/gui_apply_events.xml' --exit; cat '${_apply_marker}' || { cat '${_apply_marker}.failed'; exit 1; }")
   set_tests_properties(ParaView.ApplyInGUI PROPERTIES TIMEOUT 300 ENVIRONMENT
     "ACCENTPENCIL_SOURCE_DIR=${PROJECT_SOURCE_DIR};ACCENTPENCIL_GUI_MARKER=${_apply_marker};PV_MACRO_PATH=${CMAKE_CURRENT_SOURCE_DIR}/Python/GuiMacros;PV_PLUGIN_PATH=$<TARGET_FILE_DIR:AccentPencil>")
+  # The plugin's own macros, found in the Macros menu from share/accentpencil.
+  set(_macros_marker "${CMAKE_BINARY_DIR}/Testing/Temporary/paraview_gui_macros.ok")
+  add_test(NAME ParaView.MacrosInGUI
+    COMMAND sh -c "rm -f '${_macros_marker}' '${_macros_marker}.failed' && '${XVFB_RUN_EXECUTABLE}' -a -s '-screen 0 1280x1024x24' '${PARAVIEW_EXECUTABLE}' --dr --test-script='${CMAKE_CURRENT_SOURCE_DIR}/Python/gui_macros_events.xml' --exit; cat '${_macros_marker}' || { cat '${_macros_marker}.failed'; exit 1; }")
+  set_tests_properties(ParaView.MacrosInGUI PROPERTIES TIMEOUT 300 ENVIRONMENT
+    "ACCENTPENCIL_SOURCE_DIR=${PROJECT_SOURCE_DIR};ACCENTPENCIL_GUI_MARKER=${_macros_marker};PV_MACRO_PATH=${CMAKE_CURRENT_SOURCE_DIR}/Python/GuiMacros;PV_PLUGIN_PATH=$<TARGET_FILE_DIR:AccentPencil>")
 endif ()
 
 # The command line: a drawing, the stages, and the errors a user can make.
