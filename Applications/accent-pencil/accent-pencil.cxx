@@ -3,12 +3,12 @@
 // Run `accent-pencil --help` for the options.
 #include "vtkAccentedPencilDrawing.h"
 #include "vtkLineIntegralConvolution.h"
+#include "vtkPhotographReader.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkDataArray.h"
+#include "vtkExecutive.h"
 #include "vtkImageData.h"
-#include "vtkImageReader2.h"
-#include "vtkImageReader2Factory.h"
 #include "vtkImageWriter.h"
 #include "vtkInformation.h"
 #include "vtkJPEGWriter.h"
@@ -45,7 +45,7 @@ focus of attention (an Itti-Koch-Niebur saliency map, with faces and a centre pr
 default) is drawn with fine, dense strokes and crisp edges, the periphery with rough,
 sparse ones.
 
-INPUT    any image VTK's reader factory reads (PNG, JPEG, TIFF, BMP, PNM, ...)
+INPUT    a photograph OpenCV decodes (PNG, JPEG, TIFF, BMP, WebP, PNM, ...)
 OUTPUT   .png (default), .jpg/.jpeg or .tif/.tiff
 
 options (defaults in brackets):
@@ -204,6 +204,9 @@ bool EndsWith(const std::string& s, const std::string& suffix)
     s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
+/// The photograph (or paper) at `path`, by the plugin's photograph reader: the one image
+/// input layer of the tool, ParaView and Python (OpenCV's decoders, which report
+/// truncated and corrupt files instead of crashing or drawing half an image).
 vtkSmartPointer<vtkImageData> Read(const std::string& path)
 {
   struct stat st;
@@ -211,61 +214,34 @@ vtkSmartPointer<vtkImageData> Read(const std::string& path)
   {
     Fail(1, "cannot read '" + path + "': no such file");
   }
-  vtkNew<vtkImageReader2Factory> factory;
-  vtkSmartPointer<vtkImageReader2> reader;
-  reader.TakeReference(factory->CreateImageReader2(path.c_str()));
-  if (!reader)
-  {
-    Fail(1, "cannot read '" + path + "': not an image format VTK reads");
-  }
-  // Some readers' CanReadFile is lax (vtkHDRReader takes any file starting with '#', and
-  // may then throw): the file's extension must be one the reader claims, and its
-  // header's extent is checked before anything is allocated.
-  const std::string extensions =
-    Lower(reader->GetFileExtensions() ? reader->GetFileExtensions() : "");
-  const std::string lowerPath = Lower(path);
-  const size_t dot = lowerPath.find_last_of('.');
-  const std::string extension = dot == std::string::npos ? "" : lowerPath.substr(dot);
-  bool claimed = false;
-  for (size_t start = 0; start < extensions.size();)
-  {
-    const size_t end = std::min(extensions.find(' ', start), extensions.size());
-    claimed = claimed || extensions.substr(start, end - start) == extension;
-    start = end + 1;
-  }
-  if (!claimed)
-  {
-    Fail(1,
-      "cannot read '" + path + "': not an image format VTK reads (" + reader->GetClassName() +
-        " takes " + extensions + ")");
-  }
+  vtkNew<vtkPhotographReader> reader;
   reader->SetFileName(path.c_str());
-  try
-  {
-    reader->UpdateInformation();
-  }
-  catch (const std::exception& e)
-  {
-    Fail(1, "cannot read '" + path + "': " + e.what());
-  }
-  int extent[6];
-  reader->GetOutputInformation(0)->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent);
-  double pixels = 1.0;
-  for (int a = 0; a < 3; ++a)
-  {
-    pixels *= extent[2 * a + 1] - extent[2 * a] + 1.0;
-  }
-  if (extent[1] < extent[0] || extent[3] < extent[2] || extent[5] < extent[4] || pixels > 2.0e9)
-  {
-    Fail(1,
-      "cannot read '" + path + "': not an image (" + reader->GetClassName() +
-        " found no valid size in it)");
-  }
+  std::string error;
+  vtkNew<vtkCallbackCommand> onError;
+  onError->SetClientData(&error);
+  onError->SetCallback(
+    [](vtkObject*, unsigned long, void* client, void* message)
+    {
+      if (message && static_cast<std::string*>(client)->empty())
+      {
+        *static_cast<std::string*>(client) = static_cast<const char*>(message);
+      }
+    });
+  reader->AddObserver(vtkCommand::ErrorEvent, onError);
+  reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, onError);
   reader->Update();
   vtkImageData* image = reader->GetOutput();
-  if (!image || image->GetNumberOfPoints() == 0 || !image->GetPointData()->GetScalars())
+  if (!error.empty() || !image || image->GetNumberOfPoints() == 0)
   {
-    Fail(1, "cannot read '" + path + "': the file holds no image");
+    // The reader's message names the file and says what is wrong with it.
+    const std::string prefix = "Cannot read the photograph: ";
+    const size_t at = error.find(prefix);
+    std::string why = at == std::string::npos ? error : error.substr(at + prefix.size());
+    while (!why.empty() && (why.back() == '\n' || why.back() == '.'))
+    {
+      why.pop_back();
+    }
+    Fail(1, why.empty() ? "cannot read '" + path + "'" : why);
   }
   auto copy = vtkSmartPointer<vtkImageData>::New();
   copy->ShallowCopy(image);

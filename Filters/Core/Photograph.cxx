@@ -4,6 +4,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <fstream>
 #include <iterator>
 #include <vector>
@@ -76,6 +77,25 @@ cv::Mat DecodePhotograph(
   // apply; every other format is read as stored so alpha and 16 bits survive.
   const bool jpeg = bytes.size() > 2 && bytes[0] == 0xFF && bytes[1] == 0xD8;
   const int flags = jpeg ? (cv::IMREAD_COLOR | cv::IMREAD_ANYDEPTH) : cv::IMREAD_UNCHANGED;
+  if (jpeg)
+  {
+    // libjpeg only warns about a file that ends early, and the decoder then fills the
+    // missing rows with grey: a truncated JPEG lacks its end-of-image marker (FF D9),
+    // which ends the file, give or take trailing padding.
+    const std::size_t tail = std::min<std::size_t>(bytes.size(), 4096);
+    bool ended = false;
+    for (std::size_t i = bytes.size() - tail; i + 1 < bytes.size() && !ended; ++i)
+    {
+      ended = bytes[i] == 0xFF && bytes[i + 1] == 0xD9;
+    }
+    if (!ended)
+    {
+      error = "'" + path +
+        "' is a truncated JPEG (it has no end-of-image marker): the file is "
+        "damaged or was not copied in full";
+      return {};
+    }
+  }
   cv::Mat decoded;
   try
   {

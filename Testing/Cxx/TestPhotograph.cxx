@@ -5,9 +5,11 @@
 
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 namespace core = accentpencil::core;
@@ -100,4 +102,51 @@ TEST(Photograph, TooManyPixelsIsRefused)
   std::string error;
   EXPECT_TRUE(core::DecodePhotograph(path, error, nullptr, 1000.0).empty());
   EXPECT_NE(error.find("more than the 1000 allowed"), std::string::npos) << error;
+}
+
+TEST(Photograph, AllFormatsAgreeOnOrientation)
+{
+  // The same photograph as PNG, TIFF, BMP, PNM and JPEG decodes to the same picture,
+  // upright: lossless ones exactly, JPEG within its loss (a flipped picture is far off).
+  const std::string path = std::string(ACCENTPENCIL_SOURCE_DIR) + "/Data/Photographs/astronaut.png";
+  std::string error;
+  const cv::Mat reference = core::DecodePhotograph(path, error);
+  ASSERT_FALSE(reference.empty()) << error;
+  cv::Mat bgr;
+  cv::cvtColor(reference, bgr, cv::COLOR_RGB2BGR);
+  cv::Mat flipped;
+  cv::flip(reference, flipped, 0);
+  const double flipDistance = cv::norm(reference, flipped, cv::NORM_L1) / reference.total();
+  for (const char* extension : { ".tif", ".bmp", ".ppm", ".jpg" })
+  {
+    const std::string copy = TempPath(std::string("orientation") + extension);
+    ASSERT_TRUE(cv::imwrite(copy, bgr, { cv::IMWRITE_JPEG_QUALITY, 95 })) << copy;
+    const cv::Mat decoded = core::DecodePhotograph(copy, error);
+    ASSERT_FALSE(decoded.empty()) << copy << ": " << error;
+    ASSERT_EQ(decoded.size(), reference.size()) << extension;
+    const double distance = cv::norm(reference, decoded, cv::NORM_L1) / reference.total();
+    if (std::string(extension) == ".jpg")
+    {
+      EXPECT_LT(distance, 0.05 * flipDistance) << extension;
+    }
+    else
+    {
+      EXPECT_EQ(distance, 0.0) << extension;
+    }
+  }
+}
+
+TEST(Photograph, TruncatedJpegIsRefusedNotHalfDrawn)
+{
+  // libjpeg only warns, and the missing rows would come back grey: refused instead.
+  std::ifstream in(
+    std::string(ACCENTPENCIL_SOURCE_DIR) + "/Data/Photographs/boats.jpg", std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_GT(bytes.size(), 20000u);
+  WriteBytes(TempPath("truncated.jpg"), bytes.substr(0, bytes.size() / 2));
+  std::string error;
+  EXPECT_TRUE(core::DecodePhotograph(TempPath("truncated.jpg"), error).empty());
+  EXPECT_NE(error.find("truncated JPEG"), std::string::npos) << error;
+  WriteBytes(TempPath("whole.jpg"), bytes);
+  EXPECT_FALSE(core::DecodePhotograph(TempPath("whole.jpg"), error).empty()) << error;
 }
