@@ -14,6 +14,7 @@
 
 #include "vtkCallbackCommand.h"
 #include "vtkDataArray.h"
+#include "vtkExecutive.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -222,6 +223,33 @@ int vtkAccentedPencilDrawing::RequestData(
     stages[s]->AddObserver(vtkCommand::ProgressEvent, cb);
     callbacks.push_back(cb);
   }
+  // A stage's error becomes ours, with its own words: observers of the drawing (ParaView's
+  // Output Messages, a script) hear what went wrong, not only that something did.
+  std::string stageError;
+  auto onError = vtkSmartPointer<vtkCallbackCommand>::New();
+  onError->SetClientData(&stageError);
+  onError->SetCallback(
+    [](vtkObject*, unsigned long, void* client, void* message)
+    {
+      auto* first = static_cast<std::string*>(client);
+      if (message && first->empty())
+      {
+        // "ERROR: In <file>, line <n>\n<class> (<address>): <what>": keep <what>.
+        std::string text = static_cast<const char*>(message);
+        const size_t at = text.find("): ");
+        text = at == std::string::npos ? text : text.substr(at + 3);
+        while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
+        {
+          text.pop_back();
+        }
+        *first = text;
+      }
+    });
+  for (vtkAlgorithm* stage : stages)
+  {
+    stage->AddObserver(vtkCommand::ErrorEvent, onError);
+    stage->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, onError);
+  }
   composite->Update();
   this->SetProgressText(nullptr);
   if (this->GetAbortExecute())
@@ -231,7 +259,8 @@ int vtkAccentedPencilDrawing::RequestData(
   vtkImageData* drawing = composite->GetOutput();
   if (!drawing || !drawing->GetPointData()->GetArray("PencilRGB"))
   {
-    vtkErrorMacro("Cannot draw: a stage failed (see the error above).");
+    vtkErrorMacro(
+      "Cannot draw: " << (stageError.empty() ? std::string("a stage failed") : stageError));
     return 0;
   }
   plumbing::PassImageData(drawing, request.Output);

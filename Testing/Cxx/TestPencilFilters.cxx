@@ -276,3 +276,21 @@ TEST(PencilStages, AbortedStrokesGiveNoStrokesAndNoError)
   EXPECT_EQ(strokes->GetOutput()->GetPointData()->GetArray("Strokes"), nullptr);
   EXPECT_TRUE(errors->Errors.empty()) << errors->Errors;
 }
+
+TEST(AccentedPencilDrawing, AStagesErrorReachesTheDrawingsObserversInItsOwnWords)
+{
+  // A paper texture that is a 3D volume fails inside the composite stage: the drawing's
+  // ErrorEvent says so, not only that "a stage failed".
+  auto photo = t::ReadPhotograph("chelsea.png");
+  vtkNew<vtkImageData> volume;
+  volume->SetDimensions(8, 8, 8);
+  volume->AllocateScalars(VTK_FLOAT, 1);
+  vtkNew<vtkAccentedPencilDrawing> drawing;
+  drawing->SetInputData(photo);
+  drawing->SetInputData(1, volume);
+  auto errors = t::RecordErrors(drawing);
+  drawing->Update();
+  EXPECT_EQ(drawing->GetOutput()->GetPointData()->GetArray("PencilRGB"), nullptr);
+  EXPECT_NE(errors->Errors.find("Cannot draw: Cannot use the paper texture"), std::string::npos)
+    << errors->Errors;
+}
