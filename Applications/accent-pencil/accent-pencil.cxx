@@ -23,6 +23,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <climits>
 #include <cstdio>
 #include <cstdlib>
@@ -33,6 +34,7 @@
 #include <stdexcept>
 #include <string>
 #include <sys/stat.h>
+#include <unistd.h>
 #include <vector>
 
 namespace
@@ -78,6 +80,7 @@ options (defaults in brackets):
   --exact                   per-pixel LIC (about twice as slow; streamline reuse by default)
   --save-stages DIR         also write every intermediate as PNG into DIR (with the
                             attention cues: ittisaliency, faces, centerprior)
+  --overwrite               allow the output to replace the input or the paper file
   --quiet                   no progress bar
   -h, --help                this text
 )";
@@ -85,7 +88,7 @@ options (defaults in brackets):
 struct Options
 {
   std::string Input, Output, Paper, StagesDir;
-  bool Uniform = false, Exact = false, Quiet = false;
+  bool Uniform = false, Exact = false, Quiet = false, Overwrite = false;
   std::map<std::string, double> Numbers;
   bool HasFocus = false;
   double Focus[3] = { 0, 0, 0 };
@@ -146,6 +149,8 @@ Options Parse(int argc, char* argv[])
       o.Exact = true;
     else if (arg == "--quiet")
       o.Quiet = true;
+    else if (arg == "--overwrite")
+      o.Overwrite = true;
     else if (arg == "--paper")
       o.Paper = value();
     else if (arg == "--save-stages")
@@ -248,6 +253,8 @@ vtkSmartPointer<vtkImageData> Read(const std::string& path)
   return copy;
 }
 
+std::string TemporaryBeside(const std::string& path);
+
 /// Write `array` of `image` (1 component in [0, 1], or 3 x unsigned char) as a picture.
 void Write(vtkImageData* image, const char* array, const std::string& path)
 {
@@ -277,12 +284,96 @@ void Write(vtkImageData* image, const char* array, const std::string& path)
     writer = vtkSmartPointer<vtkTIFFWriter>::New();
   else
     writer = vtkSmartPointer<vtkPNGWriter>::New();
+  // Into a temporary file beside the target, renamed over it only once complete: a
+  // failed or interrupted write (a full disk) leaves whatever was there untouched.
+  const std::string temporary = TemporaryBeside(path);
   writer->SetInputData(picture);
-  writer->SetFileName(path.c_str());
+  writer->SetFileName(temporary.c_str());
+  vtkNew<vtkCallbackCommand> quiet; // VTK's "Ran out of disk space" for any failure
+  writer->AddObserver(vtkCommand::ErrorEvent, quiet);
+  errno = 0;
   writer->Write();
-  if (writer->GetErrorCode() != 0)
+  const int written = errno;
+  if (writer->GetErrorCode() != 0 || std::rename(temporary.c_str(), path.c_str()) != 0)
   {
-    Fail(1, "cannot write '" + path + "'");
+    const int why = errno ? errno : written;
+    std::remove(temporary.c_str()); // ours, never a file the user had
+    Fail(1, "cannot write '" + path + "'" + (why ? std::string(": ") + std::strerror(why) : ""));
+  }
+}
+
+/// The folder of `path` ("." if none).
+std::string FolderOf(const std::string& path)
+{
+  const size_t slash = path.find_last_of('/');
+  return slash == std::string::npos ? "." : (slash == 0 ? "/" : path.substr(0, slash));
+}
+
+/// A file name beside `path` that nothing uses: where a write goes before it is renamed.
+std::string TemporaryBeside(const std::string& path)
+{
+  const size_t slash = path.find_last_of('/');
+  const std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
+  const std::string stem = FolderOf(path) + "/." + name + ".partial-" + std::to_string(getpid());
+  std::string candidate = stem;
+  for (int n = 2; access(candidate.c_str(), F_OK) == 0; ++n)
+  {
+    candidate = stem + "-" + std::to_string(n); // never one that exists
+  }
+  return candidate;
+}
+
+/// True if `a` and `b` are the same existing file (a link or another spelling too).
+bool SameFile(const std::string& a, const std::string& b)
+{
+  struct stat sa, sb;
+  return stat(a.c_str(), &sa) == 0 && stat(b.c_str(), &sb) == 0 && sa.st_dev == sb.st_dev &&
+    sa.st_ino == sb.st_ino;
+}
+
+/// Make `folder` and its parents, as mkdir -p; false if that fails or it is not writable.
+bool MakeFolders(const std::string& folder)
+{
+  for (size_t at = 1; at <= folder.size(); ++at)
+  {
+    if (at == folder.size() || folder[at] == '/')
+    {
+      const std::string part = folder.substr(0, at);
+      if (mkdir(part.c_str(), 0755) != 0 && errno != EEXIST)
+      {
+        return false;
+      }
+    }
+  }
+  return access(folder.c_str(), W_OK) == 0;
+}
+
+/// Before any work: the output can be written and would destroy nothing the user had.
+void CheckOutputs(const Options& o)
+{
+  for (const std::string* source : { &o.Input, &o.Paper })
+  {
+    if (!source->empty() && SameFile(o.Output, *source) && !o.Overwrite)
+    {
+      Fail(2,
+        "the output '" + o.Output + "' is the " + (source == &o.Input ? "input" : "paper") +
+          " file: give another output, or --overwrite to replace it");
+    }
+  }
+  struct stat existing;
+  if (stat(o.Output.c_str(), &existing) == 0 && !S_ISREG(existing.st_mode))
+  {
+    Fail(1, "cannot write '" + o.Output + "': it exists and is not a regular file");
+  }
+  if (access(FolderOf(o.Output).c_str(), W_OK) != 0)
+  {
+    Fail(1,
+      "cannot write '" + o.Output + "': its folder '" + FolderOf(o.Output) + "' " +
+        (access(FolderOf(o.Output).c_str(), F_OK) != 0 ? "does not exist" : "is not writable"));
+  }
+  if (!o.StagesDir.empty() && !MakeFolders(o.StagesDir))
+  {
+    Fail(1, "cannot write the stages into '" + o.StagesDir + "': " + std::strerror(errno));
   }
 }
 
@@ -296,6 +387,7 @@ int main(int argc, char* argv[])
   mallopt(M_MMAP_MAX, 0);
   mallopt(M_TRIM_THRESHOLD, INT_MAX);
   const Options o = Parse(argc, argv);
+  CheckOutputs(o);
   auto photo = Read(o.Input);
   int dims[3];
   photo->GetDimensions(dims);
@@ -387,7 +479,6 @@ int main(int argc, char* argv[])
 
   if (!o.StagesDir.empty())
   {
-    mkdir(o.StagesDir.c_str(), 0755);
     // The orientation field, drawn as a LIC of noise so a person can see it.
     vtkNew<vtkLineIntegralConvolution> fieldPicture;
     fieldPicture->SetInputData(out);
