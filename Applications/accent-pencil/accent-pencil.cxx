@@ -25,6 +25,7 @@
 #include <cctype>
 #include <cerrno>
 #include <climits>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -107,13 +108,60 @@ struct Options
   std::exit(code);
 }
 
-double ParseNumber(const std::string& option, const char* text)
+/// A numeric option's allowed values: those of the filter property it sets.
+struct NumericOption
+{
+  const char* Name;
+  double Min, Max;
+  bool Integer;
+};
+
+const NumericOption NumericOptions[] = { { "--depth", 0, 8, true },
+  { "--stroke-length", 0, 100, true }, { "--edge-offset", -1, 1, false },
+  { "--edge-noise", 0, 1, false }, { "--edge-length", 0, 100, true },
+  { "--sigma-fraction", 0, 1, false }, { "--field-smoothing", 0, 32, false },
+  { "--contrast-top", 0, 4, false }, { "--contrast-bottom", 0, 4, false },
+  { "--focus-weight", 0, 1, false }, { "--paper-strength", 0, 1, false },
+  { "--seed", 0, INT_MAX, true }, { "--face-weight", 0, 100, false },
+  { "--center-weight", 0, 100, false }, { "--full-detail-share", 0, 1, false },
+  { "--omitted-share", 0, 1, false } };
+
+const NumericOption* FindNumericOption(const std::string& name)
+{
+  for (const NumericOption& option : NumericOptions)
+  {
+    if (name == option.Name)
+    {
+      return &option;
+    }
+  }
+  return nullptr;
+}
+
+std::string FormatNumber(double v)
+{
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.10g", v);
+  return text;
+}
+
+/// The value of a numeric option, or exit 2 saying what is allowed: a finite number in
+/// the option's range (an integer for integer options; nothing wraps or is clamped).
+double ParseNumber(const NumericOption& option, const char* text)
 {
   char* end = nullptr;
   const double v = std::strtod(text, &end);
+  const std::string name = option.Name;
   if (!text[0] || *end)
   {
-    Fail(2, "option " + option + " needs a number, not '" + text + "'");
+    Fail(2, "option " + name + " needs a number, not '" + text + "'");
+  }
+  if (!std::isfinite(v) || v < option.Min || v > option.Max ||
+    (option.Integer && v != std::floor(v)))
+  {
+    Fail(2,
+      "option " + name + " takes " + (option.Integer ? "an integer " : "a number ") + "from " +
+        FormatNumber(option.Min) + " to " + FormatNumber(option.Max) + ", not '" + text + "'");
   }
   return v;
 }
@@ -121,10 +169,6 @@ double ParseNumber(const std::string& option, const char* text)
 Options Parse(int argc, char* argv[])
 {
   Options o;
-  const std::vector<std::string> numeric = { "--depth", "--stroke-length", "--edge-offset",
-    "--edge-noise", "--edge-length", "--sigma-fraction", "--field-smoothing", "--contrast-top",
-    "--contrast-bottom", "--focus-weight", "--paper-strength", "--seed", "--face-weight",
-    "--center-weight", "--full-detail-share", "--omitted-share" };
   for (int a = 1; a < argc; ++a)
   {
     const std::string arg = argv[a];
@@ -176,13 +220,16 @@ Options Parse(int argc, char* argv[])
     else if (arg == "--focus")
     {
       const std::string v = value();
-      if (std::sscanf(v.c_str(), "%lf,%lf,%lf", &o.Focus[0], &o.Focus[1], &o.Focus[2]) != 3 ||
-        o.Focus[2] <= 0)
+      int used = 0;
+      if (std::sscanf(v.c_str(), "%lf,%lf,%lf%n", &o.Focus[0], &o.Focus[1], &o.Focus[2], &used) !=
+          3 ||
+        used != static_cast<int>(v.size()) || !std::isfinite(o.Focus[0]) ||
+        !std::isfinite(o.Focus[1]) || !std::isfinite(o.Focus[2]) || o.Focus[2] <= 0)
         Fail(2, "--focus needs X,Y,R in pixels with R > 0, not '" + v + "'");
       o.HasFocus = true;
     }
-    else if (std::find(numeric.begin(), numeric.end(), arg) != numeric.end())
-      o.Numbers[arg] = ParseNumber(arg, value());
+    else if (const NumericOption* numeric = FindNumericOption(arg))
+      o.Numbers[arg] = ParseNumber(*numeric, value());
     else if (!arg.empty() && arg[0] == '-')
       Fail(2, "unknown option '" + arg + "'");
     else if (o.Input.empty())
@@ -431,6 +478,13 @@ int main(int argc, char* argv[])
     o.Exact ? vtkLineIntegralConvolution::PER_PIXEL : vtkLineIntegralConvolution::STREAMLINE_REUSE);
   if (o.HasFocus)
   {
+    if (o.Focus[0] < 0 || o.Focus[1] < 0 || o.Focus[0] > dims[0] - 1 || o.Focus[1] > dims[1] - 1)
+    {
+      std::fprintf(stderr,
+        "accent-pencil: warning: --focus %g,%g lies outside the %d x %d image; the spot "
+        "reaches in only as far as its radius\n",
+        o.Focus[0], o.Focus[1], dims[0], dims[1]);
+    }
     // Pixels from the top left, as image viewers show them; VTK's rows start at the bottom.
     const double* origin = photo->GetOrigin();
     const double* spacing = photo->GetSpacing();
