@@ -215,6 +215,17 @@ int vtkLineIntegralConvolution::RequestData(
     return 0;
   }
 
+  // The vectors are taken in pixels per unit length: the spacing must be a length.
+  const double* spacing = input->GetSpacing();
+  for (int a : plane.Axes)
+  {
+    if (!std::isfinite(spacing[a]) || spacing[a] == 0.0)
+    {
+      vtkErrorMacro("Cannot compute a LIC: the image spacing along axis "
+        << a << " is " << spacing[a] << "; it must be a finite, non-zero length.");
+      return 0;
+    }
+  }
   const core::LICParameters p = MakeParameters(this);
   plumbing::ScopedThreadCount threads(this->NumberOfThreads);
   core::LICWindow window;

@@ -83,6 +83,23 @@ class LineIntegralConvolutionFromPython(unittest.TestCase):
         self.assertIn(vtkLineIntegralConvolution.GetTracerName(), ("AVX-512", "AVX2", "portable"))
         self.assertIn("Tracer (this CPU)", str(lic))
 
+    def test_nan_or_zero_spacing_is_an_error(self):
+        for spacing in (float("nan"), 0.0):
+            image = image_with_vectors(np.ones((16, 16, 2)))
+            image.SetSpacing(spacing, 1.0, 1.0)
+            lic = vtkLineIntegralConvolution()
+            lic.SetInputData(image)
+            lic.SetInputArrayToProcess(0, 0, 0, vtk.vtkDataObject.FIELD_ASSOCIATION_POINTS, "Velocity")
+            messages = []
+
+            @vtk.calldata_type(vtk.VTK_STRING)
+            def record(caller, event, message):
+                messages.append(message)
+
+            lic.AddObserver("ErrorEvent", record)
+            self.assertEqual(lic.GetExecutive().Update(), 0, f"spacing {spacing} was accepted")
+            self.assertTrue(any("spacing" in m for m in messages), messages)
+
     def test_missing_array_is_an_error_not_a_crash(self):
         image = vtk.vtkImageData()
         image.SetDimensions(8, 8, 1)
