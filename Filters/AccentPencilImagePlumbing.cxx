@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <type_traits>
@@ -87,15 +88,36 @@ struct PlaneVectorsWorker
 struct ImageWorker
 {
   template <typename ArrayT>
-  void operator()(ArrayT* array, cv::Mat& out, vtkIdType& nonFinite)
+  void operator()(ArrayT* array, cv::Mat& out, PixelReading& reading)
   {
     using T = vtk::GetAPIType<ArrayT>;
-    const double scale =
-      std::is_integral<T>::value ? 1.0 / static_cast<double>(std::numeric_limits<T>::max()) : 1.0;
+    // What white is: 8- and 16-bit types by their type (a dark 16-bit photo stays
+    // dark); wider integers (numpy's default int64, VTK's int) by the smallest of 255,
+    // 65535 and the type's maximum that holds their values, since such arrays nearly
+    // always carry an 8-bit photo; floating point as 0..1. A stage always sees the
+    // whole image, so the choice does not depend on how the work is split.
+    double white = 1.0;
+    if (std::is_integral<T>::value)
+    {
+      white = static_cast<double>(std::numeric_limits<T>::max());
+      if (sizeof(T) > 2)
+      {
+        double largest = 0.0;
+        for (int c = 0; c < array->GetNumberOfComponents(); ++c)
+        {
+          largest = std::max(largest, array->GetRange(c)[1]);
+        }
+        white = largest <= 255.0 ? 255.0 : (largest <= 65535.0 ? 65535.0 : white);
+        reading.WideIntegers = true;
+      }
+    }
+    reading.White = white;
+    const double scale = 1.0 / white;
     const int nc = array->GetNumberOfComponents();
     const int channels = out.channels();
     float* dst = out.ptr<float>();
     vtkIdType i = 0, bad = 0;
+    double largest = -std::numeric_limits<double>::infinity();
     for (const auto tuple : vtk::DataArrayTupleRange(array))
     {
       for (int c = 0; c < channels; ++c)
@@ -103,11 +125,13 @@ struct ImageWorker
         const double v = static_cast<double>(tuple[std::min(c, nc - 1)]) * scale;
         const bool ok = std::isfinite(v);
         bad += ok ? 0 : 1;
+        largest = ok ? std::max(largest, v) : largest;
         dst[i * channels + c] = ok ? static_cast<float>(v) : 0.f;
       }
       ++i;
     }
-    nonFinite = bad;
+    reading.NonFinite = bad;
+    reading.Largest = largest;
   }
 };
 
@@ -225,8 +249,26 @@ bool ExtractComponent(
   return true;
 }
 
+std::string PixelReading::Warning() const
+{
+  std::string text;
+  if (this->NonFinite > 0)
+  {
+    text = std::to_string(this->NonFinite) + " non-finite pixel value(s) were taken as 0.";
+  }
+  if (!this->WideIntegers && this->White == 1.0 && this->Largest > 2.0)
+  {
+    char largest[32];
+    std::snprintf(largest, sizeof(largest), "%g", this->Largest);
+    text += std::string(text.empty() ? "" : " ") + "The pixel values reach " + largest +
+      ", but floating-point images are read as 0..1 (white at 1 and above): divide a "
+      "0..255 photograph by 255.";
+  }
+  return text;
+}
+
 cv::Mat ArrayToImage(
-  vtkDataArray* array, int width, int height, vtkIdType& nonFinite, std::string& error)
+  vtkDataArray* array, int width, int height, PixelReading& reading, std::string& error)
 {
   const int nc = array->GetNumberOfComponents();
   if (nc < 1 || nc > 4)
@@ -243,24 +285,23 @@ cv::Mat ArrayToImage(
   }
   cv::Mat image(height, width, nc >= 3 ? CV_32FC3 : CV_32FC1);
   ImageWorker worker;
-  if (!vtkArrayDispatch::Dispatch::Execute(array, worker, image, nonFinite))
+  if (!vtkArrayDispatch::Dispatch::Execute(array, worker, image, reading))
   {
-    worker(array, image, nonFinite);
+    worker(array, image, reading);
   }
   return image;
 }
 
-cv::Mat ImageOf(vtkDataArray* array, vtkImageData* image, vtkIdType& nonFinite, std::string& error)
+cv::Mat ImageOf(vtkDataArray* array, vtkImageData* image, PixelReading& reading, std::string& error)
 {
   int w = 0, h = 0;
   ImageSize(image, w, h);
-  return ArrayToImage(array, w, h, nonFinite, error);
+  return ArrayToImage(array, w, h, reading, error);
 }
 
-cv::Mat GreyOf(vtkDataArray* array, vtkImageData* image, std::string& error)
+cv::Mat GreyOf(vtkDataArray* array, vtkImageData* image, PixelReading& reading, std::string& error)
 {
-  vtkIdType nonFinite = 0;
-  const cv::Mat pixels = ImageOf(array, image, nonFinite, error);
+  const cv::Mat pixels = ImageOf(array, image, reading, error);
   if (pixels.empty() || pixels.channels() == 1)
   {
     return pixels;

@@ -101,23 +101,39 @@ void ClearStaleAbort(vtkAlgorithm* algorithm);
 vtkSmartPointer<vtkFloatArray> CropToFloatArray(
   const char* name, const float* window, const int windowExtent[6], const int outputExtent[6]);
 
+/// What ArrayToImage made of an array's values, for the stage's warning.
+struct PixelReading
+{
+  vtkIdType NonFinite = 0;   ///< NaN or infinite values, taken as 0
+  double White = 1.0;        ///< the value read as white (1 for floating point)
+  bool WideIntegers = false; ///< an integer type wider than 16 bits, scaled by its range
+  double Largest = 0.0;      ///< the largest value after scaling (> 1 is beyond white)
+  /// Sentences for vtkWarningMacro, or "" when the values were read as documented.
+  std::string Warning() const;
+};
+
 /**
  * An image array as a cv::Mat for the Core: 1 (grey) or 2 (grey + alpha) components give
- * CV_32FC1, 3 (RGB) or 4 (RGBA) give CV_32FC3; alpha is dropped. Integer types are
- * divided by their type's maximum (so unsigned char and unsigned short images both land
- * in [0, 1]); floating-point values are kept. Non-finite values become 0 and are
- * counted in `nonFinite`. Rows follow VTK's order (row 0 at the image origin).
- * Returns an empty Mat and sets `error` for other component counts.
+ * CV_32FC1, 3 (RGB) or 4 (RGBA) give CV_32FC3; alpha is dropped. Values land in [0, 1]
+ * by what white is for the type:
+ * - unsigned char 255 and unsigned short 65535 (8- and 16-bit photographs), the type's
+ *   maximum for the signed 8- and 16-bit types;
+ * - wider integers (int, long long: numpy's default) the smallest of 255, 65535 and the
+ *   type's maximum that holds every value, as they nearly always carry an 8-bit photo;
+ * - floating point 1 (kept as is); values far above 1 get a warning in `reading`.
+ * Non-finite values become 0 and are counted. Rows follow VTK's order (row 0 at the
+ * image origin). Returns an empty Mat and sets `error` for other component counts.
  */
 cv::Mat ArrayToImage(
-  vtkDataArray* array, int width, int height, vtkIdType& nonFinite, std::string& error);
+  vtkDataArray* array, int width, int height, PixelReading& reading, std::string& error);
 
 /// ArrayToImage over `image`'s own plane size (see ArrayToImage).
-cv::Mat ImageOf(vtkDataArray* array, vtkImageData* image, vtkIdType& nonFinite, std::string& error);
+cv::Mat ImageOf(
+  vtkDataArray* array, vtkImageData* image, PixelReading& reading, std::string& error);
 
-/// The luminance of an image array over `image`'s plane (CV_32FC1; empty, with `error`,
-/// for a component count that is not an image's). Non-finite values become 0.
-cv::Mat GreyOf(vtkDataArray* array, vtkImageData* image, std::string& error);
+/// The luminance (CV_32FC1) of ImageOf: empty, with `error`, for a component count that
+/// is not an image's.
+cv::Mat GreyOf(vtkDataArray* array, vtkImageData* image, PixelReading& reading, std::string& error);
 
 /// The plane of an image's extent (XY for a 3D volume, which BeginImageRequest rejects).
 ImagePlane PlaneOf(vtkImageData* image);

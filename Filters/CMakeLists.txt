@@ -14,5 +14,5 @@ set(classes
 vtk_module_add_module(AccentPencil::Filters
   CLASSES ${classes}
   SOURCES AccentPencilImagePlumbing.cxx
-  PRIVATE_HEADERS AccentPencilImagePlumbing.h)
+  PRIVATE_HEADERS AccentPencilImagePlumbing.h AccentPencilSetMacros.h)
 vtk_module_link(AccentPencil::Filters PRIVATE AccentPencil::Core ${OpenCV_LIBS})

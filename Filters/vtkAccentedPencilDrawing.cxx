@@ -2,6 +2,7 @@
 #include "vtkAccentedPencilDrawing.h"
 
 #include "AccentPencilImagePlumbing.h"
+#include "AccentPencilSetMacros.h"
 #include "Core/Attention.h"
 #include "Core/DrawMap.h"
 #include "vtkDrawMap.h"
@@ -23,11 +24,28 @@
 #include "vtkPointData.h"
 #include "vtkTrivialProducer.h"
 
+#include <algorithm>
 #include <string>
+#include <vector>
 
 namespace plumbing = accentpencil::plumbing;
 
 vtkStandardNewMacro(vtkAccentedPencilDrawing);
+
+accentPencilSetClampedDoubleMacro(vtkAccentedPencilDrawing, FaceWeight, 0.0, 100.0);
+accentPencilSetClampedDoubleMacro(vtkAccentedPencilDrawing, CenterPriorWeight, 0.0, 100.0);
+accentPencilSetClampedDoubleMacro(vtkAccentedPencilDrawing, FullDetailShare, 0.0, 1.0);
+accentPencilSetClampedDoubleMacro(vtkAccentedPencilDrawing, OmittedShare, 0.0, 1.0);
+accentPencilSetClampedDoubleMacro(vtkAccentedPencilDrawing, EdgeOffset, -1.0, 1.0);
+accentPencilSetClampedDoubleMacro(vtkAccentedPencilDrawing, EdgeNoiseThreshold, 0.0, 1.0);
+accentPencilSetClampedDoubleMacro(vtkAccentedPencilDrawing, FieldSmoothing, 0.0, 32.0);
+accentPencilSetClampedDoubleMacro(vtkAccentedPencilDrawing, SigmaFraction, 0.0, 1.0);
+accentPencilSetClampedDoubleMacro(vtkAccentedPencilDrawing, ContrastTop, 0.0, 4.0);
+accentPencilSetClampedDoubleMacro(vtkAccentedPencilDrawing, ContrastBottom, 0.0, 4.0);
+accentPencilSetClampedDoubleMacro(vtkAccentedPencilDrawing, FocusRadius, 0.0, VTK_DOUBLE_MAX);
+accentPencilSetClampedDoubleMacro(vtkAccentedPencilDrawing, FocusWeight, 0.0, 1.0);
+accentPencilSetClampedDoubleMacro(vtkAccentedPencilDrawing, PaperStrength, 0.0, 1.0);
+accentPencilSetFiniteVector3Macro(vtkAccentedPencilDrawing, FocusPoint);
 
 vtkAccentedPencilDrawing::vtkAccentedPencilDrawing()
 {
@@ -223,35 +241,57 @@ int vtkAccentedPencilDrawing::RequestData(
     stages[s]->AddObserver(vtkCommand::ProgressEvent, cb);
     callbacks.push_back(cb);
   }
-  // A stage's error becomes ours, with its own words: observers of the drawing (ParaView's
-  // Output Messages, a script) hear what went wrong, not only that something did.
-  std::string stageError;
-  auto onError = vtkSmartPointer<vtkCallbackCommand>::New();
-  onError->SetClientData(&stageError);
-  onError->SetCallback(
-    [](vtkObject*, unsigned long, void* client, void* message)
+  // A stage's error and warnings become ours, in its own words: observers of the drawing
+  // (ParaView's Output Messages, a script) hear what went wrong, not only that something
+  // did, and a warning several stages give (about the photograph) is given once.
+  struct Heard
+  {
+    std::string FirstError;
+    std::vector<std::string> Warnings;
+  } heard;
+  auto onMessage = vtkSmartPointer<vtkCallbackCommand>::New();
+  onMessage->SetClientData(&heard);
+  onMessage->SetCallback(
+    [](vtkObject*, unsigned long event, void* client, void* message)
     {
-      auto* first = static_cast<std::string*>(client);
-      if (message && first->empty())
+      if (!message)
       {
-        // "ERROR: In <file>, line <n>\n<class> (<address>): <what>": keep <what>.
-        std::string text = static_cast<const char*>(message);
-        const size_t at = text.find("): ");
-        text = at == std::string::npos ? text : text.substr(at + 3);
-        while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
-        {
-          text.pop_back();
-        }
-        *first = text;
+        return;
+      }
+      // "ERROR: In <file>, line <n>\n<class> (<address>): <what>": keep <what>.
+      std::string text = static_cast<const char*>(message);
+      const size_t at = text.find("): ");
+      text = at == std::string::npos ? text : text.substr(at + 3);
+      while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
+      {
+        text.pop_back();
+      }
+      auto* to = static_cast<Heard*>(client);
+      if (event == vtkCommand::ErrorEvent && to->FirstError.empty())
+      {
+        to->FirstError = text;
+      }
+      else if (event == vtkCommand::WarningEvent &&
+        std::find(to->Warnings.begin(), to->Warnings.end(), text) == to->Warnings.end())
+      {
+        to->Warnings.push_back(text);
       }
     });
   for (vtkAlgorithm* stage : stages)
   {
-    stage->AddObserver(vtkCommand::ErrorEvent, onError);
-    stage->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, onError);
+    for (vtkObject* speaker :
+      { static_cast<vtkObject*>(stage), static_cast<vtkObject*>(stage->GetExecutive()) })
+    {
+      speaker->AddObserver(vtkCommand::ErrorEvent, onMessage);
+      speaker->AddObserver(vtkCommand::WarningEvent, onMessage);
+    }
   }
   composite->Update();
   this->SetProgressText(nullptr);
+  for (const std::string& warning : heard.Warnings)
+  {
+    vtkWarningMacro(<< warning);
+  }
   if (this->GetAbortExecute())
   {
     return plumbing::EndAborted(this, request.Output);
@@ -260,7 +300,7 @@ int vtkAccentedPencilDrawing::RequestData(
   if (!drawing || !drawing->GetPointData()->GetArray("PencilRGB"))
   {
     vtkErrorMacro(
-      "Cannot draw: " << (stageError.empty() ? std::string("a stage failed") : stageError));
+      "Cannot draw: " << (heard.FirstError.empty() ? "a stage failed" : heard.FirstError));
     return 0;
   }
   plumbing::PassImageData(drawing, request.Output);

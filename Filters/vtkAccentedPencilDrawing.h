@@ -43,9 +43,9 @@ public:
   ///@{
   /// ITTI_WITH_CUES: the weights of the faces and of the centre prior against the Itti
   /// map's 1. Defaults as vtkSaliencyMap's.
-  vtkSetClampMacro(FaceWeight, double, 0.0, 100.0);
+  virtual void SetFaceWeight(double value); // refuses NaN, clamps to [0.0, 100.0]
   vtkGetMacro(FaceWeight, double);
-  vtkSetClampMacro(CenterPriorWeight, double, 0.0, 100.0);
+  virtual void SetCenterPriorWeight(double value); // refuses NaN, clamps to [0.0, 100.0]
   vtkGetMacro(CenterPriorWeight, double);
   ///@}
 
@@ -55,9 +55,9 @@ public:
   /// detail, the least-attended OmittedShare left as paper, a smooth band between).
   vtkSetClampMacro(DetailMapping, int, 0, 1);
   vtkGetMacro(DetailMapping, int);
-  vtkSetClampMacro(FullDetailShare, double, 0.0, 1.0);
+  virtual void SetFullDetailShare(double value); // refuses NaN, clamps to [0.0, 1.0]
   vtkGetMacro(FullDetailShare, double);
-  vtkSetClampMacro(OmittedShare, double, 0.0, 1.0);
+  virtual void SetOmittedShare(double value); // refuses NaN, clamps to [0.0, 1.0]
   vtkGetMacro(OmittedShare, double);
   ///@}
 
@@ -75,13 +75,13 @@ public:
 
   ///@{
   /// Edge threshold offset E (density and width of edges). Default 0.03.
-  vtkSetClampMacro(EdgeOffset, double, -1.0, 1.0);
+  virtual void SetEdgeOffset(double value); // refuses NaN, clamps to [-1.0, 1.0]
   vtkGetMacro(EdgeOffset, double);
   ///@}
 
   ///@{
   /// Edge noise threshold (mean 5x5 edge strength). Default 0.3.
-  vtkSetClampMacro(EdgeNoiseThreshold, double, 0.0, 1.0);
+  virtual void SetEdgeNoiseThreshold(double value); // refuses NaN, clamps to [0.0, 1.0]
   vtkGetMacro(EdgeNoiseThreshold, double);
   ///@}
 
@@ -93,21 +93,21 @@ public:
 
   ///@{
   /// Orientation smoothing (see vtkGaborOrientationField). Default 3.
-  vtkSetClampMacro(FieldSmoothing, double, 0.0, 32.0);
+  virtual void SetFieldSmoothing(double value); // refuses NaN, clamps to [0.0, 32.0]
   vtkGetMacro(FieldSmoothing, double);
   ///@}
 
   ///@{
   /// Draw Map sigma as a fraction of the image's larger side. Default 1/12 (the paper).
-  vtkSetClampMacro(SigmaFraction, double, 0.0, 1.0);
+  virtual void SetSigmaFraction(double value); // refuses NaN, clamps to [0.0, 1.0]
   vtkGetMacro(SigmaFraction, double);
   ///@}
 
   ///@{
   /// Contrast gains of the multi-contrast pyramid at layer N and layer 0. 1.5 and 0.5.
-  vtkSetClampMacro(ContrastTop, double, 0.0, 4.0);
+  virtual void SetContrastTop(double value); // refuses NaN, clamps to [0.0, 4.0]
   vtkGetMacro(ContrastTop, double);
-  vtkSetClampMacro(ContrastBottom, double, 0.0, 4.0);
+  virtual void SetContrastBottom(double value); // refuses NaN, clamps to [0.0, 4.0]
   vtkGetMacro(ContrastBottom, double);
   ///@}
 
@@ -116,11 +116,12 @@ public:
   /// radius (world; 0 = no spot), blend weight, mask array name.
   vtkSetClampMacro(FocusMode, int, 0, 2);
   vtkGetMacro(FocusMode, int);
-  vtkSetVector3Macro(FocusPoint, double);
+  virtual void SetFocusPoint(double x, double y, double z); // refuses non-finite
+  virtual void SetFocusPoint(const double value[3]);
   vtkGetVector3Macro(FocusPoint, double);
-  vtkSetClampMacro(FocusRadius, double, 0.0, VTK_DOUBLE_MAX);
+  virtual void SetFocusRadius(double value); // refuses NaN, clamps to [0.0, VTK_DOUBLE_MAX]
   vtkGetMacro(FocusRadius, double);
-  vtkSetClampMacro(FocusWeight, double, 0.0, 1.0);
+  virtual void SetFocusWeight(double value); // refuses NaN, clamps to [0.0, 1.0]
   vtkGetMacro(FocusWeight, double);
   vtkSetStringMacro(FocusMaskArrayName);
   vtkGetStringMacro(FocusMaskArrayName);
@@ -128,7 +129,7 @@ public:
 
   ///@{
   /// Paper grain strength (0..1). Default 0.15.
-  vtkSetClampMacro(PaperStrength, double, 0.0, 1.0);
+  virtual void SetPaperStrength(double value); // refuses NaN, clamps to [0.0, 1.0]
   vtkGetMacro(PaperStrength, double);
   ///@}
 

@@ -2,6 +2,7 @@
 #include "vtkDrawMap.h"
 
 #include "AccentPencilImagePlumbing.h"
+#include "AccentPencilSetMacros.h"
 #include "Core/DrawMap.h"
 
 #include "vtkDataArray.h"
@@ -16,6 +17,14 @@ namespace core = accentpencil::core;
 namespace plumbing = accentpencil::plumbing;
 
 vtkStandardNewMacro(vtkDrawMap);
+
+accentPencilSetClampedDoubleMacro(vtkDrawMap, FullDetailShare, 0.0, 1.0);
+accentPencilSetClampedDoubleMacro(vtkDrawMap, OmittedShare, 0.0, 1.0);
+accentPencilSetClampedDoubleMacro(vtkDrawMap, Exponent, 0.05, 4.0);
+accentPencilSetClampedDoubleMacro(vtkDrawMap, SigmaFraction, 0.0, 1.0);
+accentPencilSetClampedDoubleMacro(vtkDrawMap, FocusRadius, 0.0, VTK_DOUBLE_MAX);
+accentPencilSetClampedDoubleMacro(vtkDrawMap, FocusWeight, 0.0, 1.0);
+accentPencilSetFiniteVector3Macro(vtkDrawMap, FocusPoint);
 
 //------------------------------------------------------------------------------
 static_assert(static_cast<int>(accentpencil::core::DetailMapping::Linear) == vtkDrawMap::LINEAR &&

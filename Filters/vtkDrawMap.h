@@ -65,26 +65,26 @@ public:
   ///@{
   /// PLATEAU: the share of the picture drawn in full detail (the most-attended pixels).
   /// Default 0.4.
-  vtkSetClampMacro(FullDetailShare, double, 0.0, 1.0);
+  virtual void SetFullDetailShare(double value); // refuses NaN, clamps to [0.0, 1.0]
   vtkGetMacro(FullDetailShare, double);
   ///@}
 
   ///@{
   /// PLATEAU: the share of the picture left as paper (the least-attended pixels).
   /// Default 0.3; 0 omits nothing.
-  vtkSetClampMacro(OmittedShare, double, 0.0, 1.0);
+  virtual void SetOmittedShare(double value); // refuses NaN, clamps to [0.0, 1.0]
   vtkGetMacro(OmittedShare, double);
   ///@}
 
   ///@{
   /// Exponent applied to the saliency before blurring. Default 0.5 (the square root).
-  vtkSetClampMacro(Exponent, double, 0.05, 4.0);
+  virtual void SetExponent(double value); // refuses NaN, clamps to [0.05, 4.0]
   vtkGetMacro(Exponent, double);
   ///@}
 
   ///@{
   /// Gaussian sigma as a fraction of the image's larger side. Default 1/12.
-  vtkSetClampMacro(SigmaFraction, double, 0.0, 1.0);
+  virtual void SetSigmaFraction(double value); // refuses NaN, clamps to [0.0, 1.0]
   vtkGetMacro(SigmaFraction, double);
   ///@}
 
@@ -96,13 +96,14 @@ public:
 
   ///@{
   /// Centre of the focus spot, world coordinates. Default (0, 0, 0).
-  vtkSetVector3Macro(FocusPoint, double);
+  virtual void SetFocusPoint(double x, double y, double z); // refuses non-finite
+  virtual void SetFocusPoint(const double value[3]);
   vtkGetVector3Macro(FocusPoint, double);
   ///@}
 
   ///@{
   /// Radius (Gaussian sigma) of the focus spot, world units; 0 (default) = no spot.
-  vtkSetClampMacro(FocusRadius, double, 0.0, VTK_DOUBLE_MAX);
+  virtual void SetFocusRadius(double value); // refuses NaN, clamps to [0.0, VTK_DOUBLE_MAX]
   vtkGetMacro(FocusRadius, double);
   ///@}
 
@@ -114,7 +115,7 @@ public:
 
   ///@{
   /// Weight of the focus in BLEND mode. Default 0.5.
-  vtkSetClampMacro(FocusWeight, double, 0.0, 1.0);
+  virtual void SetFocusWeight(double value); // refuses NaN, clamps to [0.0, 1.0]
   vtkGetMacro(FocusWeight, double);
   ///@}
 

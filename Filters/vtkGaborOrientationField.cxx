@@ -2,6 +2,7 @@
 #include "vtkGaborOrientationField.h"
 
 #include "AccentPencilImagePlumbing.h"
+#include "AccentPencilSetMacros.h"
 #include "Core/Pencil.h"
 
 #include "vtkDataArray.h"
@@ -14,6 +15,11 @@ namespace core = accentpencil::core;
 namespace plumbing = accentpencil::plumbing;
 
 vtkStandardNewMacro(vtkGaborOrientationField);
+
+accentPencilSetClampedDoubleMacro(vtkGaborOrientationField, GaborWavelength, 1.0, 64.0);
+accentPencilSetClampedDoubleMacro(vtkGaborOrientationField, GaborSigma, 0.3, 32.0);
+accentPencilSetClampedDoubleMacro(vtkGaborOrientationField, GaborAspectRatio, 0.05, 4.0);
+accentPencilSetClampedDoubleMacro(vtkGaborOrientationField, Smoothing, 0.0, 32.0);
 
 vtkGaborOrientationField::vtkGaborOrientationField()
 {
@@ -40,12 +46,14 @@ bool vtkGaborOrientationField::ExecuteStage(vtkInformationVector** inputVector, 
   int w = 0, h = 0;
   plumbing::ImageSize(input, w, h);
   std::string error;
-  const cv::Mat grey = plumbing::GreyOf(pixels, input, error);
+  plumbing::PixelReading reading;
+  const cv::Mat grey = plumbing::GreyOf(pixels, input, reading, error);
   if (grey.empty())
   {
     vtkErrorMacro("Cannot compute " << this->GetStageName() << ": " << error << ".");
     return false;
   }
+  this->Warn(reading.Warning());
   core::GaborParameters gabor;
   gabor.Wavelength = this->GaborWavelength;
   gabor.Sigma = this->GaborSigma;

@@ -36,11 +36,11 @@ public:
 
   ///@{
   /// Gabor wavelength, sigma (pixels of a layer) and aspect ratio. Defaults 6, 2.4, 0.5.
-  vtkSetClampMacro(GaborWavelength, double, 1.0, 64.0);
+  virtual void SetGaborWavelength(double value); // refuses NaN, clamps to [1.0, 64.0]
   vtkGetMacro(GaborWavelength, double);
-  vtkSetClampMacro(GaborSigma, double, 0.3, 32.0);
+  virtual void SetGaborSigma(double value); // refuses NaN, clamps to [0.3, 32.0]
   vtkGetMacro(GaborSigma, double);
-  vtkSetClampMacro(GaborAspectRatio, double, 0.05, 4.0);
+  virtual void SetGaborAspectRatio(double value); // refuses NaN, clamps to [0.05, 4.0]
   vtkGetMacro(GaborAspectRatio, double);
   ///@}
 
@@ -48,7 +48,7 @@ public:
   /// Beyond the paper: Gaussian sigma (pixels of a layer) over which orientations are
   /// averaged, so strokes hatch instead of swirling on fine texture; 0 = the paper's raw
   /// field. Default 3.
-  vtkSetClampMacro(Smoothing, double, 0.0, 32.0);
+  virtual void SetSmoothing(double value); // refuses NaN, clamps to [0.0, 32.0]
   vtkGetMacro(Smoothing, double);
   ///@}
 

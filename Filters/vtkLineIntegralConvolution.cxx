@@ -2,6 +2,7 @@
 #include "vtkLineIntegralConvolution.h"
 
 #include "AccentPencilImagePlumbing.h"
+#include "AccentPencilSetMacros.h"
 #include "Core/ContrastEnhancement.h"
 #include "Core/LineIntegralConvolution.h"
 
@@ -33,6 +34,8 @@ namespace core = accentpencil::core;
 namespace plumbing = accentpencil::plumbing;
 
 vtkStandardNewMacro(vtkLineIntegralConvolution);
+
+accentPencilSetClampedDoubleMacro(vtkLineIntegralConvolution, StepSize, 0.01, 100.0);
 
 namespace
 {

@@ -118,7 +118,7 @@ public:
   /**
    * Distance between samples along a streamline, in pixels. Default 1.
    */
-  vtkSetClampMacro(StepSize, double, 0.01, 100.0);
+  virtual void SetStepSize(double value); // refuses NaN, clamps to [0.01, 100.0]
   vtkGetMacro(StepSize, double);
   ///@}
 

@@ -2,6 +2,7 @@
 #include "vtkMultiResolutionImage.h"
 
 #include "AccentPencilImagePlumbing.h"
+#include "AccentPencilSetMacros.h"
 #include "Core/Pencil.h"
 
 #include "vtkDataArray.h"
@@ -14,6 +15,9 @@ namespace core = accentpencil::core;
 namespace plumbing = accentpencil::plumbing;
 
 vtkStandardNewMacro(vtkMultiResolutionImage);
+
+accentPencilSetClampedDoubleMacro(vtkMultiResolutionImage, ContrastTop, 0.0, 4.0);
+accentPencilSetClampedDoubleMacro(vtkMultiResolutionImage, ContrastBottom, 0.0, 4.0);
 
 vtkMultiResolutionImage::vtkMultiResolutionImage()
 {
@@ -36,12 +40,14 @@ bool vtkMultiResolutionImage::ExecuteStage(vtkInformationVector** inputVector, v
   int w = 0, h = 0;
   plumbing::ImageSize(input, w, h);
   std::string error;
-  const cv::Mat grey = plumbing::GreyOf(pixels, input, error);
+  plumbing::PixelReading reading;
+  const cv::Mat grey = plumbing::GreyOf(pixels, input, reading, error);
   if (grey.empty())
   {
     vtkErrorMacro("Cannot compute " << this->GetStageName() << ": " << error << ".");
     return false;
   }
+  this->Warn(reading.Warning());
   core::MultiResolutionParameters p;
   p.Depth = this->Depth;
   p.ContrastTop = this->ContrastTop;

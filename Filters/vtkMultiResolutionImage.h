@@ -35,9 +35,9 @@ public:
 
   ///@{
   /// Contrast gain at layer N (full resolution) and layer 0. Defaults 1.5 and 0.5.
-  vtkSetClampMacro(ContrastTop, double, 0.0, 4.0);
+  virtual void SetContrastTop(double value); // refuses NaN, clamps to [0.0, 4.0]
   vtkGetMacro(ContrastTop, double);
-  vtkSetClampMacro(ContrastBottom, double, 0.0, 4.0);
+  virtual void SetContrastBottom(double value); // refuses NaN, clamps to [0.0, 4.0]
   vtkGetMacro(ContrastBottom, double);
   ///@}
 

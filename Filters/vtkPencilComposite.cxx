@@ -2,6 +2,7 @@
 #include "vtkPencilComposite.h"
 
 #include "AccentPencilImagePlumbing.h"
+#include "AccentPencilSetMacros.h"
 #include "Core/Pencil.h"
 
 #include "vtkDataArray.h"
@@ -18,6 +19,8 @@ namespace core = accentpencil::core;
 namespace plumbing = accentpencil::plumbing;
 
 vtkStandardNewMacro(vtkPencilComposite);
+
+accentPencilSetClampedDoubleMacro(vtkPencilComposite, PaperStrength, 0.0, 1.0);
 
 vtkPencilComposite::vtkPencilComposite()
 {
@@ -53,9 +56,9 @@ bool vtkPencilComposite::ExecuteStage(vtkInformationVector** inputVector, vtkIma
   if (vtkImageData* texture = vtkImageData::GetData(inputVector[1]))
   {
     vtkDataArray* scalars = texture->GetPointData()->GetScalars();
-    vtkIdType nonFinite = 0;
+    plumbing::PixelReading reading; // the tile is normalized below: any range will do
     std::string error;
-    cv::Mat tile = scalars ? plumbing::ImageOf(scalars, texture, nonFinite, error) : cv::Mat();
+    cv::Mat tile = scalars ? plumbing::ImageOf(scalars, texture, reading, error) : cv::Mat();
     const int tw = tile.cols, th = tile.rows;
     if (tile.empty())
     {

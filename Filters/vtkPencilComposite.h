@@ -29,7 +29,7 @@ public:
 
   ///@{
   /// How much the paper grain darkens the drawing, 0 (none) to 1. Default 0.15.
-  vtkSetClampMacro(PaperStrength, double, 0.0, 1.0);
+  virtual void SetPaperStrength(double value); // refuses NaN, clamps to [0.0, 1.0]
   vtkGetMacro(PaperStrength, double);
   ///@}
 

@@ -2,6 +2,7 @@
 #include "vtkPencilEdges.h"
 
 #include "AccentPencilImagePlumbing.h"
+#include "AccentPencilSetMacros.h"
 #include "Core/Pencil.h"
 
 #include "vtkDataArray.h"
@@ -13,6 +14,9 @@ namespace core = accentpencil::core;
 namespace plumbing = accentpencil::plumbing;
 
 vtkStandardNewMacro(vtkPencilEdges);
+
+accentPencilSetClampedDoubleMacro(vtkPencilEdges, Offset, -1.0, 1.0);
+accentPencilSetClampedDoubleMacro(vtkPencilEdges, NoiseThreshold, 0.0, 1.0);
 
 vtkPencilEdges::vtkPencilEdges()
 {

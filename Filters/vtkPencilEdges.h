@@ -27,13 +27,13 @@ public:
 
   ///@{
   /// E: the offset below the local mean; larger E, fewer and thinner edges. Default 0.03.
-  vtkSetClampMacro(Offset, double, -1.0, 1.0);
+  virtual void SetOffset(double value); // refuses NaN, clamps to [-1.0, 1.0]
   vtkGetMacro(Offset, double);
   ///@}
 
   ///@{
   /// Mean 5x5 edge strength below which an edge pixel is noise. Default 0.3.
-  vtkSetClampMacro(NoiseThreshold, double, 0.0, 1.0);
+  virtual void SetNoiseThreshold(double value); // refuses NaN, clamps to [0.0, 1.0]
   vtkGetMacro(NoiseThreshold, double);
   ///@}
 

@@ -104,6 +104,15 @@ bool vtkPencilStageAlgorithm::StageStopped()
 }
 
 //------------------------------------------------------------------------------
+void vtkPencilStageAlgorithm::Warn(const std::string& text)
+{
+  if (!text.empty())
+  {
+    vtkWarningMacro(<< text);
+  }
+}
+
+//------------------------------------------------------------------------------
 vtkDataArray* vtkPencilStageAlgorithm::GetStageArray(int idx, vtkInformationVector** inputVector,
   vtkImageData* input, const char* defaultName, const char* role, int c1, int c2, int c3, int c4)
 {

@@ -16,6 +16,8 @@
 #include "AccentPencilFiltersModule.h" // for export macro
 #include "vtkImageAlgorithm.h"
 
+#include <string> // for Warn
+
 class vtkDataArray;
 class vtkInformationIntegerKey;
 
@@ -70,6 +72,9 @@ protected:
    * unless the run was aborted (then RequestData leaves the output empty, no error).
    */
   bool StageStopped();
+
+  /// Report `text` as a warning, unless it is empty.
+  void Warn(const std::string& text);
 
   /// The name used in error messages ("Cannot compute <StageName>: ...").
   virtual const char* GetStageName() = 0;

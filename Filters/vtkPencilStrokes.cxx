@@ -2,6 +2,7 @@
 #include "vtkPencilStrokes.h"
 
 #include "AccentPencilImagePlumbing.h"
+#include "AccentPencilSetMacros.h"
 #include "Core/Pencil.h"
 
 #include "vtkDataArray.h"
@@ -14,6 +15,9 @@ namespace core = accentpencil::core;
 namespace plumbing = accentpencil::plumbing;
 
 vtkStandardNewMacro(vtkPencilStrokes);
+
+accentPencilSetClampedDoubleMacro(vtkPencilStrokes, ContrastTop, 0.0, 4.0);
+accentPencilSetClampedDoubleMacro(vtkPencilStrokes, ContrastBottom, 0.0, 4.0);
 
 vtkPencilStrokes::vtkPencilStrokes()
 {
@@ -39,12 +43,14 @@ bool vtkPencilStrokes::ExecuteStage(vtkInformationVector** inputVector, vtkImage
   int w = 0, h = 0;
   plumbing::ImageSize(input, w, h);
   std::string error;
-  const cv::Mat grey = plumbing::GreyOf(pixels, input, error);
+  plumbing::PixelReading reading;
+  const cv::Mat grey = plumbing::GreyOf(pixels, input, reading, error);
   if (grey.empty())
   {
     vtkErrorMacro("Cannot compute " << this->GetStageName() << ": " << error << ".");
     return false;
   }
+  this->Warn(reading.Warning());
   core::MultiResolutionParameters mp;
   mp.Depth = this->Depth;
   mp.ContrastTop = this->ContrastTop;

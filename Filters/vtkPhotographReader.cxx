@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkPhotographReader.h"
 
+#include "AccentPencilSetMacros.h"
+
 #include "Photograph.h"
 
 #include "vtkDataArray.h"
@@ -28,6 +30,8 @@ struct vtkPhotographReader::Decoded
 };
 
 vtkStandardNewMacro(vtkPhotographReader);
+
+accentPencilSetClampedDoubleMacro(vtkPhotographReader, MaximumPixels, 1.0, 1.0e12);
 
 vtkPhotographReader::vtkPhotographReader()
 {

@@ -35,7 +35,7 @@ public:
 
   ///@{
   /// Largest photograph accepted, in pixels. Default 2^28 (16384 x 16384).
-  vtkSetClampMacro(MaximumPixels, double, 1.0, 1.0e12);
+  virtual void SetMaximumPixels(double value); // refuses NaN, clamps to [1.0, 1.0e12]
   vtkGetMacro(MaximumPixels, double);
   ///@}
 

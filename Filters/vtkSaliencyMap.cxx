@@ -2,6 +2,7 @@
 #include "vtkSaliencyMap.h"
 
 #include "AccentPencilImagePlumbing.h"
+#include "AccentPencilSetMacros.h"
 #include "Core/Attention.h"
 
 static_assert(
@@ -30,6 +31,17 @@ namespace core = accentpencil::core;
 namespace plumbing = accentpencil::plumbing;
 
 vtkStandardNewMacro(vtkSaliencyMap);
+
+accentPencilSetClampedDoubleMacro(vtkSaliencyMap, SaliencyWeight, 0.0, 100.0);
+accentPencilSetClampedDoubleMacro(vtkSaliencyMap, FaceWeight, 0.0, 100.0);
+accentPencilSetClampedDoubleMacro(vtkSaliencyMap, CenterPriorWeight, 0.0, 100.0);
+accentPencilSetClampedDoubleMacro(vtkSaliencyMap, CenterPriorSigma, 0.01, 10.0);
+accentPencilSetClampedDoubleMacro(vtkSaliencyMap, IntensityWeight, 0.0, 100.0);
+accentPencilSetClampedDoubleMacro(vtkSaliencyMap, ColorWeight, 0.0, 100.0);
+accentPencilSetClampedDoubleMacro(vtkSaliencyMap, OrientationWeight, 0.0, 100.0);
+accentPencilSetClampedDoubleMacro(vtkSaliencyMap, GaborWavelength, 1.0, 64.0);
+accentPencilSetClampedDoubleMacro(vtkSaliencyMap, GaborSigma, 0.3, 32.0);
+accentPencilSetClampedDoubleMacro(vtkSaliencyMap, GaborAspectRatio, 0.05, 4.0);
 
 //------------------------------------------------------------------------------
 vtkSaliencyMap::vtkSaliencyMap()
@@ -65,18 +77,15 @@ bool vtkSaliencyMap::ExecuteStage(vtkInformationVector** inputVector, vtkImageDa
   {
     return false;
   }
-  vtkIdType nonFinite = 0;
+  plumbing::PixelReading reading;
   std::string error;
-  const cv::Mat image = plumbing::ImageOf(pixels, input, nonFinite, error);
+  const cv::Mat image = plumbing::ImageOf(pixels, input, reading, error);
   if (image.empty())
   {
     vtkErrorMacro("Cannot compute a saliency map: " << error << ".");
     return false;
   }
-  if (nonFinite > 0)
-  {
-    vtkWarningMacro(<< nonFinite << " non-finite pixel value(s) were taken as 0.");
-  }
+  this->Warn(reading.Warning());
 
   core::AttentionParameters attention;
   attention.Model = static_cast<core::AttentionModel>(this->Model);

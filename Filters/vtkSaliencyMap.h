@@ -93,18 +93,18 @@ public:
   ///@{
   /// ITTI_WITH_CUES: the weights of the Itti map, the faces and the centre prior.
   /// Defaults 1, 1 and 1 (only their ratios matter); a cue of weight 0 is not computed.
-  vtkSetClampMacro(SaliencyWeight, double, 0.0, 100.0);
+  virtual void SetSaliencyWeight(double value); // refuses NaN, clamps to [0.0, 100.0]
   vtkGetMacro(SaliencyWeight, double);
-  vtkSetClampMacro(FaceWeight, double, 0.0, 100.0);
+  virtual void SetFaceWeight(double value); // refuses NaN, clamps to [0.0, 100.0]
   vtkGetMacro(FaceWeight, double);
-  vtkSetClampMacro(CenterPriorWeight, double, 0.0, 100.0);
+  virtual void SetCenterPriorWeight(double value); // refuses NaN, clamps to [0.0, 100.0]
   vtkGetMacro(CenterPriorWeight, double);
   ///@}
 
   ///@{
   /// ITTI_WITH_CUES: the centre prior's sigma, a fraction of the width and of the
   /// height. Default 0.2.
-  vtkSetClampMacro(CenterPriorSigma, double, 0.01, 10.0);
+  virtual void SetCenterPriorSigma(double value); // refuses NaN, clamps to [0.01, 10.0]
   vtkGetMacro(CenterPriorSigma, double);
   ///@}
 
@@ -157,22 +157,22 @@ public:
 
   ///@{
   /// Weights of the intensity, colour and orientation conspicuity maps in S. Default 1.
-  vtkSetClampMacro(IntensityWeight, double, 0.0, 100.0);
+  virtual void SetIntensityWeight(double value); // refuses NaN, clamps to [0.0, 100.0]
   vtkGetMacro(IntensityWeight, double);
-  vtkSetClampMacro(ColorWeight, double, 0.0, 100.0);
+  virtual void SetColorWeight(double value); // refuses NaN, clamps to [0.0, 100.0]
   vtkGetMacro(ColorWeight, double);
-  vtkSetClampMacro(OrientationWeight, double, 0.0, 100.0);
+  virtual void SetOrientationWeight(double value); // refuses NaN, clamps to [0.0, 100.0]
   vtkGetMacro(OrientationWeight, double);
   ///@}
 
   ///@{
   /// Gabor wavelength, sigma (pixels of a pyramid level) and aspect ratio.
   /// Defaults 6, 2.4 and 0.5.
-  vtkSetClampMacro(GaborWavelength, double, 1.0, 64.0);
+  virtual void SetGaborWavelength(double value); // refuses NaN, clamps to [1.0, 64.0]
   vtkGetMacro(GaborWavelength, double);
-  vtkSetClampMacro(GaborSigma, double, 0.3, 32.0);
+  virtual void SetGaborSigma(double value); // refuses NaN, clamps to [0.3, 32.0]
   vtkGetMacro(GaborSigma, double);
-  vtkSetClampMacro(GaborAspectRatio, double, 0.05, 4.0);
+  virtual void SetGaborAspectRatio(double value); // refuses NaN, clamps to [0.05, 4.0]
   vtkGetMacro(GaborAspectRatio, double);
   ///@}
 

@@ -50,6 +50,8 @@ add_test(NAME Python.LineIntegralConvolution
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_lic_python.py")
 add_test(NAME Python.SaliencyAndDrawMap
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_saliency_python.py")
+add_test(NAME Python.BadNumbersAndPhotoTypes
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_bad_input_python.py")
 add_test(NAME Python.NumpyDrawingExample
   COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Examples/Python/numpy_drawing.py"
           -o "${CMAKE_BINARY_DIR}/Testing/Temporary/numpy_drawing.png")
@@ -68,7 +70,7 @@ add_test(NAME ParaView.PluginInPvpython
 add_test(NAME ParaView.PluginInPvbatch
   COMMAND "${PVBATCH_EXECUTABLE}" --force-offscreen-rendering
           "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_plugin_paraview.py")
-set_tests_properties(Python.LineIntegralConvolution Python.SaliencyAndDrawMap
+set_tests_properties(Python.LineIntegralConvolution Python.SaliencyAndDrawMap Python.BadNumbersAndPhotoTypes
   Python.NumpyDrawingExample Python.FlowExample
   ParaView.PluginInPvpython ParaView.PluginInPvbatch
   PROPERTIES ENVIRONMENT "${_python_env}" TIMEOUT 300)
