@@ -22,6 +22,7 @@
 #include <cstdio>
 #include <cstring>
 #include <limits>
+#include <numeric>
 #include <type_traits>
 
 namespace accentpencil
@@ -61,13 +62,16 @@ struct PlaneVectorsWorker
 {
   template <typename ArrayT>
   void operator()(ArrayT* array, const ImagePlane& plane, const double spacing[3], int width,
-    int height, float* out, std::int64_t rowStride, bool parallel)
+    int height, float* out, std::int64_t rowStride, bool parallel, bool directionOnly,
+    VectorReading& reading)
   {
     const int nc = array->GetNumberOfComponents();
     const int ca = nc == 2 ? 0 : plane.Axes[0];
     const int cb = nc == 2 ? 1 : plane.Axes[1];
     const double sa = spacing[plane.Axes[0]] != 0.0 ? 1.0 / spacing[plane.Axes[0]] : 1.0;
     const double sb = spacing[plane.Axes[1]] != 0.0 ? 1.0 / spacing[plane.Axes[1]] : 1.0;
+    std::vector<double> longest(height, 0.0);
+    std::vector<vtkIdType> beyond(height, 0);
     // Only typed arrays in parallel: the generic vtkDataArray API may use a shared tuple
     // buffer.
     ForImageRows(width, height, parallel,
@@ -77,11 +81,30 @@ struct PlaneVectorsWorker
         const vtkIdType first = static_cast<vtkIdType>(j) * width;
         for (const auto tuple : vtk::DataArrayTupleRange(array, first, first + width))
         {
-          row[0] = static_cast<float>(static_cast<double>(tuple[ca]) * sa);
-          row[1] = static_cast<float>(static_cast<double>(tuple[cb]) * sb);
+          double a = static_cast<double>(tuple[ca]) * sa;
+          double b = static_cast<double>(tuple[cb]) * sb;
+          const double m = std::max(std::fabs(a), std::fabs(b));
+          if (std::isfinite(m) && m > 0.0)
+          {
+            longest[j] = std::max(longest[j], m * std::hypot(a / m, b / m));
+            // Beyond float's range (or deep in its denormals) a float keeps no
+            // direction: where only the direction counts, scale in double first.
+            // Inside that range the values pass unchanged (the LIC scales them itself).
+            const bool outside = m > 1e38 || m < 1e-37;
+            if (outside && directionOnly)
+            {
+              a /= m;
+              b /= m;
+            }
+            beyond[j] += outside && !directionOnly && m > std::numeric_limits<float>::max();
+          }
+          row[0] = static_cast<float>(a);
+          row[1] = static_cast<float>(b);
           row += 2;
         }
       });
+    reading.Longest = *std::max_element(longest.begin(), longest.end());
+    reading.BeyondFloat = std::accumulate(beyond.begin(), beyond.end(), vtkIdType{ 0 });
   }
 };
 
@@ -218,17 +241,21 @@ void PadExtent(int extent[6], const ImagePlane& plane, int pad, const int whole[
 }
 
 bool ExtractPlaneVectors(vtkDataArray* array, const ImagePlane& plane, const double spacing[3],
-  int width, int height, float* out, std::int64_t rowStride)
+  int width, int height, float* out, std::int64_t rowStride, bool directionOnly,
+  VectorReading* reading)
 {
-  if (array->GetNumberOfTuples() != static_cast<vtkIdType>(width) * height)
+  if (array->GetNumberOfTuples() != static_cast<vtkIdType>(width) * height || height <= 0)
   {
     return false;
   }
+  VectorReading ignored;
+  VectorReading& to = reading ? *reading : ignored;
   PlaneVectorsWorker worker;
   if (!vtkArrayDispatch::Dispatch::Execute(
-        array, worker, plane, spacing, width, height, out, rowStride, true))
+        array, worker, plane, spacing, width, height, out, rowStride, true, directionOnly, to))
   {
-    worker(array, plane, spacing, width, height, out, rowStride, false); // generic API
+    // The generic API, on one thread.
+    worker(array, plane, spacing, width, height, out, rowStride, false, directionOnly, to);
   }
   return true;
 }

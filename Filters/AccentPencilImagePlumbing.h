@@ -55,15 +55,25 @@ void ImageSize(vtkImageData* image, int& width, int& height);
 /// Grow `extent` by `pad` pixels along the in-plane axes, clamped to `whole`.
 void PadExtent(int extent[6], const ImagePlane& plane, int pad, const int whole[6]);
 
+/// What ExtractPlaneVectors found, for the LIC's warnings.
+struct VectorReading
+{
+  double Longest = 0.0;      ///< the longest finite vector, in pixels per unit length
+  vtkIdType BeyondFloat = 0; ///< vectors too long for a float, lost (unless directionOnly)
+};
+
 /**
  * Copy the in-plane components of a 2- or 3-component vector array covering a width x
  * height image into interleaved floats in index units (each component divided by the
  * spacing along its axis), row j at out + j * rowStride (rowStride >= 2 * width).
- * 2-component arrays are taken as (in-plane axis 0, in-plane axis 1). False (nothing
- * written) if the array does not have width x height tuples.
+ * 2-component arrays are taken as (in-plane axis 0, in-plane axis 1). With
+ * `directionOnly` (the LIC normalizes), vectors beyond float's range are scaled in double
+ * so they keep their direction; otherwise they become infinite (no flow) and are counted
+ * in `reading`. False (nothing written) if the array does not have width x height tuples.
  */
 bool ExtractPlaneVectors(vtkDataArray* array, const ImagePlane& plane, const double spacing[3],
-  int width, int height, float* out, std::int64_t rowStride);
+  int width, int height, float* out, std::int64_t rowStride, bool directionOnly = false,
+  VectorReading* reading = nullptr);
 
 /// Copy component `component` of an array covering a width x height image into floats
 /// (scalar type converted), row j at out + j * rowStride; false (nothing written) if the

@@ -239,12 +239,14 @@ int vtkLineIntegralConvolution::RequestData(
 
   // The arrays go straight into the layout the LIC reads (no intermediate copies).
   core::LICInput licInput(window.Width, window.Height);
+  plumbing::VectorReading found;
   if (!plumbing::ExtractPlaneVectors(vectors, plane, input->GetSpacing(), window.Width,
-        window.Height, licInput.VectorRow(0), licInput.VectorStride()))
+        window.Height, licInput.VectorRow(0), licInput.VectorStride(), p.NormalizeVectors, &found))
   {
     vtkErrorMacro("Cannot compute a LIC: the vector array does not cover the image.");
     return 0;
   }
+  this->WarnAboutSpeeds(found.Longest, found.BeyondFloat, std::max(window.Width, window.Height));
   if (this->GetNumberOfInputConnections(1) > 0)
   {
     vtkImageData* texImage = vtkImageData::GetData(inputVector[1]);
@@ -657,6 +659,29 @@ const char* vtkLineIntegralConvolution::GetTracerName()
       return "AVX2";
     default:
       return "portable";
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkLineIntegralConvolution::WarnAboutSpeeds(
+  double longest, vtkIdType beyondFloat, int windowSize)
+{
+  if (this->NormalizeVectors)
+  {
+    return; // only directions count
+  }
+  if (beyondFloat > 0)
+  {
+    vtkWarningMacro(<< beyondFloat
+                    << " vector(s) are longer than a float holds (3.4e38) and were taken as "
+                       "no flow: turn NormalizeVectors on, or scale the vectors.");
+  }
+  else if (longest * this->StepSize > windowSize)
+  {
+    vtkWarningMacro("With NormalizeVectors off, the longest vectors ("
+      << longest << " pixels per unit length) leave the image in one step of " << this->StepSize
+      << ": their pixels stay unsmoothed noise. Turn NormalizeVectors on, or scale the "
+         "vectors.");
   }
 }
 

@@ -257,6 +257,10 @@ protected:
   int FillOutputPortInformation(int port, vtkInformation* info) override;
   /// The planar-surface path of RequestData.
   int RequestSurfaceData(vtkInformationVector** inputVector, vtkInformationVector* outputVector);
+
+  /// Warn when, with NormalizeVectors off, vectors are lost (beyond float) or so long
+  /// that streamlines leave a `windowSize`-pixel image in one step.
+  void WarnAboutSpeeds(double longest, vtkIdType beyondFloat, int windowSize);
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;

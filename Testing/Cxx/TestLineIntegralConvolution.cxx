@@ -17,7 +17,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 #include <limits>
 
 namespace t = accentpencil::testing;
@@ -213,6 +215,67 @@ TEST(LineIntegralConvolution, ScalarTypesAndTwoComponentArraysGiveTheSamePicture
     other->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Velocity");
     ExpectSameValues(
       RunLIC(image, other), reference, image->GetPointData()->GetArray(0)->GetClassName());
+  }
+}
+
+TEST(LineIntegralConvolution, VectorsBeyondFloatRangeKeepTheirDirection)
+{
+  // Double vectors of 1e300 and 1e-300 (far outside float) draw the picture of the same
+  // field at unit scale: only the direction counts when the LIC normalizes.
+  vtkNew<vtkLineIntegralConvolution> lic;
+  vtkNew<vtkFloatArray> reference;
+  reference->DeepCopy(RunLIC(MakeField<vtkDoubleArray>(120, 90, 2, Swirl), lic));
+  for (double scale : { 1e300, 1e-300, 1e39 })
+  {
+    auto scaled = MakeField<vtkDoubleArray>(120, 90, 2,
+      [scale](int i, int j, double& u, double& w)
+      {
+        Swirl(i, j, u, w);
+        u *= scale, w *= scale;
+      });
+    vtkNew<vtkLineIntegralConvolution> other;
+    auto messages = t::RecordErrors(other);
+    vtkFloatArray* out = RunLIC(scaled, other);
+    ASSERT_NE(out, nullptr);
+    double worst = 0.0;
+    for (vtkIdType i = 0; i < out->GetNumberOfTuples(); ++i)
+    {
+      worst = std::max(worst, std::fabs(double(out->GetValue(i)) - reference->GetValue(i)));
+    }
+    EXPECT_LT(worst, 1e-3) << "scale " << scale;
+    EXPECT_EQ(messages->Warnings + messages->Errors, "") << "scale " << scale;
+  }
+}
+
+TEST(LineIntegralConvolution, UnnormalizedVectorsTooLongWarn)
+{
+  // With NormalizeVectors off a step moves |v| pixels: vectors beyond float are lost,
+  // and vectors that cross the image in one step leave their pixels unsmoothed. Both
+  // are said, not drawn silently; ordinary speeds say nothing.
+  const std::pair<double, const char*> cases[] = { { 1e40, "longer than a float holds" },
+    { 1e20, "leave the image in one step" }, { 0.5, "" } };
+  for (const auto& c : cases)
+  {
+    const double scale = c.first;
+    auto field = MakeField<vtkDoubleArray>(80, 60, 2,
+      [scale](int, int, double& u, double& w)
+      {
+        u = scale;
+        w = 0.0;
+      });
+    vtkNew<vtkLineIntegralConvolution> lic;
+    lic->SetNormalizeVectors(false);
+    auto messages = t::RecordErrors(lic);
+    ASSERT_NE(RunLIC(field, lic), nullptr);
+    if (*c.second)
+    {
+      EXPECT_NE(messages->Warnings.find(c.second), std::string::npos)
+        << scale << ": " << messages->Warnings;
+    }
+    else
+    {
+      EXPECT_EQ(messages->Warnings, "") << scale;
+    }
   }
 }
 
