@@ -25,13 +25,14 @@ struct vtkPhotographReader::Decoded
 {
   std::string Path;
   long ModifiedTime = 0;
-  double MaximumPixels = 0.0;
+  core::DecodeLimits Limits;
   cv::Mat Image; // top-down, CV_8UC1 or CV_8UC3 (R, G, B)
 };
 
 vtkStandardNewMacro(vtkPhotographReader);
 
 accentPencilSetClampedDoubleMacro(vtkPhotographReader, MaximumPixels, 1.0, 1.0e12);
+accentPencilSetClampedDoubleMacro(vtkPhotographReader, MaximumDecodedBytes, 0.0, 1.0e15);
 
 vtkPhotographReader::vtkPhotographReader()
 {
@@ -58,19 +59,29 @@ int vtkPhotographReader::RequestInformation(
   }
   const std::string path = this->FileName;
   const long mtime = static_cast<long>(vtksys::SystemTools::ModifiedTime(path));
-  if (!this->Photograph || this->Photograph->Path != path ||
-    this->Photograph->ModifiedTime != mtime ||
-    this->Photograph->MaximumPixels != this->MaximumPixels)
+  core::DecodeLimits limits;
+  limits.MaxPixels = this->MaximumPixels;
+  limits.MaxDecodedBytes = this->MaximumDecodedBytes;
+  limits.MaxSide = this->MaximumSide;
+  const auto& kept = this->Photograph;
+  if (!kept || kept->Path != path || kept->ModifiedTime != mtime ||
+    kept->Limits.MaxPixels != limits.MaxPixels ||
+    kept->Limits.MaxDecodedBytes != limits.MaxDecodedBytes ||
+    kept->Limits.MaxSide != limits.MaxSide)
   {
     this->Photograph.reset();
     std::string error;
-    cv::Mat image = core::DecodePhotograph(path, error, nullptr, this->MaximumPixels);
+    core::PhotographInfo info;
+    cv::Mat image = core::DecodePhotograph(path, error, &info, limits);
+    this->RefusedAsTooLarge = info.TooLarge;
+    this->SizeInFile[0] = info.StoredWidth;
+    this->SizeInFile[1] = info.StoredHeight;
     if (image.empty())
     {
       vtkErrorMacro("Cannot read the photograph: " << error << ".");
       return 0;
     }
-    this->Photograph.reset(new Decoded{ path, mtime, this->MaximumPixels, image });
+    this->Photograph.reset(new Decoded{ path, mtime, limits, image });
   }
   const cv::Mat& image = this->Photograph->Image;
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
@@ -125,4 +136,6 @@ void vtkPhotographReader::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
   os << indent << "MaximumPixels: " << this->MaximumPixels << "\n";
+  os << indent << "MaximumSide: " << this->MaximumSide << "\n";
+  os << indent << "MaximumDecodedBytes: " << this->MaximumDecodedBytes << "\n";
 }

@@ -24,6 +24,12 @@
         <DoubleRangeDomain name="range" min="1"/>
         <Documentation>Larger photographs are refused with a message. Default 2^28 (16384 x 16384).</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="MaximumSide" label="Maximum Side" command="SetMaximumSide"
+                         number_of_elements="1" default_values="0">
+        <IntRangeDomain name="range" min="0"/>
+        <Documentation>Reduce a large photograph on reading so that its larger side is at most
+        this many pixels (0: full size). A drawing takes about 120 bytes a pixel.</Documentation>
+      </IntVectorProperty>
       <Hints>
         <ReaderFactory extensions="png jpg jpeg jpe jfif tif tiff bmp dib webp pnm pgm ppm pbm"
                        file_description="Photograph (AccentPencil)"/>

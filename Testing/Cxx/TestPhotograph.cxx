@@ -7,10 +7,14 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace core = accentpencil::core;
 
@@ -100,8 +104,12 @@ TEST(Photograph, TooManyPixelsIsRefused)
 {
   const std::string path = std::string(ACCENTPENCIL_SOURCE_DIR) + "/Data/Photographs/astronaut.png";
   std::string error;
-  EXPECT_TRUE(core::DecodePhotograph(path, error, nullptr, 1000.0).empty());
-  EXPECT_NE(error.find("more than the 1000 allowed"), std::string::npos) << error;
+  core::DecodeLimits limits;
+  limits.MaxPixels = 1000.0;
+  core::PhotographInfo info;
+  EXPECT_TRUE(core::DecodePhotograph(path, error, &info, limits).empty());
+  EXPECT_NE(error.find("more than the 1000 pixels allowed"), std::string::npos) << error;
+  EXPECT_TRUE(info.TooLarge);
 }
 
 TEST(Photograph, AllFormatsAgreeOnOrientation)
@@ -149,4 +157,144 @@ TEST(Photograph, TruncatedJpegIsRefusedNotHalfDrawn)
   EXPECT_NE(error.find("truncated JPEG"), std::string::npos) << error;
   WriteBytes(TempPath("whole.jpg"), bytes);
   EXPECT_FALSE(core::DecodePhotograph(TempPath("whole.jpg"), error).empty()) << error;
+}
+
+namespace
+{
+/// Write `bytes` to a temporary file and return its path.
+std::string WriteTemporary(const std::string& name, const std::vector<unsigned char>& bytes)
+{
+  const std::string path = TempPath(name);
+  std::ofstream(path, std::ios::binary)
+    .write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  return path;
+}
+
+void PutBig(std::vector<unsigned char>& b, std::size_t at, std::uint32_t v, int n)
+{
+  for (int k = n - 1; k >= 0; --k, v >>= 8)
+    b[at + k] = static_cast<unsigned char>(v & 0xFF);
+}
+
+void PutLittle(std::vector<unsigned char>& b, std::size_t at, std::uint32_t v, int n)
+{
+  for (int k = 0; k < n; ++k, v >>= 8)
+    b[at + k] = static_cast<unsigned char>(v & 0xFF);
+}
+
+/// Small files whose headers claim a 60000 x 50000 picture, one per format.
+std::vector<std::pair<std::string, std::vector<unsigned char>>> HugeHeaders()
+{
+  std::vector<std::pair<std::string, std::vector<unsigned char>>> files;
+  std::vector<unsigned char> png(64, 0);
+  const unsigned char signature[] = { 0x89, 'P', 'N', 'G', 0x0D, 0x0A, 0x1A, 0x0A, 0, 0, 0, 13, 'I',
+    'H', 'D', 'R' };
+  std::copy(std::begin(signature), std::end(signature), png.begin());
+  PutBig(png, 16, 60000, 4);
+  PutBig(png, 20, 50000, 4);
+  png[24] = 8, png[25] = 2; // 8-bit RGB
+  files.emplace_back("huge.png", png);
+  // SOI, an APP0 segment, then a baseline frame header.
+  std::vector<unsigned char> jpeg = { 0xFF, 0xD8, 0xFF, 0xE0, 0, 16, 'J', 'F', 'I', 'F', 0, 1, 1, 0,
+    0, 1, 0, 1, 0, 0, 0xFF, 0xC0, 0, 17, 8, 0, 0, 0, 0, 3 };
+  jpeg.resize(64, 0);
+  PutBig(jpeg, 25, 50000, 2);
+  PutBig(jpeg, 27, 60000, 2);
+  files.emplace_back("huge.jpg", jpeg);
+  std::vector<unsigned char> bmp(64, 0);
+  bmp[0] = 'B', bmp[1] = 'M';
+  PutLittle(bmp, 14, 40, 4);
+  PutLittle(bmp, 18, 60000, 4);
+  PutLittle(bmp, 22, 50000, 4);
+  PutLittle(bmp, 26, 1, 2);
+  PutLittle(bmp, 28, 24, 2);
+  files.emplace_back("huge.bmp", bmp);
+  std::vector<unsigned char> tiff(64, 0);
+  tiff[0] = 'I', tiff[1] = 'I', tiff[2] = 42;
+  PutLittle(tiff, 4, 8, 4);
+  PutLittle(tiff, 8, 2, 2);
+  PutLittle(tiff, 10, 256, 2), PutLittle(tiff, 12, 4, 2), PutLittle(tiff, 14, 1, 4);
+  PutLittle(tiff, 18, 60000, 4);
+  PutLittle(tiff, 22, 257, 2), PutLittle(tiff, 24, 4, 2), PutLittle(tiff, 26, 1, 4);
+  PutLittle(tiff, 30, 50000, 4);
+  files.emplace_back("huge.tif", tiff);
+  const std::string pnm = "P6\n# a comment\n60000 50000\n255\n";
+  std::vector<unsigned char> ppm(pnm.begin(), pnm.end());
+  ppm.resize(64, 0);
+  files.emplace_back("huge.ppm", ppm);
+  std::vector<unsigned char> webp(64, 0);
+  std::copy_n("RIFF", 4, webp.begin());
+  std::copy_n("WEBPVP8X", 8, webp.begin() + 8);
+  PutLittle(webp, 24, 60000 - 1, 3);
+  PutLittle(webp, 27, 50000 - 1, 3);
+  files.emplace_back("huge.webp", webp);
+  return files;
+}
+} // namespace
+
+TEST(Photograph, HeadersGiveTheSizeOfRealFilesInEveryFormat)
+{
+  const std::string path = std::string(ACCENTPENCIL_SOURCE_DIR) + "/Data/Photographs/astronaut.png";
+  std::string error;
+  cv::Mat bgr;
+  cv::cvtColor(core::DecodePhotograph(path, error), bgr, cv::COLOR_RGB2BGR);
+  bgr = bgr(cv::Rect(0, 0, 301, 173)).clone(); // odd, unequal sides
+  for (const char* extension : { ".png", ".jpg", ".tif", ".bmp", ".ppm", ".webp" })
+  {
+    std::vector<unsigned char> bytes;
+    ASSERT_TRUE(cv::imencode(extension, bgr, bytes)) << extension;
+    const core::PhotographHeader header = core::ReadPhotographHeader(bytes);
+    EXPECT_EQ(header.Width, 301) << extension;
+    EXPECT_EQ(header.Height, 173) << extension;
+    EXPECT_GE(header.BytesPerPixel, 3) << extension;
+  }
+}
+
+TEST(Photograph, AHugeHeaderIsRefusedBeforeAnythingOfItsSizeIsAllocated)
+{
+  // Under 100 bytes each, claiming 3 gigapixels: refused from the header with the size
+  // in the message, with no decoding tried (which would allocate 9 GB or fail later).
+  for (const auto& file : HugeHeaders())
+  {
+    const core::PhotographHeader header = core::ReadPhotographHeader(file.second);
+    EXPECT_EQ(header.Width, 60000) << file.first;
+    EXPECT_EQ(header.Height, 50000) << file.first;
+    std::string error;
+    core::PhotographInfo info;
+    EXPECT_TRUE(
+      core::DecodePhotograph(WriteTemporary(file.first, file.second), error, &info).empty());
+    EXPECT_TRUE(info.TooLarge) << file.first << ": " << error;
+    EXPECT_NE(error.find("60000 x 50000 pixels (3000.0 megapixels)"), std::string::npos) << error;
+    // Reduced on reading to 1000 pixels a side it fits the pixel budget, but decoding a
+    // non-JPEG file happens at full size: the decoding budget refuses it.
+    core::DecodeLimits limits;
+    limits.MaxSide = 1000;
+    limits.MaxDecodedBytes = 1e9;
+    EXPECT_TRUE(
+      core::DecodePhotograph(WriteTemporary(file.first, file.second), error, &info, limits)
+        .empty());
+    if (file.first != "huge.jpg")
+    {
+      EXPECT_NE(error.find("decoding it takes about"), std::string::npos) << error;
+    }
+  }
+}
+
+TEST(Photograph, MaxSideReducesOnReading)
+{
+  const std::string path = std::string(ACCENTPENCIL_SOURCE_DIR) + "/Data/Photographs/boats.jpg";
+  std::string error;
+  const cv::Mat full = core::DecodePhotograph(path, error);
+  ASSERT_FALSE(full.empty()) << error;
+  core::DecodeLimits limits;
+  limits.MaxSide = 200;
+  const cv::Mat small = core::DecodePhotograph(path, error, nullptr, limits);
+  ASSERT_FALSE(small.empty()) << error;
+  EXPECT_EQ(std::max(small.cols, small.rows), 200);
+  EXPECT_NEAR(
+    small.cols / static_cast<double>(small.rows), full.cols / static_cast<double>(full.rows), 0.02);
+  // The same picture, smaller: close to the full one reduced.
+  cv::Mat expected;
+  cv::resize(full, expected, small.size(), 0, 0, cv::INTER_AREA);
+  EXPECT_LT(cv::norm(small, expected, cv::NORM_L1) / small.total() / 3, 4.0);
 }
