@@ -28,6 +28,8 @@ else ()
   set(ACCENTPENCIL_OPENCV_DATA_DIR_DEFAULT "${ACCENTPENCIL_OPENCV_DATA_DIR}")
 endif ()
 find_package(Python3 3.8 REQUIRED COMPONENTS Interpreter)
+# The command line's option parsing (Debian: libcli11-dev, header-only).
+find_package(CLI11 2 REQUIRED)
 
 # One shared module library serves C++, Python, pvpython and the ParaView GUI.
 option(BUILD_SHARED_LIBS "Build shared libraries" ON)

@@ -121,6 +121,21 @@ add_test(NAME CommandLine.SafeWriting
 # allowed range, never wrapped or clamped silently; --focus takes exactly X,Y,R.
 add_test(NAME CommandLine.NumbersOutOfRangeAreRefused
   COMMAND sh -c "for a in '--seed 3e9' '--seed -1' '--depth nan' '--edge-offset inf' '--depth 2.5' '--paper-strength 1.5' '--focus 1,2,3,4' '--focus nan,2,3'; do '${_cli}' '${PROJECT_SOURCE_DIR}/Data/Photographs/camera.png' -o '${_tmp}/range.png' --quiet $a 2> '${_tmp}/range.err'; rc=$?; test $rc -eq 2 || { echo \"$a: exit $rc\"; exit 1; }; done; '${_cli}' '${PROJECT_SOURCE_DIR}/Data/Photographs/camera.png' -o '${_tmp}/range.png' --quiet --paper-strength 1.5 2>&1 | grep -q 'takes a number from 0 to 1'")
+# The memory budget, on a PNG of 177 bytes whose header claims 60000 x 50000 pixels:
+# refused before decoding (under a 2 GB address-space limit) with the estimate and the
+# ways out; --max-size reduces a photograph on reading; --max-pixels is the user's.
+add_test(NAME CommandLine.MemoryBudget
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_command_line_budget.py"
+          "${_cli}" "${_tmp}/budget")
+set_tests_properties(CommandLine.MemoryBudget PROPERTIES ENVIRONMENT "${_python_env}" TIMEOUT 300)
+# A few hundred damaged and hostile files (fixed seed) under a time and memory limit:
+# no crash, no hang, no exit 0 on a surely broken file (see the script).
+add_test(NAME CommandLine.FuzzedPhotographs
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/fuzz_command_line.py"
+          "${_cli}" "${_tmp}/fuzz" --cases 300)
+set_tests_properties(CommandLine.FuzzedPhotographs PROPERTIES
+  TIMEOUT 900 LABELS fuzz ENVIRONMENT "${_python_env}")
+
 # The paper's own settings still draw, and save the attention cues' stages.
 add_test(NAME CommandLine.ThePapersSettingsAndTheCueStages
   COMMAND sh -c "rm -rf '${_tmp}/cli_paper' && mkdir -p '${_tmp}/cli_paper' && '${_cli}' '${PROJECT_SOURCE_DIR}/Data/Photographs/astronaut.png' -o '${_tmp}/cli_paper/paper.png' --quiet --attention itti1998 --detail linear && test -s '${_tmp}/cli_paper/paper.png' && '${_cli}' '${PROJECT_SOURCE_DIR}/Data/Photographs/astronaut.png' -o '${_tmp}/cli_paper/cues.png' --quiet --save-stages '${_tmp}/cli_paper/stages' && for f in ittisaliency faces centerprior drawmap; do test -s '${_tmp}/cli_paper/stages/'$f.png || { echo missing $f; exit 1; }; done")

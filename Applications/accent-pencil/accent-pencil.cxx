@@ -21,6 +21,8 @@
 #include "vtkTIFFWriter.h"
 #include "vtkUnsignedCharArray.h"
 
+#include <CLI/CLI.hpp>
+
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
@@ -34,6 +36,7 @@
 #include <map>
 #include <stdexcept>
 #include <string>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <unistd.h>
 #include <vector>
@@ -41,61 +44,85 @@
 namespace
 {
 
-const char* Usage = R"(usage: accent-pencil INPUT -o OUTPUT [options]
-
-Turns a photograph into an accentuated pencil drawing (Hata, Toyoura & Mao 2012): the
+const char* Description =
+  R"(Turns a photograph into an accentuated pencil drawing (Hata, Toyoura & Mao 2012): the
 focus of attention (an Itti-Koch-Niebur saliency map, with faces and a centre prior by
 default) is drawn with fine, dense strokes and crisp edges, the periphery with rough,
 sparse ones.
 
-INPUT    a photograph OpenCV decodes (PNG, JPEG, TIFF, BMP, WebP, PNM, ...)
-OUTPUT   .png (default), .jpg/.jpeg or .tif/.tiff
+INPUT is a photograph OpenCV decodes (PNG, JPEG, TIFF, BMP, WebP, PNM, ...); OUTPUT is
+.png (default), .jpg/.jpeg or .tif/.tiff.)";
 
-options (defaults in brackets):
-  -o, --output FILE         where to write the drawing (required)
-  --uniform                 the unaccentuated drawing of Mao et al. 2001
-  --attention MODEL         where the viewer looks: cues (the Itti map + faces + a centre
-                            prior) or itti1998 (the paper's model exactly) [cues]
-  --face-weight W           cues: weight of the faces found, 0 = none [1]
-  --center-weight W         cues: weight of the centre prior, 0 = none [1]
-  --detail MAPPING          how the Draw Map becomes the level of detail: plateau (the
-                            most-attended share in full detail, the least-attended left
-                            as paper, a smooth band between) or linear (the paper's) [plateau]
-  --full-detail-share F     plateau: share of the picture in full detail [0.4]
-  --omitted-share F         plateau: share of the picture left as paper [0.3]
-  --depth N                 pyramid depth [3]
-  --stroke-length L         stroke LIC half length, layer pixels [10]
-  --edge-offset E           adaptive-threshold offset: more E, fewer edges [0.03]
-  --edge-noise T            edge noise threshold [0.3]
-  --edge-length L           edge LIC half length [6]
-  --sigma-fraction F        Draw Map blur, fraction of the larger side [0.0833]
-  --field-smoothing S       orientation smoothing, pixels [3]
-  --contrast-top C          contrast at full resolution [1.5]
-  --contrast-bottom C       contrast at the lowest layer [0.5]
-  --focus X,Y,R             a focus spot at pixel (X, Y) (from the top left), radius R px
-  --focus-mode MODE         blend or replace [blend when --focus is given]
-  --focus-weight W          blend weight [0.5]
-  --paper FILE              a paper texture image (tiled) instead of the procedural grain
-  --paper-strength P        paper grain strength, 0..1 [0.15]
-  --seed S                  seed of the dithering and the paper [1]
-  --exact                   per-pixel LIC (about twice as slow; streamline reuse by default)
-  --save-stages DIR         also write every intermediate as PNG into DIR (with the
-                            attention cues: ittisaliency, faces, centerprior)
-  --overwrite               allow the output to replace the input or the paper file
-  --quiet                   no progress bar
-  -h, --help                this text
-)";
+const char* Footer =
+  R"(A drawing takes about 120 bytes a pixel: a photograph that would not fit in the memory
+available is refused before it is decoded (see --max-size and --max-pixels).
+Exit status: 0 drawn, 1 the input, the output or the drawing failed, 2 bad options.)";
+
+// A drawing's peak memory, measured with /usr/bin/time -v: 190 MB at 0.75 megapixels,
+// 434 MB at 3, 1.46 GB at 12 (113 bytes a pixel above 100 MB), with a margin.
+constexpr double DrawingBytesPerPixel = 120.0;
+constexpr double DrawingBaseBytes = 100e6;
+
+double DrawingPeakBytes(double pixels)
+{
+  return DrawingBaseBytes + DrawingBytesPerPixel * pixels;
+}
+
+/// The memory this process may still take: what the kernel calls available, within the
+/// cgroup's limit (containers, CI) and the address-space limit (ulimit -v).
+double AvailableMemoryBytes()
+{
+  double available = 0.0;
+  if (FILE* meminfo = std::fopen("/proc/meminfo", "r"))
+  {
+    char line[256];
+    while (std::fgets(line, sizeof(line), meminfo))
+    {
+      double kb = 0.0;
+      if (std::sscanf(line, "MemAvailable: %lf kB", &kb) == 1)
+        available = kb * 1024.0;
+    }
+    std::fclose(meminfo);
+  }
+  auto readNumber = [](const char* path)
+  {
+    double v = 0.0;
+    if (FILE* f = std::fopen(path, "r"))
+    {
+      if (std::fscanf(f, "%lf", &v) != 1) // "max" for no limit
+        v = 0.0;
+      std::fclose(f);
+    }
+    return v;
+  };
+  const double cgroupMax = readNumber("/sys/fs/cgroup/memory.max");
+  if (cgroupMax > 0.0)
+  {
+    const double room = cgroupMax - readNumber("/sys/fs/cgroup/memory.current");
+    available = available > 0.0 ? std::min(available, room) : room;
+  }
+  struct rlimit limit;
+  if (getrlimit(RLIMIT_AS, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY)
+  {
+    const double room = static_cast<double>(limit.rlim_cur);
+    available = available > 0.0 ? std::min(available, room) : room;
+  }
+  return available > 0.0 ? available : 4e9; // unknown: assume a small machine
+}
 
 struct Options
 {
   std::string Input, Output, Paper, StagesDir;
   bool Uniform = false, Exact = false, Quiet = false, Overwrite = false;
-  std::map<std::string, double> Numbers;
+  std::string Attention = "cues", Detail = "plateau", FocusMode = "blend", FocusText;
   bool HasFocus = false;
   double Focus[3] = { 0, 0, 0 };
-  std::string FocusMode;
-  std::string Attention = "cues";
-  std::string Detail = "plateau";
+  double MaxPixels = 0.0; // 0: what the memory available allows
+  double MaxSide = 0.0;   // 0: full size
+  // The drawing's numbers, each defaulting to the filter's own default.
+  double Depth, StrokeLength, EdgeOffset, EdgeNoise, EdgeLength, SigmaFraction, FieldSmoothing,
+    ContrastTop, ContrastBottom, FocusWeight, PaperStrength, Seed, FaceWeight, CenterWeight,
+    FullDetailShare, OmittedShare;
 };
 
 [[noreturn]] void Fail(int code, const std::string& message)
@@ -108,36 +135,6 @@ struct Options
   std::exit(code);
 }
 
-/// A numeric option's allowed values: those of the filter property it sets.
-struct NumericOption
-{
-  const char* Name;
-  double Min, Max;
-  bool Integer;
-};
-
-const NumericOption NumericOptions[] = { { "--depth", 0, 8, true },
-  { "--stroke-length", 0, 100, true }, { "--edge-offset", -1, 1, false },
-  { "--edge-noise", 0, 1, false }, { "--edge-length", 0, 100, true },
-  { "--sigma-fraction", 0, 1, false }, { "--field-smoothing", 0, 32, false },
-  { "--contrast-top", 0, 4, false }, { "--contrast-bottom", 0, 4, false },
-  { "--focus-weight", 0, 1, false }, { "--paper-strength", 0, 1, false },
-  { "--seed", 0, INT_MAX, true }, { "--face-weight", 0, 100, false },
-  { "--center-weight", 0, 100, false }, { "--full-detail-share", 0, 1, false },
-  { "--omitted-share", 0, 1, false } };
-
-const NumericOption* FindNumericOption(const std::string& name)
-{
-  for (const NumericOption& option : NumericOptions)
-  {
-    if (name == option.Name)
-    {
-      return &option;
-    }
-  }
-  return nullptr;
-}
-
 std::string FormatNumber(double v)
 {
   char text[32];
@@ -145,102 +142,177 @@ std::string FormatNumber(double v)
   return text;
 }
 
-/// The value of a numeric option, or exit 2 saying what is allowed: a finite number in
-/// the option's range (an integer for integer options; nothing wraps or is clamped).
-double ParseNumber(const NumericOption& option, const char* text)
+/// A finite number from `min` to `max` (an integer if `integer`): nothing wraps, is
+/// clamped or becomes NaN; the message says what is allowed.
+CLI::Validator NumberIn(double min, double max, bool integer)
 {
-  char* end = nullptr;
-  const double v = std::strtod(text, &end);
-  const std::string name = option.Name;
-  if (!text[0] || *end)
-  {
-    Fail(2, "option " + name + " needs a number, not '" + text + "'");
-  }
-  if (!std::isfinite(v) || v < option.Min || v > option.Max ||
-    (option.Integer && v != std::floor(v)))
-  {
-    Fail(2,
-      "option " + name + " takes " + (option.Integer ? "an integer " : "a number ") + "from " +
-        FormatNumber(option.Min) + " to " + FormatNumber(option.Max) + ", not '" + text + "'");
-  }
-  return v;
+  return CLI::Validator(
+    [=](std::string& text) -> std::string
+    {
+      char* end = nullptr;
+      const double v = std::strtod(text.c_str(), &end);
+      if (text.empty() || *end)
+      {
+        return "needs a number, not '" + text + "'";
+      }
+      if (!std::isfinite(v) || v < min || v > max || (integer && v != std::floor(v)))
+      {
+        return std::string("takes ") + (integer ? "an integer " : "a number ") + "from " +
+          FormatNumber(min) + " to " + FormatNumber(max) + ", not '" + text + "'";
+      }
+      return "";
+    },
+    "[" + FormatNumber(min) + ", " + FormatNumber(max) + "]");
+}
+
+/// X,Y,R: exactly three finite numbers, R > 0.
+CLI::Validator FocusSpot()
+{
+  return CLI::Validator(
+    [](std::string& text) -> std::string
+    {
+      double x, y, r;
+      int used = 0;
+      if (std::sscanf(text.c_str(), "%lf,%lf,%lf%n", &x, &y, &r, &used) != 3 ||
+        used != static_cast<int>(text.size()) || !std::isfinite(x) || !std::isfinite(y) ||
+        !std::isfinite(r) || r <= 0)
+      {
+        return "needs X,Y,R in pixels with R > 0, not '" + text + "'";
+      }
+      return "";
+    },
+    "");
 }
 
 Options Parse(int argc, char* argv[])
 {
   Options o;
-  for (int a = 1; a < argc; ++a)
+  vtkNew<vtkAccentedPencilDrawing> defaults; // the numbers' defaults are the filter's
+  o.Depth = defaults->GetDepth();
+  o.StrokeLength = defaults->GetStrokeLength();
+  o.EdgeOffset = defaults->GetEdgeOffset();
+  o.EdgeNoise = defaults->GetEdgeNoiseThreshold();
+  o.EdgeLength = defaults->GetEdgeLength();
+  o.SigmaFraction = defaults->GetSigmaFraction();
+  o.FieldSmoothing = defaults->GetFieldSmoothing();
+  o.ContrastTop = defaults->GetContrastTop();
+  o.ContrastBottom = defaults->GetContrastBottom();
+  o.FocusWeight = defaults->GetFocusWeight();
+  o.PaperStrength = defaults->GetPaperStrength();
+  o.Seed = defaults->GetSeed();
+  o.FaceWeight = defaults->GetFaceWeight();
+  o.CenterWeight = defaults->GetCenterPriorWeight();
+  o.FullDetailShare = defaults->GetFullDetailShare();
+  o.OmittedShare = defaults->GetOmittedShare();
+
+  CLI::App app(Description, "accent-pencil");
+  app.footer(Footer);
+  app.get_formatter()->column_width(30);
+  app.add_option("INPUT", o.Input, "the photograph")->type_name("FILE")->required();
+  app.add_option("-o,--output", o.Output, "where to write the drawing")
+    ->type_name("FILE")
+    ->required();
+  app.add_flag("--uniform", o.Uniform, "the unaccentuated drawing of Mao et al. 2001");
+  app
+    .add_option("--attention", o.Attention,
+      "where the viewer looks: cues (the Itti map, faces, a\n"
+      "centre prior) or itti1998 (the paper's model exactly)")
+    ->type_name("MODEL")
+    ->check(CLI::IsMember({ "cues", "itti1998" }))
+    ->capture_default_str();
+  app
+    .add_option("--detail", o.Detail,
+      "how attention becomes detail: plateau (the most-attended\n"
+      "share in full detail, the least-attended left as paper,\n"
+      "a smooth band between) or linear (the paper's)")
+    ->type_name("MAPPING")
+    ->check(CLI::IsMember({ "plateau", "linear" }))
+    ->capture_default_str();
+  struct Number
   {
-    const std::string arg = argv[a];
-    auto value = [&]() -> const char*
-    {
-      if (a + 1 >= argc)
-      {
-        Fail(2, "option " + arg + " needs a value");
-      }
-      return argv[++a];
-    };
-    if (arg == "-h" || arg == "--help")
-    {
-      std::fputs(Usage, stdout);
-      std::exit(0);
-    }
-    else if (arg == "-o" || arg == "--output")
-      o.Output = value();
-    else if (arg == "--uniform")
-      o.Uniform = true;
-    else if (arg == "--exact")
-      o.Exact = true;
-    else if (arg == "--quiet")
-      o.Quiet = true;
-    else if (arg == "--overwrite")
-      o.Overwrite = true;
-    else if (arg == "--paper")
-      o.Paper = value();
-    else if (arg == "--save-stages")
-      o.StagesDir = value();
-    else if (arg == "--focus-mode")
-    {
-      o.FocusMode = value();
-      if (o.FocusMode != "blend" && o.FocusMode != "replace")
-        Fail(2, "--focus-mode is blend or replace, not '" + o.FocusMode + "'");
-    }
-    else if (arg == "--attention")
-    {
-      o.Attention = value();
-      if (o.Attention != "cues" && o.Attention != "itti1998")
-        Fail(2, "--attention is cues or itti1998, not '" + o.Attention + "'");
-    }
-    else if (arg == "--detail")
-    {
-      o.Detail = value();
-      if (o.Detail != "plateau" && o.Detail != "linear")
-        Fail(2, "--detail is plateau or linear, not '" + o.Detail + "'");
-    }
-    else if (arg == "--focus")
-    {
-      const std::string v = value();
-      int used = 0;
-      if (std::sscanf(v.c_str(), "%lf,%lf,%lf%n", &o.Focus[0], &o.Focus[1], &o.Focus[2], &used) !=
-          3 ||
-        used != static_cast<int>(v.size()) || !std::isfinite(o.Focus[0]) ||
-        !std::isfinite(o.Focus[1]) || !std::isfinite(o.Focus[2]) || o.Focus[2] <= 0)
-        Fail(2, "--focus needs X,Y,R in pixels with R > 0, not '" + v + "'");
-      o.HasFocus = true;
-    }
-    else if (const NumericOption* numeric = FindNumericOption(arg))
-      o.Numbers[arg] = ParseNumber(*numeric, value());
-    else if (!arg.empty() && arg[0] == '-')
-      Fail(2, "unknown option '" + arg + "'");
-    else if (o.Input.empty())
-      o.Input = arg;
-    else
-      Fail(2, "more than one input: '" + o.Input + "' and '" + arg + "'");
+    const char* Name;
+    double* Value;
+    double Min, Max;
+    bool Integer;
+    const char* Help;
+  };
+  // The ranges are those of the filter's setters.
+  const Number numbers[] = { { "--face-weight", &o.FaceWeight, 0, 100, false,
+                               "cues: weight of the faces found, 0 = none" },
+    { "--center-weight", &o.CenterWeight, 0, 100, false, "cues: weight of the centre prior" },
+    { "--full-detail-share", &o.FullDetailShare, 0, 1, false,
+      "plateau: share of the picture in full detail" },
+    { "--omitted-share", &o.OmittedShare, 0, 1, false, "plateau: share left as paper" },
+    { "--depth", &o.Depth, 0, 8, true, "pyramid depth" },
+    { "--stroke-length", &o.StrokeLength, 0, 100, true, "stroke LIC half length, layer pixels" },
+    { "--edge-offset", &o.EdgeOffset, -1, 1, false,
+      "adaptive-threshold offset: more, fewer edges" },
+    { "--edge-noise", &o.EdgeNoise, 0, 1, false, "edge noise threshold" },
+    { "--edge-length", &o.EdgeLength, 0, 100, true, "edge LIC half length" },
+    { "--sigma-fraction", &o.SigmaFraction, 0, 1, false,
+      "Draw Map blur, fraction of the larger side" },
+    { "--field-smoothing", &o.FieldSmoothing, 0, 32, false, "orientation smoothing, pixels" },
+    { "--contrast-top", &o.ContrastTop, 0, 4, false, "contrast at full resolution" },
+    { "--contrast-bottom", &o.ContrastBottom, 0, 4, false, "contrast at the lowest layer" },
+    { "--focus-weight", &o.FocusWeight, 0, 1, false, "blend weight of --focus" },
+    { "--paper-strength", &o.PaperStrength, 0, 1, false, "paper grain strength" },
+    { "--seed", &o.Seed, 0, INT_MAX, true, "seed of the dithering and the paper" } };
+  for (const Number& n : numbers)
+  {
+    app.add_option(n.Name, *n.Value, n.Help)
+      ->type_name(n.Integer ? "INT" : "NUM")
+      ->check(NumberIn(n.Min, n.Max, n.Integer))
+      ->default_str(FormatNumber(*n.Value));
   }
-  if (o.Input.empty())
-    Fail(2, "no input image");
-  if (o.Output.empty())
-    Fail(2, "no output: give -o OUTPUT.png");
+  app
+    .add_option("--focus", o.FocusText, "a focus spot at pixel (X, Y) from the top left, radius R")
+    ->type_name("X,Y,R")
+    ->check(FocusSpot().description(""));
+  app.add_option("--focus-mode", o.FocusMode, "how --focus joins the attention: blend or replace")
+    ->type_name("MODE")
+    ->check(CLI::IsMember({ "blend", "replace" }))
+    ->capture_default_str();
+  app
+    .add_option(
+      "--paper", o.Paper, "a paper texture image (tiled) instead of the procedural\ngrain")
+    ->type_name("FILE");
+  app.add_flag(
+    "--exact", o.Exact, "per-pixel LIC (about twice as slow; streamline reuse by\ndefault)");
+  app
+    .add_option("--max-size", o.MaxSide,
+      "reduce the photograph on reading to at most this many\npixels a side")
+    ->type_name("INT")
+    ->check(NumberIn(16, INT_MAX, true));
+  app
+    .add_option("--max-pixels", o.MaxPixels,
+      "the largest photograph drawn, in pixels [what the memory\n"
+      "available allows]")
+    ->type_name("NUM")
+    ->check(NumberIn(256, 1e12, false));
+  app
+    .add_option(
+      "--save-stages", o.StagesDir, "also write every intermediate as PNG into this folder")
+    ->type_name("DIR");
+  app.add_flag(
+    "--overwrite", o.Overwrite, "allow the output to replace the input or the paper file");
+  app.add_flag("--quiet", o.Quiet, "no progress bar");
+  try
+  {
+    app.parse(argc, argv);
+  }
+  catch (const CLI::CallForHelp& help)
+  {
+    std::exit(app.exit(help));
+  }
+  catch (const CLI::ParseError& e)
+  {
+    Fail(2, e.what());
+  }
+  if (!o.FocusText.empty())
+  {
+    std::sscanf(o.FocusText.c_str(), "%lf,%lf,%lf", &o.Focus[0], &o.Focus[1], &o.Focus[2]);
+    o.HasFocus = true;
+  }
   return o;
 }
 
@@ -256,18 +328,29 @@ bool EndsWith(const std::string& s, const std::string& suffix)
     s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-/// The photograph (or paper) at `path`, by the plugin's photograph reader: the one image
-/// input layer of the tool, ParaView and Python (OpenCV's decoders, which report
-/// truncated and corrupt files instead of crashing or drawing half an image).
-vtkSmartPointer<vtkImageData> Read(const std::string& path)
+/**
+ * The photograph (or paper) at `path`, by the plugin's photograph reader: the one image
+ * input layer of the tool, ParaView and Python (OpenCV's decoders, which report
+ * truncated and corrupt files instead of crashing or drawing half an image). The memory
+ * budget is checked on the file's header, before anything of its size is allocated.
+ */
+vtkSmartPointer<vtkImageData> Read(const std::string& path, const Options& o)
 {
   struct stat st;
   if (stat(path.c_str(), &st) != 0)
   {
     Fail(1, "cannot read '" + path + "': no such file");
   }
+  const double available = AvailableMemoryBytes();
+  // Given --max-pixels, the user decides; otherwise what the memory available draws.
+  const double maxPixels = o.MaxPixels > 0.0
+    ? o.MaxPixels
+    : std::max(1e6, (available - DrawingBaseBytes) / DrawingBytesPerPixel);
   vtkNew<vtkPhotographReader> reader;
   reader->SetFileName(path.c_str());
+  reader->SetMaximumPixels(maxPixels);
+  reader->SetMaximumDecodedBytes(o.MaxPixels > 0.0 ? 0.0 : available);
+  reader->SetMaximumSide(static_cast<int>(o.MaxSide));
   std::string error;
   vtkNew<vtkCallbackCommand> onError;
   onError->SetClientData(&error);
@@ -292,6 +375,25 @@ vtkSmartPointer<vtkImageData> Read(const std::string& path)
     while (!why.empty() && (why.back() == '\n' || why.back() == '.'))
     {
       why.pop_back();
+    }
+    if (reader->GetRefusedAsTooLarge())
+    {
+      // What it would take, and the ways out.
+      const int* size = reader->GetSizeInFile();
+      const double pixels = static_cast<double>(size[0]) * size[1];
+      const double side = std::max(size[0], size[1]);
+      const int fits = static_cast<int>(side * std::sqrt(std::min(1.0, maxPixels / pixels)) * 0.98);
+      char more[400];
+      if (o.MaxPixels > 0.0)
+        std::snprintf(more, sizeof(more),
+          ": give --max-size %d to reduce it on reading, or a larger --max-pixels",
+          std::max(16, fits));
+      else
+        std::snprintf(more, sizeof(more),
+          ".\nDrawing it takes about %.1f GB and %.1f GB are available: give --max-size %d to "
+          "reduce it on reading, or --max-pixels %.0f to draw it anyway",
+          DrawingPeakBytes(pixels) / 1e9, available / 1e9, std::max(16, fits), pixels);
+      why += size[0] > 0 ? more : "";
     }
     Fail(1, why.empty() ? "cannot read '" + path + "'" : why);
   }
@@ -435,7 +537,7 @@ int main(int argc, char* argv[])
   mallopt(M_TRIM_THRESHOLD, INT_MAX);
   const Options o = Parse(argc, argv);
   CheckOutputs(o);
-  auto photo = Read(o.Input);
+  auto photo = Read(o.Input, o);
   int dims[3];
   photo->GetDimensions(dims);
   if (dims[2] > 1)
@@ -451,29 +553,24 @@ int main(int argc, char* argv[])
 
   vtkNew<vtkAccentedPencilDrawing> drawing;
   drawing->SetInputData(photo);
-  auto number = [&](const char* name, double fallback)
-  {
-    auto it = o.Numbers.find(name);
-    return it == o.Numbers.end() ? fallback : it->second;
-  };
   drawing->SetUniform(o.Uniform);
   drawing->SetAttentionModel(o.Attention == "itti1998" ? 0 : 1);
   drawing->SetDetailMapping(o.Detail == "linear" ? 0 : 1);
-  drawing->SetFullDetailShare(number("--full-detail-share", drawing->GetFullDetailShare()));
-  drawing->SetOmittedShare(number("--omitted-share", drawing->GetOmittedShare()));
-  drawing->SetFaceWeight(number("--face-weight", drawing->GetFaceWeight()));
-  drawing->SetCenterPriorWeight(number("--center-weight", drawing->GetCenterPriorWeight()));
-  drawing->SetDepth(static_cast<int>(number("--depth", 3)));
-  drawing->SetStrokeLength(static_cast<int>(number("--stroke-length", 10)));
-  drawing->SetEdgeOffset(number("--edge-offset", 0.03));
-  drawing->SetEdgeNoiseThreshold(number("--edge-noise", 0.3));
-  drawing->SetEdgeLength(static_cast<int>(number("--edge-length", 6)));
-  drawing->SetSigmaFraction(number("--sigma-fraction", 1.0 / 12.0));
-  drawing->SetFieldSmoothing(number("--field-smoothing", 3));
-  drawing->SetContrastTop(number("--contrast-top", 1.5));
-  drawing->SetContrastBottom(number("--contrast-bottom", 0.5));
-  drawing->SetPaperStrength(number("--paper-strength", 0.15));
-  drawing->SetSeed(static_cast<int>(number("--seed", 1)));
+  drawing->SetFullDetailShare(o.FullDetailShare);
+  drawing->SetOmittedShare(o.OmittedShare);
+  drawing->SetFaceWeight(o.FaceWeight);
+  drawing->SetCenterPriorWeight(o.CenterWeight);
+  drawing->SetDepth(static_cast<int>(o.Depth));
+  drawing->SetStrokeLength(static_cast<int>(o.StrokeLength));
+  drawing->SetEdgeOffset(o.EdgeOffset);
+  drawing->SetEdgeNoiseThreshold(o.EdgeNoise);
+  drawing->SetEdgeLength(static_cast<int>(o.EdgeLength));
+  drawing->SetSigmaFraction(o.SigmaFraction);
+  drawing->SetFieldSmoothing(o.FieldSmoothing);
+  drawing->SetContrastTop(o.ContrastTop);
+  drawing->SetContrastBottom(o.ContrastBottom);
+  drawing->SetPaperStrength(o.PaperStrength);
+  drawing->SetSeed(static_cast<int>(o.Seed));
   drawing->SetLICAlgorithm(
     o.Exact ? vtkLineIntegralConvolution::PER_PIXEL : vtkLineIntegralConvolution::STREAMLINE_REUSE);
   if (o.HasFocus)
@@ -492,12 +589,12 @@ int main(int argc, char* argv[])
       origin[1] + spacing[1] * (dims[1] - 1 - o.Focus[1]), origin[2]);
     drawing->SetFocusRadius(o.Focus[2] * spacing[0]);
     drawing->SetFocusMode(o.FocusMode == "replace" ? 2 : 1);
-    drawing->SetFocusWeight(number("--focus-weight", 0.5));
+    drawing->SetFocusWeight(o.FocusWeight);
   }
   vtkSmartPointer<vtkImageData> paper;
   if (!o.Paper.empty())
   {
-    paper = Read(o.Paper);
+    paper = Read(o.Paper, o);
     drawing->SetInputData(1, paper);
   }
 

@@ -13,7 +13,7 @@ PACKAGES=(
   cmake ninja-build g++ pkg-config clang-format
   paraview paraview-dev python3-paraview python3-numpy python3-dev python3-mpi4py
   qtbase5-dev qttools5-dev libqt5svg5-dev libqt5opengl5-dev qtxmlpatterns5-dev-tools
-  libopencv-dev libopencv-contrib-dev opencv-data libgtest-dev libbenchmark-dev
+  libopencv-dev libopencv-contrib-dev opencv-data libgtest-dev libbenchmark-dev libcli11-dev
   libhdf5-dev libutfcpp-dev libdouble-conversion-dev libnetcdf-dev libgl2ps-dev libglew-dev
   libgdal-dev libavformat-dev libavcodec-dev libavutil-dev libswscale-dev libswresample-dev
   libtheora-dev libboost-dev libexpat1-dev liblz4-dev liblzma-dev libjpeg-dev libtiff-dev
