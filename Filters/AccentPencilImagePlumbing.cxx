@@ -10,9 +10,12 @@
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkStringArray.h"
+#include "vtkUnsignedCharArray.h"
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
@@ -668,6 +671,41 @@ ScopedThreadCount::~ScopedThreadCount()
   {
     cv::setNumThreads(this->Previous);
   }
+}
+
+void AddPencil(
+  vtkImageData* output, const cv::Mat& pencil, const int inputExtent[6], const int outputExtent[6])
+{
+  AddMap(output, "Pencil", pencil, inputExtent, outputExtent);
+  auto* grey = vtkFloatArray::SafeDownCast(output->GetPointData()->GetArray("Pencil"));
+  vtkNew<vtkUnsignedCharArray> rgb;
+  rgb->SetName("PencilRGB");
+  rgb->SetNumberOfComponents(3);
+  rgb->SetNumberOfTuples(grey->GetNumberOfTuples());
+  for (vtkIdType i = 0; i < grey->GetNumberOfTuples(); ++i)
+  {
+    const auto v = static_cast<unsigned char>(grey->GetValue(i) * 255.0 + 0.5);
+    rgb->SetTypedComponent(i, 0, v);
+    rgb->SetTypedComponent(i, 1, v);
+    rgb->SetTypedComponent(i, 2, v);
+  }
+  output->GetPointData()->AddArray(rgb);
+  output->GetPointData()->SetActiveScalars("PencilRGB");
+}
+
+void AddAttentionFieldData(vtkImageData* output, int faceCount, bool usedColor)
+{
+  if (faceCount >= 0)
+  {
+    vtkNew<vtkIntArray> faces;
+    faces->SetName("FaceCount");
+    faces->InsertNextValue(faceCount);
+    output->GetFieldData()->AddArray(faces);
+  }
+  vtkNew<vtkStringArray> channels;
+  channels->SetName("SaliencyChannels");
+  channels->InsertNextValue(usedColor ? "intensity color orientation" : "intensity orientation");
+  output->GetFieldData()->AddArray(channels);
 }
 
 } // namespace plumbing

@@ -218,6 +218,15 @@ void AddMap(vtkImageData* output, const char* name, const cv::Mat& map, const in
 /// A 2- or 3-component vector array as a CV_32FC2 field in index units of the plane.
 cv::Mat ArrayToField(vtkDataArray* array, vtkImageData* image);
 
+/// The drawing as "Pencil" (float, [0, 1]) and "PencilRGB" (3 x unsigned char, grey, the
+/// active scalars: what a PNG writer and ParaView's Map Scalars off show), as AddMap.
+void AddPencil(
+  vtkImageData* output, const cv::Mat& pencil, const int inputExtent[6], const int outputExtent[6]);
+
+/// The attention's field data: "FaceCount" (faces found; left out if < 0, no face cue)
+/// and "SaliencyChannels".
+void AddAttentionFieldData(vtkImageData* output, int faceCount, bool usedColor);
+
 /// Add a CV_32FC2 index-unit field as a 3-component world vector array `name` (the
 /// in-plane components scaled by the spacing, the normal one 0), cropped.
 void AddField(vtkImageData* output, const char* name, const cv::Mat& field, vtkImageData* input,

@@ -3,32 +3,55 @@
 
 #include "AccentPencilImagePlumbing.h"
 #include "AccentPencilSetMacros.h"
-#include "Core/Attention.h"
-#include "Core/DrawMap.h"
-#include "vtkDrawMap.h"
-#include "vtkGaborOrientationField.h"
-#include "vtkMultiResolutionImage.h"
-#include "vtkPencilComposite.h"
-#include "vtkPencilEdges.h"
-#include "vtkPencilStrokes.h"
-#include "vtkSaliencyMap.h"
+#include "Core/Drawing.h"
+#include "vtkPencilStageAlgorithm.h"
 
-#include "vtkCallbackCommand.h"
 #include "vtkDataArray.h"
-#include "vtkExecutive.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
-#include "vtkTrivialProducer.h"
 
-#include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <string>
-#include <vector>
 
+namespace core = accentpencil::core;
 namespace plumbing = accentpencil::plumbing;
+
+namespace
+{
+/// The core's parameters from the filter's (the focus's geometry is set per request).
+core::DrawingParameters MakeParameters(vtkAccentedPencilDrawing* self)
+{
+  core::DrawingParameters p;
+  p.Attention.Model = static_cast<core::AttentionModel>(self->GetAttentionModel());
+  p.Attention.FaceWeight = self->GetFaceWeight();
+  p.Attention.CenterWeight = self->GetCenterPriorWeight();
+  p.Detail.Mapping = static_cast<core::DetailMapping>(self->GetDetailMapping());
+  p.Detail.FullDetailShare = self->GetFullDetailShare();
+  p.Detail.OmittedShare = self->GetOmittedShare();
+  p.DrawMap.SigmaFraction = self->GetSigmaFraction();
+  p.Focus.Mode = static_cast<core::FocusMode>(self->GetFocusMode());
+  p.Focus.Weight = self->GetFocusWeight();
+  p.Uniform = self->GetUniform() != 0;
+  p.Depth = self->GetDepth();
+  p.FieldSmoothing = self->GetFieldSmoothing();
+  p.Contrast.ContrastTop = self->GetContrastTop();
+  p.Contrast.ContrastBottom = self->GetContrastBottom();
+  p.Edges.Offset = self->GetEdgeOffset();
+  p.Edges.NoiseThreshold = self->GetEdgeNoiseThreshold();
+  p.Edges.KernelHalfLength = self->GetEdgeLength();
+  p.Edges.Algorithm = static_cast<core::LICAlgorithm>(self->GetLICAlgorithm());
+  p.Strokes.KernelHalfLength = self->GetStrokeLength();
+  p.Strokes.Algorithm = static_cast<core::LICAlgorithm>(self->GetLICAlgorithm());
+  p.PaperStrength = self->GetPaperStrength();
+  p.Seed = static_cast<std::uint64_t>(self->GetSeed());
+  return p;
+}
+} // namespace
 
 vtkStandardNewMacro(vtkAccentedPencilDrawing);
 
@@ -49,14 +72,28 @@ accentPencilSetFiniteVector3Macro(vtkAccentedPencilDrawing, FocusPoint);
 
 vtkAccentedPencilDrawing::vtkAccentedPencilDrawing()
 {
-  const accentpencil::core::AttentionParameters attention;
-  const accentpencil::core::DetailParameters detail;
-  this->AttentionModel = static_cast<int>(attention.Model);
-  this->FaceWeight = attention.FaceWeight;
-  this->CenterPriorWeight = attention.CenterWeight;
-  this->DetailMapping = static_cast<int>(detail.Mapping);
-  this->FullDetailShare = detail.FullDetailShare;
-  this->OmittedShare = detail.OmittedShare;
+  const core::DrawingParameters d; // the one source of the defaults
+  this->AttentionModel = static_cast<int>(d.Attention.Model);
+  this->FaceWeight = d.Attention.FaceWeight;
+  this->CenterPriorWeight = d.Attention.CenterWeight;
+  this->DetailMapping = static_cast<int>(d.Detail.Mapping);
+  this->FullDetailShare = d.Detail.FullDetailShare;
+  this->OmittedShare = d.Detail.OmittedShare;
+  this->Depth = d.Depth;
+  this->StrokeLength = d.Strokes.KernelHalfLength;
+  this->EdgeOffset = d.Edges.Offset;
+  this->EdgeNoiseThreshold = d.Edges.NoiseThreshold;
+  this->EdgeLength = d.Edges.KernelHalfLength;
+  this->SigmaFraction = d.DrawMap.SigmaFraction;
+  this->FieldSmoothing = d.FieldSmoothing;
+  this->ContrastTop = d.Contrast.ContrastTop;
+  this->ContrastBottom = d.Contrast.ContrastBottom;
+  this->FocusMode = static_cast<int>(d.Focus.Mode);
+  this->FocusWeight = d.Focus.Weight;
+  this->PaperStrength = d.PaperStrength;
+  this->Seed = static_cast<int>(d.Seed);
+  this->Uniform = d.Uniform;
+  this->LICAlgorithm = static_cast<int>(d.Strokes.Algorithm);
   this->SetNumberOfInputPorts(2);
   this->SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
@@ -108,203 +145,135 @@ int vtkAccentedPencilDrawing::RequestData(
     }
     return begun == 0 ? 1 : 0;
   }
-
-  // The internal pipeline runs on a shallow copy of the whole input. Every stage that
-  // reads the photograph names its array: the active scalars change along the chain.
+  vtkImageData* input = request.Input;
   int association = -1;
   vtkDataArray* pixels = plumbing::FallBackToDefaultArray(
     this->GetInputArrayToProcess(0, inputVector, association), this->GetInputArrayInformation(0),
-    request.Input, vtkDataSetAttributes::SCALARS, nullptr, association);
+    input, vtkDataSetAttributes::SCALARS, nullptr, association);
   if (!plumbing::CheckInputArray(pixels, association, "image", { 1, 2, 3, 4 }, error))
   {
     vtkErrorMacro("Cannot draw: " << error << ".");
     return 0;
   }
-  vtkNew<vtkImageData> photo;
-  photo->ShallowCopy(request.Input);
-  std::string pixelsName = pixels->GetName() ? pixels->GetName() : "";
-  if (pixelsName.empty())
+  // The photograph is read once (and warned about once) for every step.
+  plumbing::PixelReading reading;
+  const cv::Mat photo = plumbing::ImageOf(pixels, input, reading, error);
+  if (photo.empty())
   {
-    pixelsName = "Photograph";
-    vtkSmartPointer<vtkDataArray> named;
-    named.TakeReference(pixels->NewInstance());
-    named->ShallowCopy(pixels);
-    named->SetName(pixelsName.c_str());
-    photo->GetPointData()->AddArray(named);
+    vtkErrorMacro("Cannot draw: " << error << ".");
+    return 0;
   }
-  vtkNew<vtkTrivialProducer> source;
-  source->SetOutput(photo);
-
-  vtkNew<vtkSaliencyMap> saliency;
-  saliency->SetInputConnection(source->GetOutputPort());
-  saliency->SetModel(this->AttentionModel);
-  if (this->AttentionModel == vtkSaliencyMap::ITTI_1998)
+  if (!reading.Warning().empty())
   {
-    saliency->SetNormalizationToGlobal1998(); // the paper's model exactly
+    vtkWarningMacro(<< reading.Warning());
   }
-  saliency->SetFaceWeight(this->FaceWeight);
-  saliency->SetCenterPriorWeight(this->CenterPriorWeight);
-  saliency->SetInputArrayToProcess(
-    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, pixelsName.c_str());
-  vtkNew<vtkDrawMap> drawMap;
-  drawMap->SetInputConnection(saliency->GetOutputPort());
-  drawMap->SetSigmaFraction(this->SigmaFraction);
-  drawMap->SetUniform(this->Uniform);
-  drawMap->SetDetailMapping(this->DetailMapping);
-  drawMap->SetFullDetailShare(this->FullDetailShare);
-  drawMap->SetOmittedShare(this->OmittedShare);
-  drawMap->SetFocusMode(this->FocusMode);
-  drawMap->SetFocusPoint(this->FocusPoint);
-  drawMap->SetFocusRadius(this->FocusRadius);
-  drawMap->SetFocusWeight(this->FocusWeight);
-  drawMap->SetFocusMaskArrayName(this->FocusMaskArrayName);
-  vtkNew<vtkGaborOrientationField> field;
-  field->SetInputConnection(drawMap->GetOutputPort());
-  field->SetInputArrayToProcess(
-    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, pixelsName.c_str());
-  field->SetDepth(this->Depth);
-  // Uniform is Mao et al. 2001 as published, the baseline the accentuation is judged
-  // against: the paper's field (no smoothing) and the photo's contrast at every layer.
-  const bool published = this->Uniform != 0;
-  field->SetSmoothing(published ? 0.0 : this->FieldSmoothing);
-  vtkNew<vtkMultiResolutionImage> multiResolution;
-  multiResolution->SetInputConnection(field->GetOutputPort());
-  multiResolution->SetInputArrayToProcess(
-    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, pixelsName.c_str());
-  multiResolution->SetDepth(this->Depth);
-  multiResolution->SetContrastTop(published ? 1.0 : this->ContrastTop);
-  multiResolution->SetContrastBottom(published ? 1.0 : this->ContrastBottom);
-  vtkNew<vtkPencilEdges> edges;
-  edges->SetInputConnection(multiResolution->GetOutputPort());
-  edges->SetOffset(this->EdgeOffset);
-  edges->SetNoiseThreshold(this->EdgeNoiseThreshold);
-  edges->SetKernelHalfLength(this->EdgeLength);
-  edges->SetAlgorithm(this->LICAlgorithm);
-  vtkNew<vtkPencilStrokes> strokes;
-  strokes->SetInputConnection(edges->GetOutputPort());
-  strokes->SetInputArrayToProcess(
-    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, pixelsName.c_str());
-  strokes->SetDepth(this->Depth);
-  strokes->SetContrastTop(published ? 1.0 : this->ContrastTop);
-  strokes->SetContrastBottom(published ? 1.0 : this->ContrastBottom);
-  strokes->SetKernelHalfLength(this->StrokeLength);
-  strokes->SetSeed(this->Seed);
-  strokes->SetAlgorithm(this->LICAlgorithm);
-  vtkNew<vtkPencilComposite> composite;
-  composite->SetInputConnection(strokes->GetOutputPort());
-  composite->SetPaperStrength(this->PaperStrength);
-  composite->SetSeed(this->Seed);
-  vtkNew<vtkTrivialProducer> paperSource;
-  if (vtkImageData* paper = vtkImageData::GetData(inputVector[1]))
+  cv::Mat paperTile;
+  if (vtkImageData* texture = vtkImageData::GetData(inputVector[1]))
   {
-    paperSource->SetOutput(paper);
-    composite->SetInputConnection(1, paperSource->GetOutputPort());
-  }
-
-  // Each stage's progress is a share of ours; errors surface as ours.
-  vtkAlgorithm* stages[] = { saliency, drawMap, field, multiResolution, edges, strokes, composite };
-  const double shares[] = { 0.1, 0.02, 0.2, 0.03, 0.2, 0.4, 0.05 };
-  // What a user reads beside the progress bar (ParaView shows the progress text).
-  const char* labels[] = { "Pencil drawing: saliency map", "Pencil drawing: Draw Map",
-    "Pencil drawing: orientation field", "Pencil drawing: multi-resolution image",
-    "Pencil drawing: edges", "Pencil drawing: strokes", "Pencil drawing: composite" };
-  struct Relay
-  {
-    vtkAccentedPencilDrawing* Self;
-    double Start, Share;
-    const char* Label;
-  };
-  std::vector<Relay> relays;
-  relays.reserve(7);
-  double start = 0.0;
-  std::vector<vtkSmartPointer<vtkCallbackCommand>> callbacks;
-  for (int s = 0; s < 7; ++s)
-  {
-    relays.push_back({ this, start, shares[s], labels[s] });
-    start += shares[s];
-    auto cb = vtkSmartPointer<vtkCallbackCommand>::New();
-    cb->SetClientData(&relays.back());
-    cb->SetCallback(
-      [](vtkObject* caller, unsigned long, void* client, void*)
-      {
-        auto* relay = static_cast<Relay*>(client);
-        auto* stage = static_cast<vtkAlgorithm*>(caller);
-        relay->Self->SetProgressText(relay->Label);
-        relay->Self->UpdateProgress(relay->Start + relay->Share * stage->GetProgress());
-        // After our own progress event, so an abort asked in answer to it (ParaView's
-        // Abort, a script's observer) stops the running stage at once.
-        if (relay->Self->GetAbortExecute())
-        {
-          stage->SetAbortExecute(1);
-        }
-      });
-    stages[s]->AddObserver(vtkCommand::ProgressEvent, cb);
-    callbacks.push_back(cb);
-  }
-  // A stage's error and warnings become ours, in its own words: observers of the drawing
-  // (ParaView's Output Messages, a script) hear what went wrong, not only that something
-  // did, and a warning several stages give (about the photograph) is given once.
-  struct Heard
-  {
-    std::string FirstError;
-    std::vector<std::string> Warnings;
-  } heard;
-  auto onMessage = vtkSmartPointer<vtkCallbackCommand>::New();
-  onMessage->SetClientData(&heard);
-  onMessage->SetCallback(
-    [](vtkObject*, unsigned long event, void* client, void* message)
+    vtkDataArray* scalars = texture->GetPointData()->GetScalars();
+    int dims[3];
+    texture->GetDimensions(dims);
+    plumbing::PixelReading ignored; // the tile is rescaled: any range will do
+    paperTile =
+      scalars && dims[2] == 1 ? plumbing::ImageOf(scalars, texture, ignored, error) : cv::Mat();
+    if (paperTile.empty())
     {
-      if (!message)
-      {
-        return;
-      }
-      // "ERROR: In <file>, line <n>\n<class> (<address>): <what>": keep <what>.
-      std::string text = static_cast<const char*>(message);
-      const size_t at = text.find("): ");
-      text = at == std::string::npos ? text : text.substr(at + 3);
-      while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
-      {
-        text.pop_back();
-      }
-      auto* to = static_cast<Heard*>(client);
-      if (event == vtkCommand::ErrorEvent && to->FirstError.empty())
-      {
-        to->FirstError = text;
-      }
-      else if (event == vtkCommand::WarningEvent &&
-        std::find(to->Warnings.begin(), to->Warnings.end(), text) == to->Warnings.end())
-      {
-        to->Warnings.push_back(text);
-      }
-    });
-  for (vtkAlgorithm* stage : stages)
-  {
-    for (vtkObject* speaker :
-      { static_cast<vtkObject*>(stage), static_cast<vtkObject*>(stage->GetExecutive()) })
-    {
-      speaker->AddObserver(vtkCommand::ErrorEvent, onMessage);
-      speaker->AddObserver(vtkCommand::WarningEvent, onMessage);
+      vtkErrorMacro("Cannot draw: Cannot use the paper texture (port 1): "
+        << (!scalars         ? std::string("it has no active scalars")
+               : dims[2] > 1 ? std::string("it is a 3D volume, not an image")
+                             : error)
+        << ".");
+      return 0;
     }
   }
-  composite->Update();
-  this->SetProgressText(nullptr);
-  for (const std::string& warning : heard.Warnings)
+
+  core::DrawingParameters p = MakeParameters(this);
+  p.Attention.Faces.RowsFromBottom = true; // the plane's second axis points up
+  if (p.Focus.Mode != core::FocusMode::None)
   {
-    vtkWarningMacro(<< warning);
+    // The focus point and radius in index units of the plane.
+    const double* origin = input->GetOrigin();
+    const double* spacing = input->GetSpacing();
+    const int a = request.Plane.Axes[0], b = request.Plane.Axes[1];
+    p.Focus.X = (this->FocusPoint[a] - origin[a]) / spacing[a] - request.InputExtent[2 * a];
+    p.Focus.Y = (this->FocusPoint[b] - origin[b]) / spacing[b] - request.InputExtent[2 * b];
+    p.Focus.Radius = this->FocusRadius / std::sqrt(std::abs(spacing[a] * spacing[b]));
+    if (this->FocusMaskArrayName && *this->FocusMaskArrayName)
+    {
+      vtkDataArray* mask = input->GetPointData()->GetArray(this->FocusMaskArrayName);
+      if (!mask)
+      {
+        vtkErrorMacro(
+          "Cannot draw: no point array '" << this->FocusMaskArrayName << "' for the focus mask.");
+        return 0;
+      }
+      p.Focus.Mask = plumbing::ArrayToMap(mask, request.Width, request.Height);
+    }
+    if (p.Focus.Radius <= 0.0 && p.Focus.Mask.empty())
+    {
+      vtkWarningMacro("FocusMode is on but there is no focus: set FocusRadius > 0 or "
+                      "FocusMaskArrayName; using the attention alone.");
+    }
+  }
+
+  // ParaView shows the progress text beside its bar: a user reads which step runs.
+  std::string current;
+  const core::DrawingResult drawn = core::DrawPencil(photo, paperTile, p,
+    [this, &current](const char* step, double fraction)
+    {
+      if (current != step)
+      {
+        current = step;
+        this->SetProgressText(("Pencil drawing: " + current).c_str());
+      }
+      this->UpdateProgress(fraction);
+      return !this->GetAbortExecute();
+    });
+  this->SetProgressText(nullptr);
+  for (const std::string& warning : drawn.Attention.Warnings)
+  {
+    vtkWarningMacro(<< "Saliency: " << warning << ".");
   }
   if (this->GetAbortExecute())
   {
     return plumbing::EndAborted(this, request.Output);
   }
-  vtkImageData* drawing = composite->GetOutput();
-  if (!drawing || !drawing->GetPointData()->GetArray("PencilRGB"))
+  if (drawn.Pencil.empty())
   {
-    vtkErrorMacro(
-      "Cannot draw: " << (heard.FirstError.empty() ? "a stage failed" : heard.FirstError));
+    vtkErrorMacro("Cannot draw: " << (drawn.Error.empty() ? "a step failed" : drawn.Error) << ".");
     return 0;
   }
-  plumbing::PassImageData(drawing, request.Output);
-  request.Output->GetPointData()->SetActiveScalars("PencilRGB");
+
+  // Every intermediate, then the drawing, cropped to the requested extent.
+  vtkImageData* output = request.Output;
+  const int* inExt = request.InputExtent;
+  const int* outExt = request.OutputExtent;
+  const core::AttentionResult& attention = drawn.Attention;
+  plumbing::AddMap(output, "Saliency", attention.Attention, inExt, outExt);
+  if (p.Attention.Model == core::AttentionModel::IttiWithCues)
+  {
+    plumbing::AddMap(output, "IttiSaliency", attention.Itti.Saliency, inExt, outExt);
+    if (!attention.Faces.empty())
+    {
+      plumbing::AddMap(output, "FaceAttention", attention.Faces, inExt, outExt);
+    }
+    if (!attention.CenterPrior.empty())
+    {
+      plumbing::AddMap(output, "CenterPrior", attention.CenterPrior, inExt, outExt);
+    }
+  }
+  plumbing::AddAttentionFieldData(output,
+    p.Attention.Model == core::AttentionModel::IttiWithCues
+      ? static_cast<int>(attention.Detections.size())
+      : -1,
+    attention.Itti.UsedColor);
+  plumbing::AddMap(output, "DrawMap", drawn.DrawMap, inExt, outExt);
+  plumbing::AddField(output, "Orientation", drawn.Field, input, outExt);
+  plumbing::AddMap(output, "MultiResolution", drawn.MultiResolution, inExt, outExt);
+  plumbing::AddMap(output, "Edges", drawn.Edges, inExt, outExt);
+  plumbing::AddMap(output, "Strokes", drawn.Strokes, inExt, outExt);
+  plumbing::AddPencil(output, drawn.Pencil, inExt, outExt);
+  vtkPencilStageAlgorithm::MarkStageOutputs(input, output);
   return 1;
 }
 

@@ -14,6 +14,13 @@
  *
  * Input: a 2D photograph (RGB(A) or grey, any scalar type), its active scalars or the
  * array chosen with SetInputArrayToProcess(0, ...). Optional port 1: a paper texture.
+ * What white is depends on the scalar type: 255 for unsigned char, 65535 for unsigned
+ * short (a dark 16-bit photo stays dark); for integers wider than 16 bits (numpy's
+ * default int64, VTK's int) the smallest of 255, 65535 and the type's maximum that holds
+ * every value, so an 8-bit photo kept in int64 draws as itself; 1 for float and double,
+ * with a warning when the values go far above 1 (a 0..255 photo in float). NaN pixels
+ * are taken as 0, with a warning. Every floating-point Set... refuses NaN (an error; the
+ * old value stays) and clamps other values to its documented range.
  */
 #ifndef vtkAccentedPencilDrawing_h
 #define vtkAccentedPencilDrawing_h
@@ -164,31 +171,31 @@ protected:
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  // Defaults from the core's parameter structs, set in the constructor.
+  // Defaults from core::DrawingParameters, set in the constructor.
   int AttentionModel;
   int DetailMapping;
   double FullDetailShare;
   double OmittedShare;
   double FaceWeight;
   double CenterPriorWeight;
-  int Depth = 3;
-  int StrokeLength = 10;
-  double EdgeOffset = 0.03;
-  double EdgeNoiseThreshold = 0.3;
-  int EdgeLength = 6;
-  double SigmaFraction = 1.0 / 12.0;
-  double FieldSmoothing = 3.0;
-  double ContrastTop = 1.5;
-  double ContrastBottom = 0.5;
-  int FocusMode = 0;
+  int Depth;
+  int StrokeLength;
+  double EdgeOffset;
+  double EdgeNoiseThreshold;
+  int EdgeLength;
+  double SigmaFraction;
+  double FieldSmoothing;
+  double ContrastTop;
+  double ContrastBottom;
+  int FocusMode;
   double FocusPoint[3] = { 0.0, 0.0, 0.0 };
   double FocusRadius = 0.0;
-  double FocusWeight = 0.5;
+  double FocusWeight;
   char* FocusMaskArrayName = nullptr;
-  double PaperStrength = 0.15;
-  int Seed = 1;
-  vtkTypeBool Uniform = 0;
-  int LICAlgorithm = 1;
+  double PaperStrength;
+  int Seed;
+  vtkTypeBool Uniform;
+  int LICAlgorithm;
 
 private:
   vtkAccentedPencilDrawing(const vtkAccentedPencilDrawing&) = delete;

@@ -3,7 +3,7 @@
 
 #include "AccentPencilImagePlumbing.h"
 #include "AccentPencilSetMacros.h"
-#include "Core/DrawMap.h"
+#include "Core/Drawing.h"
 
 #include "vtkDataArray.h"
 #include "vtkDataSetAttributes.h"
@@ -61,22 +61,20 @@ bool vtkDrawMap::ExecuteStage(vtkInformationVector** inputVector, vtkImageData* 
   int width = 0, height = 0;
   plumbing::ImageSize(input, width, height);
   const plumbing::ImagePlane plane = plumbing::PlaneOf(input);
-  cv::Mat saliency = plumbing::ArrayToMap(saliencyArray, width, height);
+  const cv::Mat saliency = plumbing::ArrayToMap(saliencyArray, width, height);
 
+  core::FocusParameters focus;
+  focus.Mode = static_cast<core::FocusMode>(this->FocusMode);
+  focus.Weight = this->FocusWeight;
   if (this->FocusMode != NO_FOCUS)
   {
-    cv::Mat focus;
-    if (this->FocusRadius > 0.0)
-    {
-      // The focus point and radius in index units of the plane.
-      const double* origin = input->GetOrigin();
-      const double* spacing = input->GetSpacing();
-      const int a = plane.Axes[0], b = plane.Axes[1];
-      const double cx = (this->FocusPoint[a] - origin[a]) / spacing[a] - inExt[2 * a];
-      const double cy = (this->FocusPoint[b] - origin[b]) / spacing[b] - inExt[2 * b];
-      const double r = this->FocusRadius / std::sqrt(std::abs(spacing[a] * spacing[b]));
-      focus = core::FocusSpot(saliency.size(), cx, cy, r);
-    }
+    // The focus point and radius in index units of the plane.
+    const double* origin = input->GetOrigin();
+    const double* spacing = input->GetSpacing();
+    const int a = plane.Axes[0], b = plane.Axes[1];
+    focus.X = (this->FocusPoint[a] - origin[a]) / spacing[a] - inExt[2 * a];
+    focus.Y = (this->FocusPoint[b] - origin[b]) / spacing[b] - inExt[2 * b];
+    focus.Radius = this->FocusRadius / std::sqrt(std::abs(spacing[a] * spacing[b]));
     if (this->FocusMaskArrayName && *this->FocusMaskArrayName)
     {
       vtkDataArray* mask = input->GetPointData()->GetArray(this->FocusMaskArrayName);
@@ -86,25 +84,9 @@ bool vtkDrawMap::ExecuteStage(vtkInformationVector** inputVector, vtkImageData* 
                                                                     << "' for the focus mask.");
         return false;
       }
-      cv::Mat m = plumbing::ArrayToMap(mask, width, height);
-      cv::min(cv::max(m, 0.0), 1.0, m);
-      focus = focus.empty() ? m : cv::max(focus, m);
-    }
-    if (focus.empty())
-    {
-      vtkWarningMacro("FocusMode is on but there is no focus: set FocusRadius > 0 or "
-                      "FocusMaskArrayName; using the saliency alone.");
-    }
-    else if (this->FocusMode == REPLACE)
-    {
-      saliency = focus;
-    }
-    else
-    {
-      saliency = (1.0 - this->FocusWeight) * saliency + this->FocusWeight * focus;
+      focus.Mask = plumbing::ArrayToMap(mask, width, height);
     }
   }
-
   core::DrawMapParameters p;
   p.Exponent = this->Exponent;
   p.SigmaFraction = this->SigmaFraction;
@@ -112,11 +94,16 @@ bool vtkDrawMap::ExecuteStage(vtkInformationVector** inputVector, vtkImageData* 
   detail.Mapping = static_cast<core::DetailMapping>(this->DetailMapping);
   detail.FullDetailShare = this->FullDetailShare;
   detail.OmittedShare = this->OmittedShare;
+  std::string warning;
+  const cv::Mat level =
+    core::FocusedDrawMap(saliency, focus, p, detail, this->Uniform != 0, &warning);
+  if (!warning.empty())
+  {
+    vtkWarningMacro("FocusMode is on but there is no focus: set FocusRadius > 0 or "
+                    "FocusMaskArrayName; using the saliency alone.");
+  }
   const char* name = this->OutputArrayName ? this->OutputArrayName : "DrawMap";
-  plumbing::AddMap(output, name,
-    this->Uniform ? cv::Mat(saliency.size(), CV_32F, cv::Scalar(1.0))
-                  : core::DetailLevel(core::ComputeDrawMap(saliency, p), detail),
-    inExt, outExt);
+  plumbing::AddMap(output, name, level, inExt, outExt);
   output->GetPointData()->SetActiveScalars(name);
   return true;
 }

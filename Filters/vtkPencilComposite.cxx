@@ -3,7 +3,7 @@
 
 #include "AccentPencilImagePlumbing.h"
 #include "AccentPencilSetMacros.h"
-#include "Core/Pencil.h"
+#include "Core/Drawing.h"
 
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
@@ -59,17 +59,13 @@ bool vtkPencilComposite::ExecuteStage(vtkInformationVector** inputVector, vtkIma
     plumbing::PixelReading reading; // the tile is normalized below: any range will do
     std::string error;
     cv::Mat tile = scalars ? plumbing::ImageOf(scalars, texture, reading, error) : cv::Mat();
-    const int tw = tile.cols, th = tile.rows;
     if (tile.empty())
     {
       vtkErrorMacro("Cannot use the paper texture (port 1): "
         << (scalars ? error : std::string("it has no active scalars")) << ".");
       return false;
     }
-    tile = core::Grey(tile);
-    cv::normalize(tile, tile, 0.0, 1.0, cv::NORM_MINMAX);
-    cv::repeat(tile, (h + th - 1) / th, (w + tw - 1) / tw, paper);
-    paper = paper(cv::Rect(0, 0, w, h)).clone();
+    paper = core::TiledPaper(tile, cv::Size(w, h));
   }
   else
   {
@@ -77,21 +73,7 @@ bool vtkPencilComposite::ExecuteStage(vtkInformationVector** inputVector, vtkIma
   }
   const cv::Mat pencil = core::PencilComposite(plumbing::ArrayToMap(edges, w, h),
     plumbing::ArrayToMap(strokes, w, h), paper, this->PaperStrength);
-  plumbing::AddMap(output, "Pencil", pencil, inExt, outExt);
-  vtkDataArray* grey = output->GetPointData()->GetArray("Pencil");
-  vtkNew<vtkUnsignedCharArray> rgb;
-  rgb->SetName("PencilRGB");
-  rgb->SetNumberOfComponents(3);
-  rgb->SetNumberOfTuples(grey->GetNumberOfTuples());
-  for (vtkIdType i = 0; i < grey->GetNumberOfTuples(); ++i)
-  {
-    const auto v = static_cast<unsigned char>(grey->GetComponent(i, 0) * 255.0 + 0.5);
-    rgb->SetTypedComponent(i, 0, v);
-    rgb->SetTypedComponent(i, 1, v);
-    rgb->SetTypedComponent(i, 2, v);
-  }
-  output->GetPointData()->AddArray(rgb);
-  output->GetPointData()->SetActiveScalars("PencilRGB");
+  plumbing::AddPencil(output, pencil, inExt, outExt);
   return true;
 }
 

@@ -67,22 +67,28 @@ int vtkPencilStageAlgorithm::RequestData(
   }
   if (ok)
   {
-    // Mark what this stage added: the output arrays with a name the input has not (a
-    // piece's passed arrays are copies, so pointers would not tell).
-    vtkPointData* in = request.Input->GetPointData();
-    vtkPointData* out = request.Output->GetPointData();
-    for (int a = 0; a < out->GetNumberOfArrays(); ++a)
-    {
-      vtkAbstractArray* array = out->GetAbstractArray(a);
-      const char* name = array ? array->GetName() : nullptr;
-      if (name && !in->GetAbstractArray(name))
-      {
-        array->GetInformation()->Set(vtkPencilStageAlgorithm::STAGE_OUTPUT(), 1);
-      }
-    }
+    MarkStageOutputs(request.Input, request.Output);
   }
   this->UpdateProgress(1.0);
   return ok ? 1 : 0;
+}
+
+//------------------------------------------------------------------------------
+void vtkPencilStageAlgorithm::MarkStageOutputs(vtkImageData* input, vtkImageData* output)
+{
+  // The output arrays with a name the input has not (a piece's passed arrays are copies,
+  // so pointers would not tell).
+  vtkPointData* in = input->GetPointData();
+  vtkPointData* out = output->GetPointData();
+  for (int a = 0; a < out->GetNumberOfArrays(); ++a)
+  {
+    vtkAbstractArray* array = out->GetAbstractArray(a);
+    const char* name = array ? array->GetName() : nullptr;
+    if (name && !in->GetAbstractArray(name))
+    {
+      array->GetInformation()->Set(vtkPencilStageAlgorithm::STAGE_OUTPUT(), 1);
+    }
+  }
 }
 
 //------------------------------------------------------------------------------

@@ -9,6 +9,10 @@
  * extent and hands each requested piece its part of the result. This class does that
  * once: RequestInformation, RequestUpdateExtent, and the array look-up with a clear
  * error. Subclasses implement ExecuteStage.
+ *
+ * A stage that reads the photograph reads its values as vtkAccentedPencilDrawing
+ * documents (white by scalar type; wider integers by their range; float as 0..1), and
+ * its floating-point setters refuse NaN.
  */
 #ifndef vtkPencilStageAlgorithm_h
 #define vtkPencilStageAlgorithm_h
@@ -19,6 +23,7 @@
 #include <string> // for Warn
 
 class vtkDataArray;
+class vtkImageData;
 class vtkInformationIntegerKey;
 
 class ACCENTPENCILFILTERS_EXPORT vtkPencilStageAlgorithm : public vtkImageAlgorithm
@@ -34,6 +39,9 @@ public:
    * the active scalars, so that it shows on Apply).
    */
   static vtkInformationIntegerKey* STAGE_OUTPUT();
+
+  /// Set STAGE_OUTPUT on every point array of `output` whose name `input` has not.
+  static void MarkStageOutputs(vtkImageData* input, vtkImageData* output);
 
 protected:
   vtkPencilStageAlgorithm();

@@ -134,10 +134,6 @@ bool vtkSaliencyMap::ExecuteStage(vtkInformationVector** inputVector, vtkImageDa
     {
       plumbing::AddMap(output, "CenterPrior", attended.CenterPrior, inExt, outExt);
     }
-    vtkNew<vtkIntArray> faceCount;
-    faceCount->SetName("FaceCount");
-    faceCount->InsertNextValue(static_cast<int>(attended.Detections.size()));
-    output->GetFieldData()->AddArray(faceCount);
   }
   output->GetPointData()->SetActiveScalars(name);
   if (this->ConspicuityMaps)
@@ -146,11 +142,9 @@ bool vtkSaliencyMap::ExecuteStage(vtkInformationVector** inputVector, vtkImageDa
     plumbing::AddMap(output, "ColorConspicuity", result.Color, inExt, outExt);
     plumbing::AddMap(output, "OrientationConspicuity", result.Orientation, inExt, outExt);
   }
-  vtkNew<vtkStringArray> channels;
-  channels->SetName("SaliencyChannels");
-  channels->InsertNextValue(
-    result.UsedColor ? "intensity color orientation" : "intensity orientation");
-  output->GetFieldData()->AddArray(channels);
+  plumbing::AddAttentionFieldData(output,
+    this->Model == ITTI_WITH_CUES ? static_cast<int>(attended.Detections.size()) : -1,
+    result.UsedColor);
   return true;
 }
 

@@ -3,6 +3,7 @@
 add_library(AccentPencilCore STATIC
   ContrastEnhancement.cxx
   DrawMap.cxx
+  Drawing.cxx
   LineIntegralConvolution.cxx
   Noise.cxx
   Pencil.cxx

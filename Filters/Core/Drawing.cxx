@@ -1,0 +1,149 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "Drawing.h"
+
+#include <opencv2/imgproc.hpp>
+
+namespace accentpencil
+{
+namespace core
+{
+
+cv::Mat FocusedDrawMap(const cv::Mat& attention, const FocusParameters& focus,
+  const DrawMapParameters& drawMap, const DetailParameters& detail, bool uniform,
+  std::string* warning)
+{
+  if (uniform)
+  {
+    return cv::Mat(attention.size(), CV_32F, cv::Scalar(1.0));
+  }
+  cv::Mat saliency = attention;
+  if (focus.Mode != FocusMode::None)
+  {
+    cv::Mat spot;
+    if (focus.Radius > 0.0)
+    {
+      spot = FocusSpot(attention.size(), focus.X, focus.Y, focus.Radius);
+    }
+    if (!focus.Mask.empty())
+    {
+      cv::Mat mask;
+      cv::min(cv::max(focus.Mask, 0.0), 1.0, mask);
+      spot = spot.empty() ? mask : cv::max(spot, mask);
+    }
+    if (spot.empty())
+    {
+      if (warning)
+      {
+        *warning = "a focus mode is on but there is no focus (no radius and no mask); using "
+                   "the attention alone";
+      }
+    }
+    else if (focus.Mode == FocusMode::Replace)
+    {
+      saliency = spot;
+    }
+    else
+    {
+      saliency = (1.0 - focus.Weight) * attention + focus.Weight * spot;
+    }
+  }
+  return DetailLevel(ComputeDrawMap(saliency, drawMap), detail);
+}
+
+cv::Mat TiledPaper(const cv::Mat& tile, const cv::Size& size)
+{
+  cv::Mat grey = Grey(tile);
+  cv::normalize(grey, grey, 0.0, 1.0, cv::NORM_MINMAX);
+  cv::Mat paper;
+  cv::repeat(grey, (size.height + grey.rows - 1) / grey.rows,
+    (size.width + grey.cols - 1) / grey.cols, paper);
+  return paper(cv::Rect(0, 0, size.width, size.height)).clone();
+}
+
+DrawingResult DrawPencil(const cv::Mat& photo, const cv::Mat& paperTile,
+  const DrawingParameters& parameters, const DrawingProgress& progress)
+{
+  // Each step's share of the whole (measured at 962 x 642), for the progress bar.
+  struct Step
+  {
+    const char* Name;
+    double Start, Share;
+  };
+  const Step attentionStep{ "saliency map", 0.0, 0.1 }, drawMapStep{ "Draw Map", 0.1, 0.02 },
+    fieldStep{ "orientation field", 0.12, 0.2 },
+    multiResolutionStep{ "multi-resolution image", 0.32, 0.03 }, edgesStep{ "edges", 0.35, 0.2 },
+    strokesStep{ "strokes", 0.55, 0.4 }, compositeStep{ "composite", 0.95, 0.05 };
+  DrawingResult result;
+  auto report = [&](const Step& step, double fraction)
+  {
+    if (result.Stopped || !progress)
+    {
+      return !result.Stopped;
+    }
+    result.Stopped = !progress(step.Name, step.Start + step.Share * fraction);
+    return !result.Stopped;
+  };
+  auto within = [&](const Step& step) { return [&](double f) { return report(step, f); }; };
+
+  const DrawingParameters& p = parameters;
+  const bool published = p.Uniform;
+  if (!report(attentionStep, 0.0))
+    return result;
+  AttentionParameters attention = p.Attention;
+  if (attention.Model == AttentionModel::Itti1998)
+  {
+    attention.Saliency.Normalization = SaliencyNormalization::Global1998; // the paper's
+  }
+  result.Attention = ComputeAttention(photo, attention);
+  if (!report(attentionStep, 1.0) || !report(drawMapStep, 0.0))
+    return result;
+  result.DrawMap =
+    FocusedDrawMap(result.Attention.Attention, p.Focus, p.DrawMap, p.Detail, p.Uniform, nullptr);
+  if (!report(drawMapStep, 1.0) || !report(fieldStep, 0.0))
+    return result;
+
+  const cv::Mat grey = Grey(photo); // once, for the field and the pyramid
+  result.Field = AccentedOrientationField(
+    grey, result.DrawMap, p.Depth, p.Gabor, published ? 0.0 : p.FieldSmoothing);
+  if (!report(fieldStep, 1.0) || !report(multiResolutionStep, 0.0))
+    return result;
+  MultiResolutionParameters contrast = p.Contrast;
+  contrast.Depth = p.Depth;
+  if (published)
+  {
+    contrast.ContrastTop = contrast.ContrastBottom = 1.0;
+  }
+  const std::vector<cv::Mat> pyramid = MultiContrastPyramid(grey, contrast); // once
+  result.MultiResolution = MultiResolutionImage(pyramid, result.DrawMap);
+  if (!report(multiResolutionStep, 1.0))
+    return result;
+
+  result.Edges = PencilEdges(result.MultiResolution, result.Field, p.Edges, within(edgesStep));
+  if (result.Edges.empty())
+  {
+    result.Error = result.Stopped ? "" : "the edges' LIC rejected its arguments";
+    return result;
+  }
+  if (!report(edgesStep, 1.0))
+    return result;
+  StrokeParameters strokes = p.Strokes;
+  strokes.Depth = p.Depth;
+  strokes.Seed = p.Seed;
+  result.Strokes =
+    PencilStrokes(pyramid, result.Field, result.DrawMap, strokes, nullptr, within(strokesStep));
+  if (result.Strokes.empty())
+  {
+    result.Error = result.Stopped ? "" : "the strokes' LIC rejected its arguments";
+    return result;
+  }
+  if (!report(strokesStep, 1.0) || !report(compositeStep, 0.0))
+    return result;
+  const cv::Mat paper =
+    paperTile.empty() ? ProceduralPaper(photo.size(), p.Seed) : TiledPaper(paperTile, photo.size());
+  result.Pencil = PencilComposite(result.Edges, result.Strokes, paper, p.PaperStrength);
+  report(compositeStep, 1.0);
+  return result;
+}
+
+} // namespace core
+} // namespace accentpencil

@@ -1,0 +1,119 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file Drawing.h
+ * @brief The whole accentuated pencil drawing (Hata, Toyoura & Mao 2012) as one core
+ * call, every intermediate computed once, and the two steps the stage adapters share
+ * with it: the focus-blended Draw Map and the tiled paper.
+ *
+ * The steps, each in the core function named (the VTK stage in brackets):
+ *  1. attention: ComputeAttention (vtkSaliencyMap);
+ *  2. Draw Map and level of detail, with a user focus: FocusedDrawMap (vtkDrawMap);
+ *  3. the multi-contrast pyramid: MultiContrastPyramid, once, for steps 4 and 7;
+ *  4. the multi-resolution image: MultiResolutionImage (vtkMultiResolutionImage);
+ *  5. the orientation field: AccentedOrientationField (vtkGaborOrientationField);
+ *  6. edges: PencilEdges (vtkPencilEdges);
+ *  7. strokes: PencilStrokes (vtkPencilStrokes);
+ *  8. paper and composite: TiledPaper or ProceduralPaper, PencilComposite
+ *     (vtkPencilComposite).
+ * The grey image is made once, for steps 3 and 5. Images are in the caller's row order
+ * (the VTK adapters pass row 0 = the bottom of the picture; see FaceParameters).
+ */
+#ifndef accentpencil_core_Drawing_h
+#define accentpencil_core_Drawing_h
+
+#include "Attention.h"
+#include "DrawMap.h"
+#include "Pencil.h"
+
+#include <opencv2/core.hpp>
+
+#include <cstdint>
+#include <functional>
+#include <string>
+
+namespace accentpencil
+{
+namespace core
+{
+
+/// How a user focus joins the attention before the Draw Map is formed.
+enum class FocusMode
+{
+  None = 0,   ///< the attention alone
+  Blend = 1,  ///< S' = (1 - Weight) S + Weight F
+  Replace = 2 ///< S' = F
+};
+
+struct FocusParameters
+{
+  FocusMode Mode = FocusMode::None;
+  double X = 0.0, Y = 0.0; ///< the spot's centre, pixels of the map (column, row)
+  double Radius = 0.0;     ///< the spot's radius, pixels; 0 = no spot
+  cv::Mat Mask;            ///< optional CV_32F focus mask of the map's size, clamped to [0, 1]
+  double Weight = 0.5;     ///< Blend's weight
+};
+
+/**
+ * The level of detail in [0, 1] of an attention map: the focus joined (a spot and a
+ * mask give their maximum), the Draw Map formed and mapped to detail; all 1 when
+ * `uniform`. `warning` is set when a focus mode is on with no spot and no mask.
+ */
+cv::Mat FocusedDrawMap(const cv::Mat& attention, const FocusParameters& focus,
+  const DrawMapParameters& drawMap, const DetailParameters& detail, bool uniform,
+  std::string* warning = nullptr);
+
+/// A paper texture (any channel count) tiled over `size`: grey, rescaled to [0, 1].
+cv::Mat TiledPaper(const cv::Mat& tile, const cv::Size& size);
+
+/// Every parameter of the drawing, with the paper's values (and ours where stated).
+struct DrawingParameters
+{
+  AttentionParameters Attention;
+  FocusParameters Focus;
+  DrawMapParameters DrawMap;
+  DetailParameters Detail;
+  /// Mao et al. 2001 as published, the baseline accentuation is judged against: every
+  /// pixel at full detail, the paper's raw field (no smoothing) and the photo's contrast.
+  bool Uniform = false;
+  int Depth = 3; ///< N, the pyramid depth of every step
+  GaborParameters Gabor;
+  double FieldSmoothing = 3.0; ///< see GaborOrientationField
+  MultiResolutionParameters Contrast;
+  EdgeParameters Edges;
+  StrokeParameters Strokes;
+  double PaperStrength = 0.15;
+  std::uint64_t Seed = 1; ///< the dithering and the procedural paper
+  DrawingParameters()
+  {
+    Edges.Algorithm = LICAlgorithm::StreamlineReuse; // the drawing's default LIC
+    Strokes.Algorithm = LICAlgorithm::StreamlineReuse;
+  }
+};
+
+/// The drawing and every intermediate (CV_32F, [0, 1] unless stated).
+struct DrawingResult
+{
+  AttentionResult Attention;
+  cv::Mat DrawMap;         ///< the level of detail that blends the layers
+  cv::Mat Field;           ///< CV_32FC2, the stroke orientation
+  cv::Mat MultiResolution; ///< MI
+  cv::Mat Edges, Strokes, Pencil;
+  bool Stopped = false; ///< the progress callback asked to stop; the rest is empty
+  std::string Error;    ///< why the drawing is empty when it was not stopped
+};
+
+/// Told the step's name and the fraction of the whole drawing done; false stops it.
+using DrawingProgress = std::function<bool(const char* step, double fraction)>;
+
+/**
+ * The accentuated pencil drawing of a CV_32FC3 (RGB) or CV_32FC1 photo in [0, 1], on the
+ * procedural paper or on `paperTile` tiled (if not empty). Every setting comes from
+ * `parameters`; Depth, Seed and Uniform override the sub-structs' own copies.
+ */
+DrawingResult DrawPencil(const cv::Mat& photo, const cv::Mat& paperTile,
+  const DrawingParameters& parameters, const DrawingProgress& progress = DrawingProgress());
+
+} // namespace core
+} // namespace accentpencil
+
+#endif
