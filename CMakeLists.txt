@@ -31,6 +31,22 @@ find_package(Python3 3.8 REQUIRED COMPONENTS Interpreter)
 # The command line's option parsing (Debian: libcli11-dev, header-only).
 find_package(CLI11 2 REQUIRED)
 
+# What to build besides the core, the VTK filters and the command line.
+option(ACCENTPENCIL_BUILD_PLUGIN "Build the ParaView plugin" ON)
+option(ACCENTPENCIL_WRAP_PYTHON "Build the Python package (accentpencil)" ON)
+option(ACCENTPENCIL_BUILD_BENCHMARKS "Build the benchmark programs (Benchmarks/)" ON)
+# AddressSanitizer + UndefinedBehaviorSanitizer over the core, the filters, the command
+# line and the C++ tests (CMakePresets.json: the "sanitize" preset). The plugin and the
+# Python package are left out: they load into ParaView's and Python's own processes.
+option(ACCENTPENCIL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if (ACCENTPENCIL_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+    -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+  # Tests that limit the address space (ASan reserves terabytes of it) read this.
+  set(ACCENTPENCIL_TEST_SANITIZED 1)
+endif ()
+
 # One shared module library serves C++, Python, pvpython and the ParaView GUI.
 option(BUILD_SHARED_LIBS "Build shared libraries" ON)
 include(GNUInstallDirs)
@@ -63,27 +79,31 @@ install(TARGETS AccentPencilCore EXPORT AccentPencil
   ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}")
 
 # Python: the package `accentpencil` (import it in /usr/bin/python3, pvpython, pvbatch).
-vtk_module_wrap_python(
-  MODULES             ${accentpencil_modules}
-  PYTHON_PACKAGE      "accentpencil"
-  MODULE_DESTINATION  "${ACCENTPENCIL_PYTHON_DESTINATION}"
-  LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
-  INSTALL_HEADERS     OFF
-  BUILD_STATIC        OFF
-  TARGET              AccentPencil::Python)
-add_subdirectory(Wrapping/Python)
+if (ACCENTPENCIL_WRAP_PYTHON)
+  vtk_module_wrap_python(
+    MODULES             ${accentpencil_modules}
+    PYTHON_PACKAGE      "accentpencil"
+    MODULE_DESTINATION  "${ACCENTPENCIL_PYTHON_DESTINATION}"
+    LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+    INSTALL_HEADERS     OFF
+    BUILD_STATIC        OFF
+    TARGET              AccentPencil::Python)
+  add_subdirectory(Wrapping/Python)
+endif ()
 
 # ParaView: the plugin AccentPencil.
-paraview_plugin_scan(
-  PLUGIN_FILES      "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/paraview.plugin"
-  ENABLE_BY_DEFAULT ON
-  PROVIDES_PLUGINS  accentpencil_plugins)
-paraview_plugin_build(
-  PLUGINS              ${accentpencil_plugins}
-  RUNTIME_DESTINATION  "${CMAKE_INSTALL_BINDIR}"
-  LIBRARY_DESTINATION  "${CMAKE_INSTALL_LIBDIR}"
-  LIBRARY_SUBDIRECTORY "${PARAVIEW_PLUGIN_SUBDIR}"
-  PLUGINS_FILE_NAME    "accentpencil.plugins.xml")
+if (ACCENTPENCIL_BUILD_PLUGIN)
+  paraview_plugin_scan(
+    PLUGIN_FILES      "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/paraview.plugin"
+    ENABLE_BY_DEFAULT ON
+    PROVIDES_PLUGINS  accentpencil_plugins)
+  paraview_plugin_build(
+    PLUGINS              ${accentpencil_plugins}
+    RUNTIME_DESTINATION  "${CMAKE_INSTALL_BINDIR}"
+    LIBRARY_DESTINATION  "${CMAKE_INSTALL_LIBDIR}"
+    LIBRARY_SUBDIRECTORY "${PARAVIEW_PLUGIN_SUBDIR}"
+    PLUGINS_FILE_NAME    "accentpencil.plugins.xml")
+endif ()
 
 add_subdirectory(Applications/accent-pencil)
 add_subdirectory(Benchmarks)

@@ -42,61 +42,70 @@ gtest_discover_tests(TestAccentPencilAttention TEST_PREFIX "Attention." DISCOVER
   PROPERTIES TIMEOUT 600)
 
 # Python: /usr/bin/python3 from the build tree, and ParaView's pvpython / pvbatch.
-set(_python_env
-  "PYTHONPATH=${CMAKE_BINARY_DIR}/${ACCENTPENCIL_PYTHON_DESTINATION}"
-  "ACCENTPENCIL_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
-  "ACCENTPENCIL_PLUGIN=$<TARGET_FILE:AccentPencil>")
-add_test(NAME Python.LineIntegralConvolution
-  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_lic_python.py")
-add_test(NAME Python.SaliencyAndDrawMap
-  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_saliency_python.py")
-add_test(NAME Python.BadNumbersAndPhotoTypes
-  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_bad_input_python.py")
-add_test(NAME Python.NumpyDrawingExample
-  COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Examples/Python/numpy_drawing.py"
-          -o "${CMAKE_BINARY_DIR}/Testing/Temporary/numpy_drawing.png")
-add_test(NAME Python.FlowExample
-  COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Examples/Python/flow_lic.py"
-          -o "${CMAKE_BINARY_DIR}/Testing/Temporary/flow_lic.png")
+set(_python_env "ACCENTPENCIL_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+if (ACCENTPENCIL_TEST_SANITIZED)
+  list(APPEND _python_env "ACCENTPENCIL_SANITIZED=1")
+endif ()
+if (ACCENTPENCIL_WRAP_PYTHON)
+  list(APPEND _python_env "PYTHONPATH=${CMAKE_BINARY_DIR}/${ACCENTPENCIL_PYTHON_DESTINATION}")
+endif ()
+if (ACCENTPENCIL_BUILD_PLUGIN)
+  list(APPEND _python_env "ACCENTPENCIL_PLUGIN=$<TARGET_FILE:AccentPencil>")
+endif ()
 # The benchmark's pooling of paired runs against rlic, which the README's verdict uses.
 add_test(NAME Python.CompareRlicSummary
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_compare_rlic_summary.py")
 set_tests_properties(Python.CompareRlicSummary PROPERTIES TIMEOUT 60)
-find_program(PVPYTHON_EXECUTABLE pvpython REQUIRED)
-find_program(PVBATCH_EXECUTABLE pvbatch REQUIRED)
-add_test(NAME ParaView.PluginInPvpython
-  COMMAND "${PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
-          "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_plugin_paraview.py")
-add_test(NAME ParaView.PluginInPvbatch
-  COMMAND "${PVBATCH_EXECUTABLE}" --force-offscreen-rendering
-          "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_plugin_paraview.py")
-set_tests_properties(Python.LineIntegralConvolution Python.SaliencyAndDrawMap Python.BadNumbersAndPhotoTypes
-  Python.NumpyDrawingExample Python.FlowExample
-  ParaView.PluginInPvpython ParaView.PluginInPvbatch
-  PROPERTIES ENVIRONMENT "${_python_env}" TIMEOUT 300)
+# The Python package, and the plugin in pvpython, pvbatch and the GUI.
+if (ACCENTPENCIL_WRAP_PYTHON AND ACCENTPENCIL_BUILD_PLUGIN)
+  add_test(NAME Python.LineIntegralConvolution
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_lic_python.py")
+  add_test(NAME Python.SaliencyAndDrawMap
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_saliency_python.py")
+  add_test(NAME Python.BadNumbersAndPhotoTypes
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_bad_input_python.py")
+  add_test(NAME Python.NumpyDrawingExample
+    COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Examples/Python/numpy_drawing.py"
+            -o "${CMAKE_BINARY_DIR}/Testing/Temporary/numpy_drawing.png")
+  add_test(NAME Python.FlowExample
+    COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Examples/Python/flow_lic.py"
+            -o "${CMAKE_BINARY_DIR}/Testing/Temporary/flow_lic.png")
+  find_program(PVPYTHON_EXECUTABLE pvpython REQUIRED)
+  find_program(PVBATCH_EXECUTABLE pvbatch REQUIRED)
+  add_test(NAME ParaView.PluginInPvpython
+    COMMAND "${PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
+            "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_plugin_paraview.py")
+  add_test(NAME ParaView.PluginInPvbatch
+    COMMAND "${PVBATCH_EXECUTABLE}" --force-offscreen-rendering
+            "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_plugin_paraview.py")
+  set_tests_properties(Python.LineIntegralConvolution Python.SaliencyAndDrawMap Python.BadNumbersAndPhotoTypes
+    Python.NumpyDrawingExample Python.FlowExample
+    ParaView.PluginInPvpython ParaView.PluginInPvbatch
+    PROPERTIES ENVIRONMENT "${_python_env}" TIMEOUT 300)
 
-# The GUI itself, under Xvfb: the plugin auto-loads from PV_PLUGIN_PATH and renders.
-find_program(PARAVIEW_EXECUTABLE paraview)
-find_program(XVFB_RUN_EXECUTABLE xvfb-run)
-if (PARAVIEW_EXECUTABLE AND XVFB_RUN_EXECUTABLE)
-  set(_gui_marker "${CMAKE_BINARY_DIR}/Testing/Temporary/paraview_gui.ok")
-  add_test(NAME ParaView.PluginInGUI
-    COMMAND sh -c "rm -f '${_gui_marker}' && '${XVFB_RUN_EXECUTABLE}' -a -s '-screen 0 1280x1024x24' '${PARAVIEW_EXECUTABLE}' --script='${CMAKE_CURRENT_SOURCE_DIR}/Python/test_plugin_gui.py' --exit && cat '${_gui_marker}'")
-  set_tests_properties(ParaView.PluginInGUI PROPERTIES TIMEOUT 300 ENVIRONMENT
-    "ACCENTPENCIL_SOURCE_DIR=${PROJECT_SOURCE_DIR};ACCENTPENCIL_GUI_MARKER=${_gui_marker};PV_PLUGIN_PATH=$<TARGET_FILE_DIR:AccentPencil>")
-  # Apply clicked as a user clicks it (QtTesting events), then what is on screen checked
-  # by a macro. --dr (no user settings) keeps --exit from waiting on them at the end.
-  set(_apply_marker "${CMAKE_BINARY_DIR}/Testing/Temporary/paraview_gui_apply.ok")
-  add_test(NAME ParaView.ApplyInGUI
-    COMMAND sh -c "rm -f '${_apply_marker}' '${_apply_marker}.failed' && '${XVFB_RUN_EXECUTABLE}' -a -s '-screen 0 1280x1024x24' '${PARAVIEW_EXECUTABLE}' --dr --test-script='${CMAKE_CURRENT_SOURCE_DIR}/Python/gui_apply_events.xml' --exit; cat '${_apply_marker}' || { cat '${_apply_marker}.failed'; exit 1; }")
-  set_tests_properties(ParaView.ApplyInGUI PROPERTIES TIMEOUT 300 ENVIRONMENT
-    "ACCENTPENCIL_SOURCE_DIR=${PROJECT_SOURCE_DIR};ACCENTPENCIL_GUI_MARKER=${_apply_marker};PV_MACRO_PATH=${CMAKE_CURRENT_SOURCE_DIR}/Python/GuiMacros;PV_PLUGIN_PATH=$<TARGET_FILE_DIR:AccentPencil>")
-  # The plugin's own macros, found in the Macros menu from share/accentpencil.
-  set(_macros_marker "${CMAKE_BINARY_DIR}/Testing/Temporary/paraview_gui_macros.ok")
-  add_test(NAME ParaView.MacrosInGUI
-    COMMAND sh -c "rm -f '${_macros_marker}' '${_macros_marker}.failed' && '${XVFB_RUN_EXECUTABLE}' -a -s '-screen 0 1280x1024x24' '${PARAVIEW_EXECUTABLE}' --dr --test-script='${CMAKE_CURRENT_SOURCE_DIR}/Python/gui_macros_events.xml' --exit; cat '${_macros_marker}' || { cat '${_macros_marker}.failed'; exit 1; }")
-  set_tests_properties(ParaView.MacrosInGUI PROPERTIES TIMEOUT 300 ENVIRONMENT
-    "ACCENTPENCIL_SOURCE_DIR=${PROJECT_SOURCE_DIR};ACCENTPENCIL_GUI_MARKER=${_macros_marker};PV_MACRO_PATH=${CMAKE_CURRENT_SOURCE_DIR}/Python/GuiMacros;PV_PLUGIN_PATH=$<TARGET_FILE_DIR:AccentPencil>")
+  # The GUI itself, under Xvfb: the plugin auto-loads from PV_PLUGIN_PATH and renders.
+  find_program(PARAVIEW_EXECUTABLE paraview)
+  find_program(XVFB_RUN_EXECUTABLE xvfb-run)
+  if (PARAVIEW_EXECUTABLE AND XVFB_RUN_EXECUTABLE)
+    set(_gui_marker "${CMAKE_BINARY_DIR}/Testing/Temporary/paraview_gui.ok")
+    add_test(NAME ParaView.PluginInGUI
+      COMMAND sh -c "rm -f '${_gui_marker}' && '${XVFB_RUN_EXECUTABLE}' -a -s '-screen 0 1280x1024x24' '${PARAVIEW_EXECUTABLE}' --script='${CMAKE_CURRENT_SOURCE_DIR}/Python/test_plugin_gui.py' --exit && cat '${_gui_marker}'")
+    set_tests_properties(ParaView.PluginInGUI PROPERTIES TIMEOUT 300 ENVIRONMENT
+      "ACCENTPENCIL_SOURCE_DIR=${PROJECT_SOURCE_DIR};ACCENTPENCIL_GUI_MARKER=${_gui_marker};PV_PLUGIN_PATH=$<TARGET_FILE_DIR:AccentPencil>")
+    # Apply clicked as a user clicks it (QtTesting events), then what is on screen checked
+    # by a macro. --dr (no user settings) keeps --exit from waiting on them at the end.
+    set(_apply_marker "${CMAKE_BINARY_DIR}/Testing/Temporary/paraview_gui_apply.ok")
+    add_test(NAME ParaView.ApplyInGUI
+      COMMAND sh -c "rm -f '${_apply_marker}' '${_apply_marker}.failed' && '${XVFB_RUN_EXECUTABLE}' -a -s '-screen 0 1280x1024x24' '${PARAVIEW_EXECUTABLE}' --dr --test-script='${CMAKE_CURRENT_SOURCE_DIR}/Python/gui_apply_events.xml' --exit; cat '${_apply_marker}' || { cat '${_apply_marker}.failed'; exit 1; }")
+    set_tests_properties(ParaView.ApplyInGUI PROPERTIES TIMEOUT 300 ENVIRONMENT
+      "ACCENTPENCIL_SOURCE_DIR=${PROJECT_SOURCE_DIR};ACCENTPENCIL_GUI_MARKER=${_apply_marker};PV_MACRO_PATH=${CMAKE_CURRENT_SOURCE_DIR}/Python/GuiMacros;PV_PLUGIN_PATH=$<TARGET_FILE_DIR:AccentPencil>")
+    # The plugin's own macros, found in the Macros menu from share/accentpencil.
+    set(_macros_marker "${CMAKE_BINARY_DIR}/Testing/Temporary/paraview_gui_macros.ok")
+    add_test(NAME ParaView.MacrosInGUI
+      COMMAND sh -c "rm -f '${_macros_marker}' '${_macros_marker}.failed' && '${XVFB_RUN_EXECUTABLE}' -a -s '-screen 0 1280x1024x24' '${PARAVIEW_EXECUTABLE}' --dr --test-script='${CMAKE_CURRENT_SOURCE_DIR}/Python/gui_macros_events.xml' --exit; cat '${_macros_marker}' || { cat '${_macros_marker}.failed'; exit 1; }")
+    set_tests_properties(ParaView.MacrosInGUI PROPERTIES TIMEOUT 300 ENVIRONMENT
+      "ACCENTPENCIL_SOURCE_DIR=${PROJECT_SOURCE_DIR};ACCENTPENCIL_GUI_MARKER=${_macros_marker};PV_MACRO_PATH=${CMAKE_CURRENT_SOURCE_DIR}/Python/GuiMacros;PV_PLUGIN_PATH=$<TARGET_FILE_DIR:AccentPencil>")
+  endif ()
 endif ()
 
 # The command line: a drawing, the stages, and the errors a user can make.
@@ -140,11 +149,13 @@ set_tests_properties(CommandLine.FuzzedPhotographs PROPERTIES
 add_test(NAME CommandLine.ThePapersSettingsAndTheCueStages
   COMMAND sh -c "rm -rf '${_tmp}/cli_paper' && mkdir -p '${_tmp}/cli_paper' && '${_cli}' '${PROJECT_SOURCE_DIR}/Data/Photographs/astronaut.png' -o '${_tmp}/cli_paper/paper.png' --quiet --attention itti1998 --detail linear && test -s '${_tmp}/cli_paper/paper.png' && '${_cli}' '${PROJECT_SOURCE_DIR}/Data/Photographs/astronaut.png' -o '${_tmp}/cli_paper/cues.png' --quiet --save-stages '${_tmp}/cli_paper/stages' && for f in ittisaliency faces centerprior drawmap; do test -s '${_tmp}/cli_paper/stages/'$f.png || { echo missing $f; exit 1; }; done")
 
-# Pieces under MPI: 2 pvbatch ranks each ask for their own piece, as ParaView does.
-find_program(MPIEXEC_EXECUTABLE NAMES mpiexec mpirun)
-if (MPIEXEC_EXECUTABLE)
-  add_test(NAME ParaView.PiecesUnderMPI
-    COMMAND "${MPIEXEC_EXECUTABLE}" --allow-run-as-root --oversubscribe -n 2
-            "${PVBATCH_EXECUTABLE}" --symmetric "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_mpi_pieces.py")
-  set_tests_properties(ParaView.PiecesUnderMPI PROPERTIES TIMEOUT 300 ENVIRONMENT "${_python_env}")
+if (ACCENTPENCIL_WRAP_PYTHON AND ACCENTPENCIL_BUILD_PLUGIN)
+  # Pieces under MPI: 2 pvbatch ranks each ask for their own piece, as ParaView does.
+  find_program(MPIEXEC_EXECUTABLE NAMES mpiexec mpirun)
+  if (MPIEXEC_EXECUTABLE)
+    add_test(NAME ParaView.PiecesUnderMPI
+      COMMAND "${MPIEXEC_EXECUTABLE}" --allow-run-as-root --oversubscribe -n 2
+              "${PVBATCH_EXECUTABLE}" --symmetric "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_mpi_pieces.py")
+    set_tests_properties(ParaView.PiecesUnderMPI PROPERTIES TIMEOUT 300 ENVIRONMENT "${_python_env}")
+  endif ()
 endif ()

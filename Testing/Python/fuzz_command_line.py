@@ -121,8 +121,14 @@ def mutate(name, data, rng):
     return kind, bytes(data), False
 
 
+# AddressSanitizer reserves terabytes of address space: under it, its own allocation limit
+# (ASAN_OPTIONS max_allocation_size_mb, see CMakePresets.json) stands in.
+SANITIZED = os.environ.get("ACCENTPENCIL_SANITIZED") == "1"
+
+
 def limit_resources():
-    resource.setrlimit(resource.RLIMIT_AS, (MEMORY, MEMORY))
+    if not SANITIZED:
+        resource.setrlimit(resource.RLIMIT_AS, (MEMORY, MEMORY))
     resource.setrlimit(resource.RLIMIT_CORE, (0, 0))
 
 

@@ -27,7 +27,8 @@ def huge_png(path, width=60000, height=50000):
 
 def run(*args, address_space=None):
     def limit():
-        if address_space:
+        # AddressSanitizer reserves terabytes of address space: no limit under it.
+        if address_space and os.environ.get("ACCENTPENCIL_SANITIZED") != "1":
             resource.setrlimit(resource.RLIMIT_AS, (address_space, address_space))
     return subprocess.run([TOOL, *args, "--quiet"], capture_output=True, text=True, timeout=120,
                           preexec_fn=limit)
