@@ -55,8 +55,8 @@ core::DrawingParameters MakeParameters(vtkAccentedPencilDrawing* self)
 
 vtkStandardNewMacro(vtkAccentedPencilDrawing);
 
-accentPencilSetClampedDoubleMacro(vtkAccentedPencilDrawing, FaceWeight, 0.0, 100.0);
-accentPencilSetClampedDoubleMacro(vtkAccentedPencilDrawing, CenterPriorWeight, 0.0, 100.0);
+accentPencilSetClampedDoubleMacro(vtkAccentedPencilDrawing, FaceWeight, 0.0, 10.0);
+accentPencilSetClampedDoubleMacro(vtkAccentedPencilDrawing, CenterPriorWeight, 0.0, 10.0);
 accentPencilSetClampedDoubleMacro(vtkAccentedPencilDrawing, FullDetailShare, 0.0, 1.0);
 accentPencilSetClampedDoubleMacro(vtkAccentedPencilDrawing, OmittedShare, 0.0, 1.0);
 accentPencilSetClampedDoubleMacro(vtkAccentedPencilDrawing, EdgeOffset, -1.0, 1.0);

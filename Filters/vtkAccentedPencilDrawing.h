@@ -50,9 +50,9 @@ public:
   ///@{
   /// ITTI_WITH_CUES: the weights of the faces and of the centre prior against the Itti
   /// map's 1. Defaults as vtkSaliencyMap's.
-  virtual void SetFaceWeight(double value); // refuses NaN, clamps to [0.0, 100.0]
+  virtual void SetFaceWeight(double value); // refuses NaN, clamps to [0.0, 10.0]
   vtkGetMacro(FaceWeight, double);
-  virtual void SetCenterPriorWeight(double value); // refuses NaN, clamps to [0.0, 100.0]
+  virtual void SetCenterPriorWeight(double value); // refuses NaN, clamps to [0.0, 10.0]
   vtkGetMacro(CenterPriorWeight, double);
   ///@}
 
@@ -142,7 +142,7 @@ public:
 
   ///@{
   /// Seed of the dithering and the paper: the same seed gives the same drawing. Default 1.
-  vtkSetMacro(Seed, int);
+  vtkSetClampMacro(Seed, int, 0, VTK_INT_MAX);
   vtkGetMacro(Seed, int);
   ///@}
 

@@ -18,6 +18,11 @@ namespace plumbing = accentpencil::plumbing;
 
 vtkStandardNewMacro(vtkDrawMap);
 
+static_assert(vtkDrawMap::NO_FOCUS == static_cast<int>(accentpencil::core::FocusMode::None) &&
+    vtkDrawMap::BLEND == static_cast<int>(accentpencil::core::FocusMode::Blend) &&
+    vtkDrawMap::REPLACE == static_cast<int>(accentpencil::core::FocusMode::Replace),
+  "the focus modes are the core's");
+
 accentPencilSetClampedDoubleMacro(vtkDrawMap, FullDetailShare, 0.0, 1.0);
 accentPencilSetClampedDoubleMacro(vtkDrawMap, OmittedShare, 0.0, 1.0);
 accentPencilSetClampedDoubleMacro(vtkDrawMap, Exponent, 0.05, 4.0);
@@ -33,6 +38,11 @@ static_assert(static_cast<int>(accentpencil::core::DetailMapping::Linear) == vtk
 
 vtkDrawMap::vtkDrawMap()
 {
+  const accentpencil::core::DrawMapParameters drawMap; // the one source of the defaults
+  const accentpencil::core::FocusParameters focus;
+  this->Exponent = drawMap.Exponent;
+  this->SigmaFraction = drawMap.SigmaFraction;
+  this->FocusWeight = focus.Weight;
   const accentpencil::core::DetailParameters defaults; // the one source of the defaults
   this->DetailMapping = static_cast<int>(defaults.Mapping);
   this->FullDetailShare = defaults.FullDetailShare;

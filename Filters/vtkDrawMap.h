@@ -142,8 +142,9 @@ protected:
     vtkInformationVector**, vtkImageData*, vtkImageData*, const int[6], const int[6]) override;
   const char* GetStageName() override { return "a Draw Map"; }
 
-  double Exponent = 0.5;
-  double SigmaFraction = 1.0 / 12.0;
+  // Defaults from the core's parameter structs, set in the constructor.
+  double Exponent;
+  double SigmaFraction;
   int DetailMapping; // defaults from core::DetailParameters, set in the constructor
   double FullDetailShare;
   double OmittedShare;
@@ -151,7 +152,7 @@ protected:
   double FocusPoint[3] = { 0.0, 0.0, 0.0 };
   double FocusRadius = 0.0;
   char* FocusMaskArrayName = nullptr;
-  double FocusWeight = 0.5;
+  double FocusWeight;
   vtkTypeBool Uniform = 0;
   char* OutputArrayName = nullptr;
 

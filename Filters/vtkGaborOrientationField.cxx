@@ -3,6 +3,7 @@
 
 #include "AccentPencilImagePlumbing.h"
 #include "AccentPencilSetMacros.h"
+#include "Core/Drawing.h"
 #include "Core/Pencil.h"
 
 #include "vtkDataArray.h"
@@ -23,6 +24,12 @@ accentPencilSetClampedDoubleMacro(vtkGaborOrientationField, Smoothing, 0.0, 32.0
 
 vtkGaborOrientationField::vtkGaborOrientationField()
 {
+  const accentpencil::core::DrawingParameters defaults; // the one source of the defaults
+  this->Depth = defaults.Depth;
+  this->GaborWavelength = defaults.Gabor.Wavelength;
+  this->GaborSigma = defaults.Gabor.Sigma;
+  this->GaborAspectRatio = defaults.Gabor.AspectRatio;
+  this->Smoothing = defaults.FieldSmoothing;
   this->SetOutputArrayName("Orientation");
   this->SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);

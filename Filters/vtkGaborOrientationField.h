@@ -65,11 +65,12 @@ protected:
     vtkInformationVector**, vtkImageData*, vtkImageData*, const int[6], const int[6]) override;
   const char* GetStageName() override { return "a Gabor orientation field"; }
 
-  int Depth = 3;
-  double GaborWavelength = 6.0;
-  double GaborSigma = 2.4;
-  double GaborAspectRatio = 0.5;
-  double Smoothing = 3.0;
+  // Defaults from the core's parameter structs, set in the constructor.
+  int Depth;
+  double GaborWavelength;
+  double GaborSigma;
+  double GaborAspectRatio;
+  double Smoothing;
   char* OutputArrayName = nullptr;
 
 private:

@@ -35,7 +35,25 @@ namespace plumbing = accentpencil::plumbing;
 
 vtkStandardNewMacro(vtkLineIntegralConvolution);
 
-accentPencilSetClampedDoubleMacro(vtkLineIntegralConvolution, StepSize, 0.01, 100.0);
+// The filter's enumerations are the core's, value for value.
+static_assert(
+  vtkLineIntegralConvolution::GAUSSIAN == static_cast<int>(core::LICKernelShape::Gaussian) &&
+    vtkLineIntegralConvolution::HANN == static_cast<int>(core::LICKernelShape::Hann) &&
+    vtkLineIntegralConvolution::TRIANGLE == static_cast<int>(core::LICKernelShape::Triangle),
+  "kernel shapes");
+static_assert(
+  vtkLineIntegralConvolution::RUNGE_KUTTA_4 == static_cast<int>(core::LICIntegrator::RungeKutta4) &&
+    vtkLineIntegralConvolution::RUNGE_KUTTA_2 == static_cast<int>(core::LICIntegrator::RungeKutta2),
+  "integrators");
+static_assert(
+  vtkLineIntegralConvolution::ORIENTATION == static_cast<int>(core::LICVectorMode::Orientation) &&
+    vtkLineIntegralConvolution::PERIODIC == static_cast<int>(core::LICBoundary::Periodic) &&
+    vtkLineIntegralConvolution::STREAMLINE_REUSE ==
+      static_cast<int>(core::LICAlgorithm::StreamlineReuse) &&
+    vtkLineIntegralConvolution::PER_PIXEL == static_cast<int>(core::LICAlgorithm::PerPixel),
+  "vector modes, boundaries, algorithms");
+
+accentPencilSetClampedDoubleMacro(vtkLineIntegralConvolution, StepSize, 0.01, 10.0);
 
 namespace
 {

@@ -110,7 +110,7 @@ public:
    * 2 * KernelHalfLength + 1 samples and covers 2 * KernelHalfLength * StepSize pixels
    * of arc length. Default 10 (a 21-sample kernel).
    */
-  vtkSetClampMacro(KernelHalfLength, int, 0, 10000);
+  vtkSetClampMacro(KernelHalfLength, int, 0, 1000);
   vtkGetMacro(KernelHalfLength, int);
   ///@}
 
@@ -118,7 +118,7 @@ public:
   /**
    * Distance between samples along a streamline, in pixels. Default 1.
    */
-  virtual void SetStepSize(double value); // refuses NaN, clamps to [0.01, 100.0]
+  virtual void SetStepSize(double value); // refuses NaN, clamps to [0.01, 10.0]
   vtkGetMacro(StepSize, double);
   ///@}
 
@@ -206,7 +206,7 @@ public:
    * STREAMLINE_REUSE only: samples traced past the kernel at each end of a streamline,
    * i.e. how many pixels along it one streamline serves. Default 96.
    */
-  vtkSetClampMacro(StreamlineExtension, int, 0, 10000);
+  vtkSetClampMacro(StreamlineExtension, int, 0, 1000);
   vtkGetMacro(StreamlineExtension, int);
   ///@}
 
@@ -214,7 +214,7 @@ public:
   /**
    * Seed of the internal white noise (used when no texture is connected). Default 1.
    */
-  vtkSetMacro(Seed, int);
+  vtkSetClampMacro(Seed, int, 0, VTK_INT_MAX);
   vtkGetMacro(Seed, int);
   ///@}
 

@@ -21,6 +21,10 @@ accentPencilSetClampedDoubleMacro(vtkMultiResolutionImage, ContrastBottom, 0.0, 
 
 vtkMultiResolutionImage::vtkMultiResolutionImage()
 {
+  const accentpencil::core::MultiResolutionParameters defaults; // the one source
+  this->Depth = defaults.Depth;
+  this->ContrastTop = defaults.ContrastTop;
+  this->ContrastBottom = defaults.ContrastBottom;
   this->SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
   this->SetInputArrayToProcess(1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "DrawMap");

@@ -48,9 +48,10 @@ protected:
     vtkInformationVector**, vtkImageData*, vtkImageData*, const int[6], const int[6]) override;
   const char* GetStageName() override { return "a multi-resolution image"; }
 
-  int Depth = 3;
-  double ContrastTop = 1.5;
-  double ContrastBottom = 0.5;
+  // Defaults from the core's parameter structs, set in the constructor.
+  int Depth;
+  double ContrastTop;
+  double ContrastBottom;
 
 private:
   vtkMultiResolutionImage(const vtkMultiResolutionImage&) = delete;

@@ -24,6 +24,9 @@ accentPencilSetClampedDoubleMacro(vtkPencilComposite, PaperStrength, 0.0, 1.0);
 
 vtkPencilComposite::vtkPencilComposite()
 {
+  const accentpencil::core::DrawingParameters defaults; // the one source of the defaults
+  this->PaperStrength = defaults.PaperStrength;
+  this->Seed = static_cast<int>(defaults.Seed);
   this->SetNumberOfInputPorts(2);
   this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Edges");
   this->SetInputArrayToProcess(1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Strokes");

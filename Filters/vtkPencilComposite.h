@@ -35,7 +35,7 @@ public:
 
   ///@{
   /// Seed of the procedural paper. Default 1.
-  vtkSetMacro(Seed, int);
+  vtkSetClampMacro(Seed, int, 0, VTK_INT_MAX);
   vtkGetMacro(Seed, int);
   ///@}
 
@@ -47,8 +47,9 @@ protected:
     vtkInformationVector**, vtkImageData*, vtkImageData*, const int[6], const int[6]) override;
   const char* GetStageName() override { return "the pencil drawing"; }
 
-  double PaperStrength = 0.15;
-  int Seed = 1;
+  // Defaults from the core's parameter structs, set in the constructor.
+  double PaperStrength;
+  int Seed;
 
 private:
   vtkPencilComposite(const vtkPencilComposite&) = delete;

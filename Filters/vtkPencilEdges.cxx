@@ -20,6 +20,11 @@ accentPencilSetClampedDoubleMacro(vtkPencilEdges, NoiseThreshold, 0.0, 1.0);
 
 vtkPencilEdges::vtkPencilEdges()
 {
+  const accentpencil::core::EdgeParameters defaults; // the one source of the defaults
+  this->Offset = defaults.Offset;
+  this->NoiseThreshold = defaults.NoiseThreshold;
+  this->KernelHalfLength = defaults.KernelHalfLength;
+  this->Algorithm = static_cast<int>(defaults.Algorithm);
   this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "MultiResolution");
   this->SetInputArrayToProcess(1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Orientation");
 }

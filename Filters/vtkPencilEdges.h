@@ -57,10 +57,11 @@ protected:
     vtkInformationVector**, vtkImageData*, vtkImageData*, const int[6], const int[6]) override;
   const char* GetStageName() override { return "pencil edges"; }
 
-  double Offset = 0.03;
-  double NoiseThreshold = 0.3;
-  int KernelHalfLength = 6;
-  int Algorithm = 1;
+  // Defaults from the core's parameter structs, set in the constructor.
+  double Offset;
+  double NoiseThreshold;
+  int KernelHalfLength;
+  int Algorithm;
 
 private:
   vtkPencilEdges(const vtkPencilEdges&) = delete;

@@ -21,6 +21,14 @@ accentPencilSetClampedDoubleMacro(vtkPencilStrokes, ContrastBottom, 0.0, 4.0);
 
 vtkPencilStrokes::vtkPencilStrokes()
 {
+  const accentpencil::core::StrokeParameters defaults; // the one source of the defaults
+  const accentpencil::core::MultiResolutionParameters contrast;
+  this->Depth = defaults.Depth;
+  this->ContrastTop = contrast.ContrastTop;
+  this->ContrastBottom = contrast.ContrastBottom;
+  this->KernelHalfLength = defaults.KernelHalfLength;
+  this->Seed = static_cast<int>(defaults.Seed);
+  this->Algorithm = static_cast<int>(defaults.Algorithm);
   this->SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
   this->SetInputArrayToProcess(1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "DrawMap");

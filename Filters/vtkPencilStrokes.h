@@ -48,7 +48,7 @@ public:
 
   ///@{
   /// Seed of the dithering threshold. Default 1.
-  vtkSetMacro(Seed, int);
+  vtkSetClampMacro(Seed, int, 0, VTK_INT_MAX);
   vtkGetMacro(Seed, int);
   ///@}
 
@@ -66,12 +66,13 @@ protected:
     vtkInformationVector**, vtkImageData*, vtkImageData*, const int[6], const int[6]) override;
   const char* GetStageName() override { return "pencil strokes"; }
 
-  int Depth = 3;
-  double ContrastTop = 1.5;
-  double ContrastBottom = 0.5;
-  int KernelHalfLength = 10;
-  int Seed = 1;
-  int Algorithm = 1;
+  // Defaults from the core's parameter structs, set in the constructor.
+  int Depth;
+  double ContrastTop;
+  double ContrastBottom;
+  int KernelHalfLength;
+  int Seed;
+  int Algorithm;
 
 private:
   vtkPencilStrokes(const vtkPencilStrokes&) = delete;

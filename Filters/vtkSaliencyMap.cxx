@@ -32,13 +32,13 @@ namespace plumbing = accentpencil::plumbing;
 
 vtkStandardNewMacro(vtkSaliencyMap);
 
-accentPencilSetClampedDoubleMacro(vtkSaliencyMap, SaliencyWeight, 0.0, 100.0);
-accentPencilSetClampedDoubleMacro(vtkSaliencyMap, FaceWeight, 0.0, 100.0);
-accentPencilSetClampedDoubleMacro(vtkSaliencyMap, CenterPriorWeight, 0.0, 100.0);
+accentPencilSetClampedDoubleMacro(vtkSaliencyMap, SaliencyWeight, 0.0, 10.0);
+accentPencilSetClampedDoubleMacro(vtkSaliencyMap, FaceWeight, 0.0, 10.0);
+accentPencilSetClampedDoubleMacro(vtkSaliencyMap, CenterPriorWeight, 0.0, 10.0);
 accentPencilSetClampedDoubleMacro(vtkSaliencyMap, CenterPriorSigma, 0.01, 10.0);
-accentPencilSetClampedDoubleMacro(vtkSaliencyMap, IntensityWeight, 0.0, 100.0);
-accentPencilSetClampedDoubleMacro(vtkSaliencyMap, ColorWeight, 0.0, 100.0);
-accentPencilSetClampedDoubleMacro(vtkSaliencyMap, OrientationWeight, 0.0, 100.0);
+accentPencilSetClampedDoubleMacro(vtkSaliencyMap, IntensityWeight, 0.0, 10.0);
+accentPencilSetClampedDoubleMacro(vtkSaliencyMap, ColorWeight, 0.0, 10.0);
+accentPencilSetClampedDoubleMacro(vtkSaliencyMap, OrientationWeight, 0.0, 10.0);
 accentPencilSetClampedDoubleMacro(vtkSaliencyMap, GaborWavelength, 1.0, 64.0);
 accentPencilSetClampedDoubleMacro(vtkSaliencyMap, GaborSigma, 0.3, 32.0);
 accentPencilSetClampedDoubleMacro(vtkSaliencyMap, GaborAspectRatio, 0.05, 4.0);

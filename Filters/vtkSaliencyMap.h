@@ -93,11 +93,11 @@ public:
   ///@{
   /// ITTI_WITH_CUES: the weights of the Itti map, the faces and the centre prior.
   /// Defaults 1, 1 and 1 (only their ratios matter); a cue of weight 0 is not computed.
-  virtual void SetSaliencyWeight(double value); // refuses NaN, clamps to [0.0, 100.0]
+  virtual void SetSaliencyWeight(double value); // refuses NaN, clamps to [0.0, 10.0]
   vtkGetMacro(SaliencyWeight, double);
-  virtual void SetFaceWeight(double value); // refuses NaN, clamps to [0.0, 100.0]
+  virtual void SetFaceWeight(double value); // refuses NaN, clamps to [0.0, 10.0]
   vtkGetMacro(FaceWeight, double);
-  virtual void SetCenterPriorWeight(double value); // refuses NaN, clamps to [0.0, 100.0]
+  virtual void SetCenterPriorWeight(double value); // refuses NaN, clamps to [0.0, 10.0]
   vtkGetMacro(CenterPriorWeight, double);
   ///@}
 
@@ -157,11 +157,11 @@ public:
 
   ///@{
   /// Weights of the intensity, colour and orientation conspicuity maps in S. Default 1.
-  virtual void SetIntensityWeight(double value); // refuses NaN, clamps to [0.0, 100.0]
+  virtual void SetIntensityWeight(double value); // refuses NaN, clamps to [0.0, 10.0]
   vtkGetMacro(IntensityWeight, double);
-  virtual void SetColorWeight(double value); // refuses NaN, clamps to [0.0, 100.0]
+  virtual void SetColorWeight(double value); // refuses NaN, clamps to [0.0, 10.0]
   vtkGetMacro(ColorWeight, double);
-  virtual void SetOrientationWeight(double value); // refuses NaN, clamps to [0.0, 100.0]
+  virtual void SetOrientationWeight(double value); // refuses NaN, clamps to [0.0, 10.0]
   vtkGetMacro(OrientationWeight, double);
   ///@}
 

@@ -103,12 +103,12 @@
       </StringVectorProperty>
       <IntVectorProperty name="KernelHalfLength" label="Kernel Half Length" command="SetKernelHalfLength"
                          number_of_elements="1" default_values="10">
-        <IntRangeDomain name="range" min="0" max="200"/>
+        <IntRangeDomain name="range" min="0" max="1000"/>
         <Documentation>Samples taken each way from the pixel along its streamline: the kernel has 2 L + 1 samples and spans 2 L x Step Size pixels. Default 10 (21 samples).</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="StepSize" label="Step Size" command="SetStepSize"
                             number_of_elements="1" default_values="1.0">
-        <DoubleRangeDomain name="range" min="0.05" max="4.0"/>
+        <DoubleRangeDomain name="range" min="0.01" max="10"/>
         <Documentation>Distance between samples along a streamline, in pixels. Default 1.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="KernelShape" label="Kernel Shape" command="SetKernelShape"
@@ -140,7 +140,7 @@
       </IntVectorProperty>
       <IntVectorProperty name="NumberOfIterations" label="Number Of Iterations" command="SetNumberOfIterations"
                          number_of_elements="1" default_values="1">
-        <IntRangeDomain name="range" min="1" max="8"/>
+        <IntRangeDomain name="range" min="1" max="16"/>
         <Documentation>How many times the convolution is applied to its own result; more passes give longer, smoother streaks. Default 1.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="Seed" label="Seed" command="SetSeed"
@@ -180,7 +180,7 @@
       </IntVectorProperty>
       <IntVectorProperty name="StreamlineExtension" label="Streamline Extension" command="SetStreamlineExtension"
                          number_of_elements="1" default_values="96" panel_visibility="advanced">
-        <IntRangeDomain name="range" min="0" max="256"/>
+        <IntRangeDomain name="range" min="0" max="1000"/>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Algorithm" value="1"/>
         </Hints>
@@ -199,7 +199,7 @@
       </StringVectorProperty>
       <IntVectorProperty name="NumberOfThreads" label="Number Of Threads" command="SetNumberOfThreads"
                          number_of_elements="1" default_values="0" panel_visibility="advanced">
-        <IntRangeDomain name="range" min="0" max="256"/>
+        <IntRangeDomain name="range" min="0" max="1024"/>
         <Documentation>Threads to use; 0 (default) uses all cores. The picture does not depend on it.</Documentation>
       </IntVectorProperty>
       <PropertyGroup label="Kernel">
@@ -348,62 +348,62 @@
       </IntVectorProperty>
       <DoubleVectorProperty name="IntensityWeight" label="Intensity Weight" command="SetIntensityWeight"
                             number_of_elements="1" default_values="1.0">
-        <DoubleRangeDomain name="range" min="0" max="4"/>
+        <DoubleRangeDomain name="range" min="0" max="10"/>
         <Documentation>Weight of the intensity conspicuity map in S. Default 1 (the paper).</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="ColorWeight" label="Color Weight" command="SetColorWeight"
                             number_of_elements="1" default_values="1.0">
-        <DoubleRangeDomain name="range" min="0" max="4"/>
+        <DoubleRangeDomain name="range" min="0" max="10"/>
         <Documentation>Weight of the colour conspicuity map in S. Default 1 (the paper).</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="OrientationWeight" label="Orientation Weight" command="SetOrientationWeight"
                             number_of_elements="1" default_values="1.0">
-        <DoubleRangeDomain name="range" min="0" max="4"/>
+        <DoubleRangeDomain name="range" min="0" max="10"/>
         <Documentation>Weight of the orientation conspicuity map in S. Default 1 (the paper).</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="PyramidLevels" label="Pyramid Levels" command="SetPyramidLevels"
                          number_of_elements="1" default_values="9" panel_visibility="advanced">
-        <IntRangeDomain name="range" min="1" max="12"/>
+        <IntRangeDomain name="range" min="1" max="16"/>
         <Documentation>Gaussian pyramid levels (sigma 0 to sigma N-1). Default 9; small images use as many as fit.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="CenterMin" label="Center Min" command="SetCenterMin"
                          number_of_elements="1" default_values="2" panel_visibility="advanced">
-        <IntRangeDomain name="range" min="0" max="8"/>
+        <IntRangeDomain name="range" min="0" max="15"/>
         <Documentation>Lowest centre level c. Default 2.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="CenterMax" label="Center Max" command="SetCenterMax"
                          number_of_elements="1" default_values="4" panel_visibility="advanced">
-        <IntRangeDomain name="range" min="0" max="8"/>
+        <IntRangeDomain name="range" min="0" max="15"/>
         <Documentation>Highest centre level c. Default 4.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="DeltaMin" label="Delta Min" command="SetDeltaMin"
                          number_of_elements="1" default_values="3" panel_visibility="advanced">
-        <IntRangeDomain name="range" min="1" max="8"/>
+        <IntRangeDomain name="range" min="1" max="15"/>
         <Documentation>Smallest surround offset delta (s = c + delta). Default 3.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="DeltaMax" label="Delta Max" command="SetDeltaMax"
                          number_of_elements="1" default_values="4" panel_visibility="advanced">
-        <IntRangeDomain name="range" min="1" max="8"/>
+        <IntRangeDomain name="range" min="1" max="15"/>
         <Documentation>Largest surround offset delta. Default 4.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="OutputScale" label="Output Scale" command="SetOutputScale"
                          number_of_elements="1" default_values="4" panel_visibility="advanced">
-        <IntRangeDomain name="range" min="0" max="8"/>
+        <IntRangeDomain name="range" min="0" max="15"/>
         <Documentation>Pyramid level at which the maps are summed. Default 4.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="GaborWavelength" label="Gabor Wavelength" command="SetGaborWavelength"
                             number_of_elements="1" default_values="6.0" panel_visibility="advanced">
-        <DoubleRangeDomain name="range" min="2" max="32"/>
+        <DoubleRangeDomain name="range" min="1" max="64"/>
         <Documentation>Wavelength of the Gabor filters, in pixels of a pyramid level. Default 6.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="GaborSigma" label="Gabor Sigma" command="SetGaborSigma"
                             number_of_elements="1" default_values="2.4" panel_visibility="advanced">
-        <DoubleRangeDomain name="range" min="0.5" max="16"/>
+        <DoubleRangeDomain name="range" min="0.3" max="32"/>
         <Documentation>Gaussian envelope sigma of the Gabor filters, pixels of a level. Default 2.4.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="GaborAspectRatio" label="Gabor Aspect Ratio" command="SetGaborAspectRatio"
                             number_of_elements="1" default_values="0.5" panel_visibility="advanced">
-        <DoubleRangeDomain name="range" min="0.1" max="2"/>
+        <DoubleRangeDomain name="range" min="0.05" max="4"/>
         <Documentation>Spatial aspect ratio of the Gabor envelope. Default 0.5.</Documentation>
       </DoubleVectorProperty>
       <StringVectorProperty name="OutputArrayName" label="Output Array Name" command="SetOutputArrayName"
@@ -489,13 +489,13 @@
         </Hints>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="SigmaFraction" label="Sigma Fraction" command="SetSigmaFraction"
-                            number_of_elements="1" default_values="0.0833333">
-        <DoubleRangeDomain name="range" min="0" max="0.5"/>
+                            number_of_elements="1" default_values="0.08333333333333333">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>Blur sigma as a fraction of the image's larger side. Default 1/12 (the paper).</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="Exponent" label="Exponent" command="SetExponent"
                             number_of_elements="1" default_values="0.5">
-        <DoubleRangeDomain name="range" min="0.1" max="2"/>
+        <DoubleRangeDomain name="range" min="0.05" max="4"/>
         <Documentation>Exponent applied to the saliency before the blur. Default 0.5 (the square root, the paper).</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="FocusMode" label="Focus Mode" command="SetFocusMode"
@@ -650,15 +650,15 @@
         <Documentation>Mao et al. 2001 as published: every pixel at the top layer, no contrast gain, the paper's field without smoothing. The unaccentuated drawing the paper compares against.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="Depth" label="Depth" command="SetDepth" number_of_elements="1" default_values="3">
-        <IntRangeDomain name="range" min="0" max="6"/>
+        <IntRangeDomain name="range" min="0" max="8"/>
         <Documentation>Pyramid depth N: layers 0 (1/2^N) to N (full resolution). Default 3 (the paper).</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="StrokeLength" label="Stroke Length" command="SetStrokeLength" number_of_elements="1" default_values="10">
-        <IntRangeDomain name="range" min="0" max="50"/>
+        <IntRangeDomain name="range" min="0" max="100"/>
         <Documentation>Stroke LIC half length at every layer, layer pixels. Default 10 (the paper).</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="EdgeOffset" label="Edge Offset (E)" command="SetEdgeOffset" number_of_elements="1" default_values="0.03">
-        <DoubleRangeDomain name="range" min="-0.2" max="0.3"/>
+        <DoubleRangeDomain name="range" min="-1" max="1"/>
         <Documentation>Adaptive threshold offset E: density and width of edges. Default 0.03.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="EdgeNoiseThreshold" label="Edge Noise Threshold" command="SetEdgeNoiseThreshold" number_of_elements="1" default_values="0.3">
@@ -666,23 +666,23 @@
         <Documentation>Edge pixels with a lower 5x5 mean edge strength are dropped. Default 0.3.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="EdgeLength" label="Edge Length" command="SetEdgeLength" number_of_elements="1" default_values="6" panel_visibility="advanced">
-        <IntRangeDomain name="range" min="0" max="50"/>
+        <IntRangeDomain name="range" min="0" max="100"/>
         <Documentation>Edge LIC half length, pixels. Default 6.</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="SigmaFraction" label="Draw Map Sigma Fraction" command="SetSigmaFraction" number_of_elements="1" default_values="0.0833333">
-        <DoubleRangeDomain name="range" min="0" max="0.5"/>
+      <DoubleVectorProperty name="SigmaFraction" label="Draw Map Sigma Fraction" command="SetSigmaFraction" number_of_elements="1" default_values="0.08333333333333333">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>Draw Map blur as a fraction of the larger side. Default 1/12 (the paper).</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="FieldSmoothing" label="Field Smoothing" command="SetFieldSmoothing" number_of_elements="1" default_values="3.0" panel_visibility="advanced">
-        <DoubleRangeDomain name="range" min="0" max="16"/>
+        <DoubleRangeDomain name="range" min="0" max="32"/>
         <Documentation>Orientation smoothing, layer pixels (beyond the paper; 0 = raw). Default 3.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="ContrastTop" label="Contrast Top" command="SetContrastTop" number_of_elements="1" default_values="1.5" panel_visibility="advanced">
-        <DoubleRangeDomain name="range" min="0" max="3"/>
+        <DoubleRangeDomain name="range" min="0" max="4"/>
         <Documentation>Contrast gain of the full-resolution layer (enhanced). Default 1.5.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="ContrastBottom" label="Contrast Bottom" command="SetContrastBottom" number_of_elements="1" default_values="0.5" panel_visibility="advanced">
-        <DoubleRangeDomain name="range" min="0" max="3"/>
+        <DoubleRangeDomain name="range" min="0" max="4"/>
         <Documentation>Contrast gain of the lowest layer (flattened). Default 0.5.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="FocusMode" label="Focus Mode" command="SetFocusMode" number_of_elements="1" default_values="0">
@@ -821,23 +821,23 @@
         <Documentation>The Draw Map array. Default DrawMap.</Documentation>
       </StringVectorProperty>
       <IntVectorProperty name="Depth" label="Depth" command="SetDepth" number_of_elements="1" default_values="3">
-        <IntRangeDomain name="range" min="0" max="6"/>
+        <IntRangeDomain name="range" min="0" max="8"/>
         <Documentation>Pyramid depth N: layers 0 (1/2^N) to N (full resolution). Default 3 (the paper).</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="Smoothing" label="Smoothing" command="SetSmoothing" number_of_elements="1" default_values="3.0">
-        <DoubleRangeDomain name="range" min="0" max="16"/>
+        <DoubleRangeDomain name="range" min="0" max="32"/>
         <Documentation>Beyond the paper: Gaussian sigma (layer pixels) over which orientations are averaged, so strokes hatch instead of swirling; 0 = the raw field. Default 3.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="GaborWavelength" label="Gabor Wavelength" command="SetGaborWavelength" number_of_elements="1" default_values="6.0" panel_visibility="advanced">
-        <DoubleRangeDomain name="range" min="2" max="32"/>
+        <DoubleRangeDomain name="range" min="1" max="64"/>
         <Documentation>Gabor wavelength, layer pixels. Default 6.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="GaborSigma" label="Gabor Sigma" command="SetGaborSigma" number_of_elements="1" default_values="2.4" panel_visibility="advanced">
-        <DoubleRangeDomain name="range" min="0.5" max="16"/>
+        <DoubleRangeDomain name="range" min="0.3" max="32"/>
         <Documentation>Gabor envelope sigma, layer pixels. Default 2.4.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="GaborAspectRatio" label="Gabor Aspect Ratio" command="SetGaborAspectRatio" number_of_elements="1" default_values="0.5" panel_visibility="advanced">
-        <DoubleRangeDomain name="range" min="0.1" max="2"/>
+        <DoubleRangeDomain name="range" min="0.05" max="4"/>
         <Documentation>Gabor aspect ratio. Default 0.5.</Documentation>
       </DoubleVectorProperty>
       <Hints>
@@ -879,15 +879,15 @@
         <Documentation>The Draw Map array. Default DrawMap.</Documentation>
       </StringVectorProperty>
       <IntVectorProperty name="Depth" label="Depth" command="SetDepth" number_of_elements="1" default_values="3">
-        <IntRangeDomain name="range" min="0" max="6"/>
+        <IntRangeDomain name="range" min="0" max="8"/>
         <Documentation>Pyramid depth N: layers 0 (1/2^N) to N (full resolution). Default 3 (the paper).</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="ContrastTop" label="Contrast Top" command="SetContrastTop" number_of_elements="1" default_values="1.5">
-        <DoubleRangeDomain name="range" min="0" max="3"/>
+        <DoubleRangeDomain name="range" min="0" max="4"/>
         <Documentation>Contrast gain of the full-resolution layer (enhanced). Default 1.5.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="ContrastBottom" label="Contrast Bottom" command="SetContrastBottom" number_of_elements="1" default_values="0.5">
-        <DoubleRangeDomain name="range" min="0" max="3"/>
+        <DoubleRangeDomain name="range" min="0" max="4"/>
         <Documentation>Contrast gain of the lowest layer (flattened). Default 0.5.</Documentation>
       </DoubleVectorProperty>
       <Hints>
@@ -930,7 +930,7 @@
         <Documentation>The field. Default Orientation.</Documentation>
       </StringVectorProperty>
       <DoubleVectorProperty name="Offset" label="Offset (E)" command="SetOffset" number_of_elements="1" default_values="0.03">
-        <DoubleRangeDomain name="range" min="-0.2" max="0.3"/>
+        <DoubleRangeDomain name="range" min="-1" max="1"/>
         <Documentation>E: the offset below the local 5x5 mean; larger E, fewer and thinner edges. Default 0.03.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="NoiseThreshold" label="Noise Threshold" command="SetNoiseThreshold" number_of_elements="1" default_values="0.3">
@@ -938,7 +938,7 @@
         <Documentation>Edge pixels whose 5x5 mean edge strength is below this are noise. Default 0.3.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="KernelHalfLength" label="Kernel Half Length" command="SetKernelHalfLength" number_of_elements="1" default_values="6">
-        <IntRangeDomain name="range" min="0" max="50"/>
+        <IntRangeDomain name="range" min="0" max="100"/>
         <Documentation>LIC half length along the field, pixels. Default 6.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="LICAlgorithm" label="LIC Algorithm" command="SetAlgorithm" number_of_elements="1" default_values="1" panel_visibility="advanced">
@@ -997,11 +997,11 @@
         <Documentation>The field. Default Orientation.</Documentation>
       </StringVectorProperty>
       <IntVectorProperty name="Depth" label="Depth" command="SetDepth" number_of_elements="1" default_values="3">
-        <IntRangeDomain name="range" min="0" max="6"/>
+        <IntRangeDomain name="range" min="0" max="8"/>
         <Documentation>Pyramid depth N: layers 0 (1/2^N) to N (full resolution). Default 3 (the paper).</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="KernelHalfLength" label="Kernel Half Length" command="SetKernelHalfLength" number_of_elements="1" default_values="10">
-        <IntRangeDomain name="range" min="0" max="50"/>
+        <IntRangeDomain name="range" min="0" max="100"/>
         <Documentation>Stroke LIC half length at every layer, layer pixels. Default 10 (the paper).</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="Seed" label="Seed" command="SetSeed" number_of_elements="1" default_values="1">
@@ -1009,11 +1009,11 @@
         <Documentation>Seed of the dithering threshold.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="ContrastTop" label="Contrast Top" command="SetContrastTop" number_of_elements="1" default_values="1.5" panel_visibility="advanced">
-        <DoubleRangeDomain name="range" min="0" max="3"/>
+        <DoubleRangeDomain name="range" min="0" max="4"/>
         <Documentation>Contrast gain of the full-resolution layer (enhanced). Default 1.5.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="ContrastBottom" label="Contrast Bottom" command="SetContrastBottom" number_of_elements="1" default_values="0.5" panel_visibility="advanced">
-        <DoubleRangeDomain name="range" min="0" max="3"/>
+        <DoubleRangeDomain name="range" min="0" max="4"/>
         <Documentation>Contrast gain of the lowest layer (flattened). Default 0.5.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="LICAlgorithm" label="LIC Algorithm" command="SetAlgorithm" number_of_elements="1" default_values="1" panel_visibility="advanced">

@@ -64,6 +64,9 @@ if (ACCENTPENCIL_WRAP_PYTHON AND ACCENTPENCIL_BUILD_PLUGIN)
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_saliency_python.py")
   add_test(NAME Python.BadNumbersAndPhotoTypes
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_bad_input_python.py")
+  # One source per parameter: the plugin XML's defaults and ranges are the classes' own.
+  add_test(NAME Python.PluginXmlAgreesWithTheClasses
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_xml_agrees_with_cxx.py")
   add_test(NAME Python.NumpyDrawingExample
     COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Examples/Python/numpy_drawing.py"
             -o "${CMAKE_BINARY_DIR}/Testing/Temporary/numpy_drawing.png")
@@ -79,6 +82,7 @@ if (ACCENTPENCIL_WRAP_PYTHON AND ACCENTPENCIL_BUILD_PLUGIN)
     COMMAND "${PVBATCH_EXECUTABLE}" --force-offscreen-rendering
             "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_plugin_paraview.py")
   set_tests_properties(Python.LineIntegralConvolution Python.SaliencyAndDrawMap Python.BadNumbersAndPhotoTypes
+    Python.PluginXmlAgreesWithTheClasses
     Python.NumpyDrawingExample Python.FlowExample
     ParaView.PluginInPvpython ParaView.PluginInPvbatch
     PROPERTIES ENVIRONMENT "${_python_env}" TIMEOUT 300)

@@ -184,27 +184,63 @@ CLI::Validator FocusSpot()
     "");
 }
 
+/// A numeric option: the Options field it fills and the drawing's property it sets.
+struct NumberOption
+{
+  const char* Name;
+  double* Value;
+  bool Integer;
+  const char* Help;
+  std::function<void(vtkAccentedPencilDrawing*, double)> Set;
+  std::function<double(vtkAccentedPencilDrawing*)> Get;
+};
+
+#define ACCENTPENCIL_NUMBER(name, field, Property, integer, help)                                  \
+  NumberOption                                                                                     \
+  {                                                                                                \
+    name, &o.field, integer, help,                                                                 \
+      [](vtkAccentedPencilDrawing* d, double v)                                                    \
+    { d->Set##Property(static_cast<decltype(d->Get##Property())>(v)); },                           \
+      [](vtkAccentedPencilDrawing* d) { return static_cast<double>(d->Get##Property()); }          \
+  }
+
+std::vector<NumberOption> NumberOptions(Options& o)
+{
+  return { ACCENTPENCIL_NUMBER("--face-weight", FaceWeight, FaceWeight, false,
+             "cues: weight of the faces found, 0 = none"),
+    ACCENTPENCIL_NUMBER("--center-weight", CenterWeight, CenterPriorWeight, false,
+      "cues: weight of the centre prior"),
+    ACCENTPENCIL_NUMBER("--full-detail-share", FullDetailShare, FullDetailShare, false,
+      "plateau: share of the picture in full detail"),
+    ACCENTPENCIL_NUMBER(
+      "--omitted-share", OmittedShare, OmittedShare, false, "plateau: share left as paper"),
+    ACCENTPENCIL_NUMBER("--depth", Depth, Depth, true, "pyramid depth"),
+    ACCENTPENCIL_NUMBER(
+      "--stroke-length", StrokeLength, StrokeLength, true, "stroke LIC half length, layer pixels"),
+    ACCENTPENCIL_NUMBER("--edge-offset", EdgeOffset, EdgeOffset, false,
+      "adaptive-threshold offset: more, fewer edges"),
+    ACCENTPENCIL_NUMBER(
+      "--edge-noise", EdgeNoise, EdgeNoiseThreshold, false, "edge noise threshold"),
+    ACCENTPENCIL_NUMBER("--edge-length", EdgeLength, EdgeLength, true, "edge LIC half length"),
+    ACCENTPENCIL_NUMBER("--sigma-fraction", SigmaFraction, SigmaFraction, false,
+      "Draw Map blur, fraction of the larger side"),
+    ACCENTPENCIL_NUMBER(
+      "--field-smoothing", FieldSmoothing, FieldSmoothing, false, "orientation smoothing, pixels"),
+    ACCENTPENCIL_NUMBER(
+      "--contrast-top", ContrastTop, ContrastTop, false, "contrast at full resolution"),
+    ACCENTPENCIL_NUMBER(
+      "--contrast-bottom", ContrastBottom, ContrastBottom, false, "contrast at the lowest layer"),
+    ACCENTPENCIL_NUMBER(
+      "--focus-weight", FocusWeight, FocusWeight, false, "blend weight of --focus"),
+    ACCENTPENCIL_NUMBER(
+      "--paper-strength", PaperStrength, PaperStrength, false, "paper grain strength"),
+    ACCENTPENCIL_NUMBER("--seed", Seed, Seed, true, "seed of the dithering and the paper") };
+}
+#undef ACCENTPENCIL_NUMBER
+
 Options Parse(int argc, char* argv[])
 {
   Options o;
-  vtkNew<vtkAccentedPencilDrawing> defaults; // the numbers' defaults are the filter's
-  o.Depth = defaults->GetDepth();
-  o.StrokeLength = defaults->GetStrokeLength();
-  o.EdgeOffset = defaults->GetEdgeOffset();
-  o.EdgeNoise = defaults->GetEdgeNoiseThreshold();
-  o.EdgeLength = defaults->GetEdgeLength();
-  o.SigmaFraction = defaults->GetSigmaFraction();
-  o.FieldSmoothing = defaults->GetFieldSmoothing();
-  o.ContrastTop = defaults->GetContrastTop();
-  o.ContrastBottom = defaults->GetContrastBottom();
-  o.FocusWeight = defaults->GetFocusWeight();
-  o.PaperStrength = defaults->GetPaperStrength();
-  o.Seed = defaults->GetSeed();
-  o.FaceWeight = defaults->GetFaceWeight();
-  o.CenterWeight = defaults->GetCenterPriorWeight();
-  o.FullDetailShare = defaults->GetFullDetailShare();
-  o.OmittedShare = defaults->GetOmittedShare();
-
   CLI::App app(Description, "accent-pencil");
   app.footer(Footer);
   app.get_formatter()->column_width(30);
@@ -228,40 +264,20 @@ Options Parse(int argc, char* argv[])
     ->type_name("MAPPING")
     ->check(CLI::IsMember({ "plateau", "linear" }))
     ->capture_default_str();
-  struct Number
+  // Each number's default and range are the filter's own: read from a fresh drawing, and
+  // from what its setter clamps to.
+  vtkNew<vtkAccentedPencilDrawing> probe;
+  for (const NumberOption& n : NumberOptions(o))
   {
-    const char* Name;
-    double* Value;
-    double Min, Max;
-    bool Integer;
-    const char* Help;
-  };
-  // The ranges are those of the filter's setters.
-  const Number numbers[] = { { "--face-weight", &o.FaceWeight, 0, 100, false,
-                               "cues: weight of the faces found, 0 = none" },
-    { "--center-weight", &o.CenterWeight, 0, 100, false, "cues: weight of the centre prior" },
-    { "--full-detail-share", &o.FullDetailShare, 0, 1, false,
-      "plateau: share of the picture in full detail" },
-    { "--omitted-share", &o.OmittedShare, 0, 1, false, "plateau: share left as paper" },
-    { "--depth", &o.Depth, 0, 8, true, "pyramid depth" },
-    { "--stroke-length", &o.StrokeLength, 0, 100, true, "stroke LIC half length, layer pixels" },
-    { "--edge-offset", &o.EdgeOffset, -1, 1, false,
-      "adaptive-threshold offset: more, fewer edges" },
-    { "--edge-noise", &o.EdgeNoise, 0, 1, false, "edge noise threshold" },
-    { "--edge-length", &o.EdgeLength, 0, 100, true, "edge LIC half length" },
-    { "--sigma-fraction", &o.SigmaFraction, 0, 1, false,
-      "Draw Map blur, fraction of the larger side" },
-    { "--field-smoothing", &o.FieldSmoothing, 0, 32, false, "orientation smoothing, pixels" },
-    { "--contrast-top", &o.ContrastTop, 0, 4, false, "contrast at full resolution" },
-    { "--contrast-bottom", &o.ContrastBottom, 0, 4, false, "contrast at the lowest layer" },
-    { "--focus-weight", &o.FocusWeight, 0, 1, false, "blend weight of --focus" },
-    { "--paper-strength", &o.PaperStrength, 0, 1, false, "paper grain strength" },
-    { "--seed", &o.Seed, 0, INT_MAX, true, "seed of the dithering and the paper" } };
-  for (const Number& n : numbers)
-  {
+    *n.Value = n.Get(probe);
+    const double big = n.Integer ? INT_MAX : 1e300;
+    n.Set(probe, -big);
+    const double min = n.Get(probe);
+    n.Set(probe, big);
+    const double max = n.Get(probe);
     app.add_option(n.Name, *n.Value, n.Help)
       ->type_name(n.Integer ? "INT" : "NUM")
-      ->check(NumberIn(n.Min, n.Max, n.Integer))
+      ->check(NumberIn(min, max, n.Integer))
       ->default_str(FormatNumber(*n.Value));
   }
   app
@@ -535,7 +551,7 @@ int main(int argc, char* argv[])
   // of the time of a 16-megapixel drawing). This tool runs one job and exits: keep them.
   mallopt(M_MMAP_MAX, 0);
   mallopt(M_TRIM_THRESHOLD, INT_MAX);
-  const Options o = Parse(argc, argv);
+  Options o = Parse(argc, argv);
   CheckOutputs(o);
   auto photo = Read(o.Input, o);
   int dims[3];
@@ -556,21 +572,10 @@ int main(int argc, char* argv[])
   drawing->SetUniform(o.Uniform);
   drawing->SetAttentionModel(o.Attention == "itti1998" ? 0 : 1);
   drawing->SetDetailMapping(o.Detail == "linear" ? 0 : 1);
-  drawing->SetFullDetailShare(o.FullDetailShare);
-  drawing->SetOmittedShare(o.OmittedShare);
-  drawing->SetFaceWeight(o.FaceWeight);
-  drawing->SetCenterPriorWeight(o.CenterWeight);
-  drawing->SetDepth(static_cast<int>(o.Depth));
-  drawing->SetStrokeLength(static_cast<int>(o.StrokeLength));
-  drawing->SetEdgeOffset(o.EdgeOffset);
-  drawing->SetEdgeNoiseThreshold(o.EdgeNoise);
-  drawing->SetEdgeLength(static_cast<int>(o.EdgeLength));
-  drawing->SetSigmaFraction(o.SigmaFraction);
-  drawing->SetFieldSmoothing(o.FieldSmoothing);
-  drawing->SetContrastTop(o.ContrastTop);
-  drawing->SetContrastBottom(o.ContrastBottom);
-  drawing->SetPaperStrength(o.PaperStrength);
-  drawing->SetSeed(static_cast<int>(o.Seed));
+  for (const NumberOption& n : NumberOptions(o))
+  {
+    n.Set(drawing, *n.Value);
+  }
   drawing->SetLICAlgorithm(
     o.Exact ? vtkLineIntegralConvolution::PER_PIXEL : vtkLineIntegralConvolution::STREAMLINE_REUSE);
   if (o.HasFocus)
@@ -589,7 +594,6 @@ int main(int argc, char* argv[])
       origin[1] + spacing[1] * (dims[1] - 1 - o.Focus[1]), origin[2]);
     drawing->SetFocusRadius(o.Focus[2] * spacing[0]);
     drawing->SetFocusMode(o.FocusMode == "replace" ? 2 : 1);
-    drawing->SetFocusWeight(o.FocusWeight);
   }
   vtkSmartPointer<vtkImageData> paper;
   if (!o.Paper.empty())

@@ -83,11 +83,6 @@ struct DrawingParameters
   StrokeParameters Strokes;
   double PaperStrength = 0.15;
   std::uint64_t Seed = 1; ///< the dithering and the procedural paper
-  DrawingParameters()
-  {
-    Edges.Algorithm = LICAlgorithm::StreamlineReuse; // the drawing's default LIC
-    Strokes.Algorithm = LICAlgorithm::StreamlineReuse;
-  }
 };
 
 /// The drawing and every intermediate (CV_32F, [0, 1] unless stated).

@@ -87,7 +87,7 @@ struct EdgeParameters
   double Offset = 0.03;        ///< E: ATH = 1 where MI > mean_5x5(MI) - E
   double NoiseThreshold = 0.3; ///< edge pixels with a 5x5 mean edge strength below go
   int KernelHalfLength = 6;    ///< LIC of the edge image along the field
-  LICAlgorithm Algorithm = LICAlgorithm::PerPixel;
+  LICAlgorithm Algorithm = LICAlgorithm::StreamlineReuse; ///< the drawing's default
 };
 
 /// ATH (1 = no edge, 0 = edge) by cv::adaptiveThreshold, with the edge noise removed.
@@ -105,7 +105,7 @@ struct StrokeParameters
   int Depth = 3;
   int KernelHalfLength = 10; ///< at every layer, in that layer's pixels
   std::uint64_t Seed = 1;
-  LICAlgorithm Algorithm = LICAlgorithm::PerPixel;
+  LICAlgorithm Algorithm = LICAlgorithm::StreamlineReuse; ///< the drawing's default
 };
 
 /**
