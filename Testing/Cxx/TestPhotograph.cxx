@@ -298,3 +298,24 @@ TEST(Photograph, MaxSideReducesOnReading)
   cv::resize(full, expected, small.size(), 0, 0, cv::INTER_AREA);
   EXPECT_LT(cv::norm(small, expected, cv::NORM_L1) / small.total() / 3, 4.0);
 }
+
+TEST(Photograph, CmykJpegIsDrawnInItsColours)
+{
+  // A CMYK JPEG (print workflows) whose K channel carries the shadows decodes to the
+  // colours of the same photo saved as RGB, not to blank paper (Testing/Data: boats.jpg
+  // at 240 x 150, converted to CMYK by ImageMagick).
+  const std::string data = std::string(ACCENTPENCIL_SOURCE_DIR) + "/Testing/Data/";
+  std::string error;
+  core::PhotographInfo info;
+  const cv::Mat cmyk = core::DecodePhotograph(data + "boats_cmyk.jpg", error, &info);
+  ASSERT_FALSE(cmyk.empty()) << error;
+  const cv::Mat rgb = core::DecodePhotograph(data + "boats_rgb.jpg", error);
+  ASSERT_FALSE(rgb.empty()) << error;
+  ASSERT_EQ(cmyk.size(), rgb.size());
+  ASSERT_EQ(cmyk.type(), CV_8UC3);
+  const double mean = cv::norm(cmyk, rgb, cv::NORM_L1) / cmyk.total() / 3;
+  EXPECT_LT(mean, 12.0) << "mean difference per channel, of 255";
+  std::printf("CMYK against RGB: %.2f of 255 per channel on average\n", mean);
+  cv::Scalar average = cv::mean(cmyk);
+  EXPECT_LT(average[0] + average[1] + average[2], 3 * 200.0) << "a near-white picture";
+}
