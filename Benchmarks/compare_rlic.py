@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: BSD-3-Clause
-"""Side by side on one machine: rlic (DESIGN.md's LIC anchor) and vtkLineIntegralConvolution.
+"""Side by side on one machine: rlic (the project's LIC anchor) and vtkLineIntegralConvolution.
 
 rlic is not a dependency of AccentPencil; install it next to the system VTK for this
 comparison only:

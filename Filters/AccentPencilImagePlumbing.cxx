@@ -89,7 +89,11 @@ struct PlaneVectorsWorker
           const double m = std::max(std::fabs(a), std::fabs(b));
           if (std::isfinite(m) && m > 0.0)
           {
-            longest[j] = std::max(longest[j], m * std::hypot(a / m, b / m));
+            // |v|^2 in double unless it would overflow or underflow (hypot is slow).
+            const bool ordinary = m < 1e150 && m > 1e-150;
+            const double length =
+              ordinary ? std::sqrt(a * a + b * b) : m * std::hypot(a / m, b / m);
+            longest[j] = std::max(longest[j], length);
             // Beyond float's range (or deep in its denormals) a float keeps no
             // direction: where only the direction counts, scale in double first.
             // Inside that range the values pass unchanged (the LIC scales them itself).

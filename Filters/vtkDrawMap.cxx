@@ -3,7 +3,7 @@
 
 #include "AccentPencilImagePlumbing.h"
 #include "AccentPencilSetMacros.h"
-#include "Core/Drawing.h"
+#include "Core/DrawMap.h"
 
 #include "vtkDataArray.h"
 #include "vtkDataSetAttributes.h"

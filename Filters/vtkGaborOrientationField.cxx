@@ -4,7 +4,7 @@
 #include "AccentPencilImagePlumbing.h"
 #include "AccentPencilSetMacros.h"
 #include "Core/Drawing.h"
-#include "Core/Pencil.h"
+#include "Core/OrientationField.h"
 
 #include "vtkDataArray.h"
 #include "vtkDataSetAttributes.h"

@@ -3,7 +3,8 @@
 
 #include "AccentPencilImagePlumbing.h"
 #include "AccentPencilSetMacros.h"
-#include "Core/Pencil.h"
+#include "Core/MultiResolution.h"
+#include "Core/Pyramid.h"
 
 #include "vtkDataArray.h"
 #include "vtkDataSetAttributes.h"

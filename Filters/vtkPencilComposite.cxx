@@ -3,7 +3,9 @@
 
 #include "AccentPencilImagePlumbing.h"
 #include "AccentPencilSetMacros.h"
-#include "Core/Drawing.h"
+#include "Core/Composite.h"
+#include "Core/Drawing.h" // the defaults
+#include "Core/Noise.h"
 
 #include "vtkDataArray.h"
 #include "vtkImageData.h"

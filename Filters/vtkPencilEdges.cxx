@@ -3,7 +3,8 @@
 
 #include "AccentPencilImagePlumbing.h"
 #include "AccentPencilSetMacros.h"
-#include "Core/Pencil.h"
+#include "Core/Edges.h"
+#include "Core/OrientationField.h"
 
 #include "vtkDataArray.h"
 #include "vtkImageData.h"

@@ -3,7 +3,9 @@
 
 #include "AccentPencilImagePlumbing.h"
 #include "AccentPencilSetMacros.h"
-#include "Core/Pencil.h"
+#include "Core/MultiResolution.h"
+#include "Core/Pyramid.h"
+#include "Core/Strokes.h"
 
 #include "vtkDataArray.h"
 #include "vtkDataSetAttributes.h"

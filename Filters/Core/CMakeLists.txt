@@ -6,7 +6,11 @@ add_library(AccentPencilCore STATIC
   Drawing.cxx
   LineIntegralConvolution.cxx
   Noise.cxx
-  Pencil.cxx
+  Composite.cxx
+  Edges.cxx
+  MultiResolution.cxx
+  OrientationField.cxx
+  Strokes.cxx
   Pyramid.cxx
   Saliency.cxx
   Attention.cxx

@@ -130,5 +130,47 @@ cv::Mat FocusSpot(const cv::Size& size, double cx, double cy, double radius)
   return spot;
 }
 
+cv::Mat FocusedDrawMap(const cv::Mat& attention, const FocusParameters& focus,
+  const DrawMapParameters& drawMap, const DetailParameters& detail, bool uniform,
+  std::string* warning)
+{
+  if (uniform)
+  {
+    return cv::Mat(attention.size(), CV_32F, cv::Scalar(1.0));
+  }
+  cv::Mat saliency = attention;
+  if (focus.Mode != FocusMode::None)
+  {
+    cv::Mat spot;
+    if (focus.Radius > 0.0)
+    {
+      spot = FocusSpot(attention.size(), focus.X, focus.Y, focus.Radius);
+    }
+    if (!focus.Mask.empty())
+    {
+      cv::Mat mask;
+      cv::min(cv::max(focus.Mask, 0.0), 1.0, mask);
+      spot = spot.empty() ? mask : cv::max(spot, mask);
+    }
+    if (spot.empty())
+    {
+      if (warning)
+      {
+        *warning = "a focus mode is on but there is no focus (no radius and no mask); using "
+                   "the attention alone";
+      }
+    }
+    else if (focus.Mode == FocusMode::Replace)
+    {
+      saliency = spot;
+    }
+    else
+    {
+      saliency = (1.0 - focus.Weight) * attention + focus.Weight * spot;
+    }
+  }
+  return DetailLevel(ComputeDrawMap(saliency, drawMap), detail);
+}
+
 } // namespace core
 } // namespace accentpencil

@@ -27,6 +27,8 @@
 
 #include <opencv2/core.hpp>
 
+#include <string>
+
 namespace accentpencil
 {
 namespace core
@@ -78,6 +80,32 @@ cv::Mat ComputeDrawMap(const cv::Mat& saliency, const DrawMapParameters& paramet
 
 /// exp(-d^2 / (2 r^2)) around (cx, cy), in pixels of a map of `size`.
 cv::Mat FocusSpot(const cv::Size& size, double cx, double cy, double radius);
+
+/// How a user focus joins the attention before the Draw Map is formed.
+enum class FocusMode
+{
+  None = 0,   ///< the attention alone
+  Blend = 1,  ///< S' = (1 - Weight) S + Weight F
+  Replace = 2 ///< S' = F
+};
+
+struct FocusParameters
+{
+  FocusMode Mode = FocusMode::None;
+  double X = 0.0, Y = 0.0; ///< the spot's centre, pixels of the map (column, row)
+  double Radius = 0.0;     ///< the spot's radius, pixels; 0 = no spot
+  cv::Mat Mask;            ///< optional CV_32F focus mask of the map's size, clamped to [0, 1]
+  double Weight = 0.5;     ///< Blend's weight
+};
+
+/**
+ * The level of detail in [0, 1] of an attention map: the focus joined (a spot and a
+ * mask give their maximum), the Draw Map formed and mapped to detail; all 1 when
+ * `uniform`. `warning` is set when a focus mode is on with no spot and no mask.
+ */
+cv::Mat FocusedDrawMap(const cv::Mat& attention, const FocusParameters& focus,
+  const DrawMapParameters& drawMap, const DetailParameters& detail, bool uniform,
+  std::string* warning = nullptr);
 
 } // namespace core
 } // namespace accentpencil

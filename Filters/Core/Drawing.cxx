@@ -8,58 +8,6 @@ namespace accentpencil
 namespace core
 {
 
-cv::Mat FocusedDrawMap(const cv::Mat& attention, const FocusParameters& focus,
-  const DrawMapParameters& drawMap, const DetailParameters& detail, bool uniform,
-  std::string* warning)
-{
-  if (uniform)
-  {
-    return cv::Mat(attention.size(), CV_32F, cv::Scalar(1.0));
-  }
-  cv::Mat saliency = attention;
-  if (focus.Mode != FocusMode::None)
-  {
-    cv::Mat spot;
-    if (focus.Radius > 0.0)
-    {
-      spot = FocusSpot(attention.size(), focus.X, focus.Y, focus.Radius);
-    }
-    if (!focus.Mask.empty())
-    {
-      cv::Mat mask;
-      cv::min(cv::max(focus.Mask, 0.0), 1.0, mask);
-      spot = spot.empty() ? mask : cv::max(spot, mask);
-    }
-    if (spot.empty())
-    {
-      if (warning)
-      {
-        *warning = "a focus mode is on but there is no focus (no radius and no mask); using "
-                   "the attention alone";
-      }
-    }
-    else if (focus.Mode == FocusMode::Replace)
-    {
-      saliency = spot;
-    }
-    else
-    {
-      saliency = (1.0 - focus.Weight) * attention + focus.Weight * spot;
-    }
-  }
-  return DetailLevel(ComputeDrawMap(saliency, drawMap), detail);
-}
-
-cv::Mat TiledPaper(const cv::Mat& tile, const cv::Size& size)
-{
-  cv::Mat grey = Grey(tile);
-  cv::normalize(grey, grey, 0.0, 1.0, cv::NORM_MINMAX);
-  cv::Mat paper;
-  cv::repeat(grey, (size.height + grey.rows - 1) / grey.rows,
-    (size.width + grey.cols - 1) / grey.cols, paper);
-  return paper(cv::Rect(0, 0, size.width, size.height)).clone();
-}
-
 DrawingResult DrawPencil(const cv::Mat& photo, const cv::Mat& paperTile,
   const DrawingParameters& parameters, const DrawingProgress& progress)
 {

@@ -36,35 +36,6 @@ namespace accentpencil
 namespace core
 {
 
-/// How a user focus joins the attention before the Draw Map is formed.
-enum class FocusMode
-{
-  None = 0,   ///< the attention alone
-  Blend = 1,  ///< S' = (1 - Weight) S + Weight F
-  Replace = 2 ///< S' = F
-};
-
-struct FocusParameters
-{
-  FocusMode Mode = FocusMode::None;
-  double X = 0.0, Y = 0.0; ///< the spot's centre, pixels of the map (column, row)
-  double Radius = 0.0;     ///< the spot's radius, pixels; 0 = no spot
-  cv::Mat Mask;            ///< optional CV_32F focus mask of the map's size, clamped to [0, 1]
-  double Weight = 0.5;     ///< Blend's weight
-};
-
-/**
- * The level of detail in [0, 1] of an attention map: the focus joined (a spot and a
- * mask give their maximum), the Draw Map formed and mapped to detail; all 1 when
- * `uniform`. `warning` is set when a focus mode is on with no spot and no mask.
- */
-cv::Mat FocusedDrawMap(const cv::Mat& attention, const FocusParameters& focus,
-  const DrawMapParameters& drawMap, const DetailParameters& detail, bool uniform,
-  std::string* warning = nullptr);
-
-/// A paper texture (any channel count) tiled over `size`: grey, rescaled to [0, 1].
-cv::Mat TiledPaper(const cv::Mat& tile, const cv::Size& size);
-
 /// Every parameter of the drawing, with the paper's values (and ours where stated).
 struct DrawingParameters
 {

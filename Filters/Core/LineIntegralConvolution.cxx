@@ -394,8 +394,8 @@ struct LICPass
     LICTracer kind, float* out, double doneBefore, double share, const LICProgress& progress)
   {
     // Tiles in flight per worker. Each offers at most its two halves to the lanes; as many
-    // tiles as lanes keep 90 % of the lanes busy on the benchmark vortex (1.5x as many:
-    // the same, with more memory in the caches; 0.75x: 84 %).
+    // tiles as lanes keep about 90 % of the lanes busy on the benchmark vortex; more tiles
+    // only take more cache.
     constexpr int Slots = Lanes;
     const int T = LICReuseTileSize;
     static_assert(LICReuseTileSize * LICReuseTileSize < LICMaxBlockPixels,

@@ -2,9 +2,8 @@
 // The AVX2 batch tracer of LineIntegralConvolution: the 32 half-streamlines of a batch as
 // four groups of eight lanes, every lookup a gather of float pairs (a vector, two texels
 // of a row). As in the AVX-512 tracer, each phase of a step runs for all four groups
-// before the next, so that their chains of dependent lookups are in flight together:
-// 305-312 TSC ticks per 16 lane steps (RK2, best of 20000 batches) against 538-557 with
-// the groups stepped one after the other.
+// before the next, so that their chains of dependent lookups are in flight together
+// (measurements: Documentation/Performance.md).
 // Only this file is compiled with -mavx2 (and, like the portable tracer, with
 // -ffp-contract=off), and the library picks it at run time, so it still runs on any
 // x86-64. Each float operation is the one TraceLICBatchPortable does, in the same order

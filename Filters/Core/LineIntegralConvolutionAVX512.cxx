@@ -1,21 +1,15 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The AVX-512 batch tracer of LineIntegralConvolution: the 32 half-streamlines of a batch
 // in two groups of 16-float vectors. A step is a chain of dependent lookups (position,
-// gathers, interpolation, square root and division, midpoint, gathers again), so one group
-// mostly waits; two groups stepped one after the other wait as much, since one group's
-// step alone nearly fills the out-of-order window. So each phase of a step (the first
+// gathers, interpolation, square root and division, midpoint, gathers again), and one
+// group's step nearly fills the out-of-order window, so each phase of a step (the first
 // direction, each further lookup, the move and the samples) runs for both groups before
-// the next: the two chains are in flight together (the benchmark vortex: about 35 %
-// fewer cycles per lane step than one group). Tried without gain: a third group (48 lanes
-// and tiles in flight; none on the benchmark LIC), the sign and the inside test taken off
-// the chain (none in a steady-state microbenchmark), a move's texture sample deferred
-// behind the next lookup (15 % fewer cycles per lane step in that microbenchmark, none on
-// the benchmark LIC, whose calls run about three steps between lane hand-outs). Masks
-// instead of 3-uop blends, floor and conversion in one rounding-mode conversion.
+// the next: the two chains are then in flight together. Masks stand in for blends; floor
+// and conversion are one rounding-mode conversion.
 // Only this file is compiled with -mavx512f -mavx512dq (and, like the portable tracer,
 // with -ffp-contract=off), and the library picks it at run time. Each float operation is
 // the one TraceLICBatchPortable does, in the same order (no FMA; IEEE sqrt and division),
-// so all tracers give the same bits: tested.
+// so all tracers give the same bits: tested. Measurements: Documentation/Performance.md.
 // Nothing inline from the shared header is called here: an AVX-512 copy of it could be
 // the one the linker keeps for the portable code.
 #include "LineIntegralConvolutionTracer.h"

@@ -119,5 +119,16 @@ cv::Rect LayerSupport(
   return cv::Rect(cv::Point(x0, y0), cv::Point(x1, y1)) & cv::Rect(cv::Point(0, 0), layerSize);
 }
 
+cv::Mat Grey(const cv::Mat& image)
+{
+  if (image.channels() == 1)
+  {
+    return image;
+  }
+  cv::Mat grey;
+  cv::cvtColor(image, grey, cv::COLOR_RGB2GRAY);
+  return grey;
+}
+
 } // namespace core
 } // namespace accentpencil

@@ -43,6 +43,9 @@ cv::Mat BlendLayersByDrawMap(const std::vector<cv::Mat>& layers, const cv::Mat& 
 cv::Rect LayerSupport(
   const cv::Mat& drawMap, int depth, int n, const cv::Size& layerSize, int margin);
 
+/// Luminance (Rec. 601 weights) of a CV_32FC3 RGB image; a CV_32FC1 image is returned as is.
+cv::Mat Grey(const cv::Mat& image);
+
 } // namespace core
 } // namespace accentpencil
 

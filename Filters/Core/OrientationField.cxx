@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "Pencil.h"
+#include "OrientationField.h"
 
-#include "Noise.h"
 #include "Pyramid.h"
 
 #include <opencv2/imgproc.hpp>
@@ -12,8 +11,6 @@
 namespace accentpencil
 {
 namespace core
-{
-namespace
 {
 
 /// (vx, vy) -> (vx^2 - vy^2, 2 vx vy) / |v|, whose angle is twice the vector's and whose
@@ -65,19 +62,6 @@ cv::Mat FromDoubledAngle(const cv::Mat& doubled)
       }
     });
   return out;
-}
-
-} // namespace
-
-cv::Mat Grey(const cv::Mat& image)
-{
-  if (image.channels() == 1)
-  {
-    return image;
-  }
-  cv::Mat grey;
-  cv::cvtColor(image, grey, cv::COLOR_RGB2GRAY);
-  return grey;
 }
 
 cv::Mat GaborOrientationField(const cv::Mat& grey, const GaborParameters& gabor, double smoothing)
@@ -148,155 +132,6 @@ cv::Mat AccentedOrientationField(const cv::Mat& grey, const cv::Mat& drawMap, in
     }
   }
   return FromDoubledAngle(BlendLayersByDrawMap(layers, drawMap));
-}
-
-std::vector<cv::Mat> MultiContrastPyramid(const cv::Mat& grey, const MultiResolutionParameters& p)
-{
-  const int N = std::max(0, p.Depth);
-  const std::vector<cv::Mat> levels = GaussianPyramid(grey, N + 1);
-  const double mean = cv::mean(grey)[0];
-  std::vector<cv::Mat> layers(N + 1);
-  for (int n = 0; n <= N; ++n)
-  {
-    const double contrast =
-      p.ContrastBottom + (p.ContrastTop - p.ContrastBottom) * (N > 0 ? double(n) / N : 1.0);
-    const cv::Mat& level = levels[std::min<size_t>(N - n, levels.size() - 1)];
-    cv::Mat layer;
-    level.convertTo(layer, CV_32F, contrast, mean * (1.0 - contrast));
-    cv::min(cv::max(layer, 0.0), 1.0, layers[n]);
-  }
-  return layers;
-}
-
-cv::Mat MultiResolutionImage(const std::vector<cv::Mat>& pyramid, const cv::Mat& drawMap)
-{
-  return BlendLayersByDrawMap(pyramid, drawMap);
-}
-
-cv::Mat AdaptiveThresholdEdges(const cv::Mat& multiResolution, const EdgeParameters& p)
-{
-  cv::Mat bytes, ath;
-  multiResolution.convertTo(bytes, CV_8U, 255.0);
-  // THRESH_BINARY with ADAPTIVE_THRESH_MEAN_C: 255 where MI > mean_5x5 - C.
-  cv::adaptiveThreshold(
-    bytes, ath, 255, cv::ADAPTIVE_THRESH_MEAN_C, cv::THRESH_BINARY, 5, p.Offset * 255.0);
-  cv::Mat edge, strength;
-  ath.convertTo(edge, CV_32F, -1.0 / 255.0, 1.0); // 1 on an edge pixel
-  cv::blur(edge, strength, cv::Size(5, 5), cv::Point(-1, -1), cv::BORDER_REFLECT101);
-  edge.setTo(0.f, strength < p.NoiseThreshold); // isolated specks are noise, not edges
-  cv::Mat out;
-  edge.convertTo(out, CV_32F, -1.0, 1.0);
-  return out;
-}
-
-cv::Mat PencilEdges(const cv::Mat& multiResolution, const cv::Mat& field, const EdgeParameters& p,
-  const LICProgress& progress)
-{
-  LICParameters lic;
-  lic.KernelHalfLength = p.KernelHalfLength;
-  lic.Algorithm = p.Algorithm;
-  return ConvolveAlongField(
-    AdaptiveThresholdEdges(multiResolution, p), field, lic, cv::Rect(0, 0, -1, -1), progress);
-}
-
-std::vector<cv::Mat> NoisePyramid(const std::vector<cv::Mat>& pyramid, std::uint64_t seed)
-{
-  const int N = static_cast<int>(pyramid.size()) - 1;
-  std::vector<cv::Mat> noise(pyramid.size());
-  for (int n = 0; n <= N; ++n)
-  {
-    const cv::Mat& PI = pyramid[n];
-    const float ratio = N > 0 ? static_cast<float>(n) / N : 1.f;
-    noise[n] = cv::Mat(PI.size(), CV_32F);
-    cv::parallel_for_(cv::Range(0, PI.rows),
-      [&](const cv::Range& rows)
-      {
-        for (int j = rows.start; j < rows.end; ++j)
-        {
-          const float* pi = PI.ptr<float>(j);
-          float* np = noise[n].ptr<float>(j);
-          for (int i = 0; i < PI.cols; ++i)
-          {
-            const float T = WhiteNoise(seed, i, j, n);
-            np[i] = 1.f + ratio * (pi[i] - 1.f) < T ? 0.f : 1.f;
-          }
-        }
-      });
-  }
-  return noise;
-}
-
-cv::Mat PencilStrokes(const std::vector<cv::Mat>& pyramid, const cv::Mat& field,
-  const cv::Mat& drawMap, const StrokeParameters& p, std::vector<cv::Mat>* noiseOut,
-  const LICProgress& progress)
-{
-  std::vector<cv::Mat> noise = NoisePyramid(pyramid, p.Seed);
-  LICParameters lic;
-  lic.KernelHalfLength = p.KernelHalfLength;
-  lic.Algorithm = p.Algorithm;
-  std::vector<cv::Mat> layers(noise.size());
-  const int depth = static_cast<int>(noise.size()) - 1;
-  const cv::Mat doubled = ToDoubledAngle(field); // once, for every layer's resampling
-  double total = 0.0, done = 0.0; // pixels, for the progress: layer n is 4^-n of layer 0
-  for (const cv::Mat& layer : noise)
-  {
-    total += static_cast<double>(layer.total());
-  }
-  for (int n = 0; n <= depth; ++n)
-  {
-    // Only where the blend uses layer n (the LIC of a region equals that region of the
-    // whole); the rest stays white and carries weight 0.
-    const cv::Rect support = LayerSupport(drawMap, depth, n, noise[n].size(), 2);
-    cv::Mat layerField = field;
-    if (noise[n].size() != field.size())
-    {
-      cv::Mat resized;
-      cv::resize(doubled, resized, noise[n].size(), 0, 0, cv::INTER_AREA);
-      layerField = FromDoubledAngle(resized);
-    }
-    const double share = static_cast<double>(noise[n].total()) / total;
-    LICProgress layerProgress;
-    if (progress)
-    {
-      layerProgress = [&](double f) { return progress((done + share * f)); };
-    }
-    layers[n] = ConvolveAlongField(noise[n], layerField, lic, support, layerProgress);
-    if (layers[n].empty())
-    {
-      return cv::Mat(); // aborted
-    }
-    done += share;
-  }
-  if (noiseOut)
-  {
-    *noiseOut = noise;
-  }
-  return BlendLayersByDrawMap(layers, drawMap);
-}
-
-cv::Mat ProceduralPaper(const cv::Size& size, std::uint64_t seed)
-{
-  cv::Mat grain(size, CV_32F);
-  FillWhiteNoise(grain.ptr<float>(), size.width, size.height, 0, 0, 0, HashMix64(seed ^ 0x9a9e5));
-  cv::Mat fibre;
-  cv::GaussianBlur(grain, fibre, cv::Size(), 1.2, 0.6, cv::BORDER_REFLECT101);
-  cv::normalize(fibre, fibre, 0.0, 1.0, cv::NORM_MINMAX);
-  cv::min(cv::max(fibre, 0.0), 1.0, fibre); // normalize can overshoot by a rounding
-  return fibre;
-}
-
-cv::Mat PencilComposite(
-  const cv::Mat& edges, const cv::Mat& strokes, const cv::Mat& paper, double paperStrength)
-{
-  cv::Mat out = edges.mul(strokes);
-  if (!paper.empty() && paperStrength > 0.0)
-  {
-    cv::Mat tone;
-    paper.convertTo(tone, CV_32F, paperStrength, 1.0 - paperStrength);
-    out = out.mul(tone);
-  }
-  cv::min(cv::max(out, 0.0), 1.0, out);
-  return out;
 }
 
 cv::Mat ConvolveAlongField(const cv::Mat& texture, const cv::Mat& field, LICParameters p,

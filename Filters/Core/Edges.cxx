@@ -1,0 +1,43 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "Edges.h"
+
+#include "OrientationField.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace accentpencil
+{
+namespace core
+{
+
+cv::Mat AdaptiveThresholdEdges(const cv::Mat& multiResolution, const EdgeParameters& p)
+{
+  cv::Mat bytes, ath;
+  multiResolution.convertTo(bytes, CV_8U, 255.0);
+  // THRESH_BINARY with ADAPTIVE_THRESH_MEAN_C: 255 where MI > mean_5x5 - C.
+  cv::adaptiveThreshold(
+    bytes, ath, 255, cv::ADAPTIVE_THRESH_MEAN_C, cv::THRESH_BINARY, 5, p.Offset * 255.0);
+  cv::Mat edge, strength;
+  ath.convertTo(edge, CV_32F, -1.0 / 255.0, 1.0); // 1 on an edge pixel
+  cv::blur(edge, strength, cv::Size(5, 5), cv::Point(-1, -1), cv::BORDER_REFLECT101);
+  edge.setTo(0.f, strength < p.NoiseThreshold); // isolated specks are noise, not edges
+  cv::Mat out;
+  edge.convertTo(out, CV_32F, -1.0, 1.0);
+  return out;
+}
+
+cv::Mat PencilEdges(const cv::Mat& multiResolution, const cv::Mat& field, const EdgeParameters& p,
+  const LICProgress& progress)
+{
+  LICParameters lic;
+  lic.KernelHalfLength = p.KernelHalfLength;
+  lic.Algorithm = p.Algorithm;
+  return ConvolveAlongField(
+    AdaptiveThresholdEdges(multiResolution, p), field, lic, cv::Rect(0, 0, -1, -1), progress);
+}
+
+} // namespace core
+} // namespace accentpencil
