@@ -49,6 +49,7 @@ core::DrawingParameters MakeParameters(vtkAccentedPencilDrawing* self)
   p.Strokes.Algorithm = static_cast<core::LICAlgorithm>(self->GetLICAlgorithm());
   p.PaperStrength = self->GetPaperStrength();
   p.Seed = static_cast<std::uint64_t>(self->GetSeed());
+  p.KeepIntermediates = self->GetKeepIntermediates() != 0;
   return p;
 }
 } // namespace
@@ -94,6 +95,7 @@ vtkAccentedPencilDrawing::vtkAccentedPencilDrawing()
   this->Seed = static_cast<int>(d.Seed);
   this->Uniform = d.Uniform;
   this->LICAlgorithm = static_cast<int>(d.Strokes.Algorithm);
+  this->KeepIntermediates = d.KeepIntermediates;
   this->SetNumberOfInputPorts(2);
   this->SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
@@ -157,7 +159,7 @@ int vtkAccentedPencilDrawing::RequestData(
   }
   // The photograph is read once (and warned about once) for every step.
   plumbing::PixelReading reading;
-  const cv::Mat photo = plumbing::ImageOf(pixels, input, reading, error);
+  cv::Mat photo = plumbing::ImageOf(pixels, input, reading, error);
   if (photo.empty())
   {
     vtkErrorMacro("Cannot draw: " << error << ".");
@@ -218,7 +220,7 @@ int vtkAccentedPencilDrawing::RequestData(
 
   // ParaView shows the progress text beside its bar: a user reads which step runs.
   std::string current;
-  const core::DrawingResult drawn = core::DrawPencil(photo, paperTile, p,
+  core::DrawingResult drawn = core::DrawPencil(photo, paperTile, p,
     [this, &current](const char* step, double fraction)
     {
       if (current != step)
@@ -244,34 +246,44 @@ int vtkAccentedPencilDrawing::RequestData(
     return 0;
   }
 
-  // Every intermediate, then the drawing, cropped to the requested extent.
+  // Every intermediate, then the drawing, cropped to the requested extent. Each result
+  // is let go once it is an array, so the peak holds about one copy of each.
+  photo.release();
+  paperTile.release();
   vtkImageData* output = request.Output;
   const int* inExt = request.InputExtent;
   const int* outExt = request.OutputExtent;
-  const core::AttentionResult& attention = drawn.Attention;
-  plumbing::AddMap(output, "Saliency", attention.Attention, inExt, outExt);
-  if (p.Attention.Model == core::AttentionModel::IttiWithCues)
+  auto add = [&](const char* name, cv::Mat& map)
   {
-    plumbing::AddMap(output, "IttiSaliency", attention.Itti.Saliency, inExt, outExt);
-    if (!attention.Faces.empty())
+    if (!map.empty())
     {
-      plumbing::AddMap(output, "FaceAttention", attention.Faces, inExt, outExt);
+      plumbing::AddMap(output, name, map, inExt, outExt);
     }
-    if (!attention.CenterPrior.empty())
-    {
-      plumbing::AddMap(output, "CenterPrior", attention.CenterPrior, inExt, outExt);
-    }
+    map.release();
+  };
+  core::AttentionResult& attention = drawn.Attention;
+  add("Saliency", attention.Attention);
+  if (p.Attention.Model == core::AttentionModel::IttiWithCues && p.KeepIntermediates)
+  {
+    add("IttiSaliency", attention.Itti.Saliency);
+    add("FaceAttention", attention.Faces);
+    add("CenterPrior", attention.CenterPrior);
   }
   plumbing::AddAttentionFieldData(output,
     p.Attention.Model == core::AttentionModel::IttiWithCues
       ? static_cast<int>(attention.Detections.size())
       : -1,
     attention.Itti.UsedColor);
-  plumbing::AddMap(output, "DrawMap", drawn.DrawMap, inExt, outExt);
-  plumbing::AddField(output, "Orientation", drawn.Field, input, outExt);
-  plumbing::AddMap(output, "MultiResolution", drawn.MultiResolution, inExt, outExt);
-  plumbing::AddMap(output, "Edges", drawn.Edges, inExt, outExt);
-  plumbing::AddMap(output, "Strokes", drawn.Strokes, inExt, outExt);
+  attention = core::AttentionResult();
+  add("DrawMap", drawn.DrawMap);
+  if (!drawn.Field.empty())
+  {
+    plumbing::AddField(output, "Orientation", drawn.Field, input, outExt);
+    drawn.Field.release();
+  }
+  add("MultiResolution", drawn.MultiResolution);
+  add("Edges", drawn.Edges);
+  add("Strokes", drawn.Strokes);
   plumbing::AddPencil(output, drawn.Pencil, inExt, outExt);
   vtkPencilStageAlgorithm::MarkStageOutputs(input, output);
   return 1;
@@ -307,4 +319,5 @@ void vtkAccentedPencilDrawing::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Seed: " << this->Seed << "\n";
   os << indent << "Uniform: " << this->Uniform << "\n";
   os << indent << "LICAlgorithm: " << this->LICAlgorithm << "\n";
+  os << indent << "KeepIntermediates: " << this->KeepIntermediates << "\n";
 }

@@ -162,6 +162,16 @@ public:
   vtkGetMacro(LICAlgorithm, int);
   ///@}
 
+  ///@{
+  /// On (default): the output has every intermediate array (Saliency and the attention
+  /// cues, DrawMap, Orientation, MultiResolution, Edges, Strokes) beside the drawing.
+  /// Off: only Pencil and PencilRGB, and each intermediate is freed as soon as the
+  /// steps after it have it: a lower peak memory for large photographs.
+  vtkSetMacro(KeepIntermediates, vtkTypeBool);
+  vtkGetMacro(KeepIntermediates, vtkTypeBool);
+  vtkBooleanMacro(KeepIntermediates, vtkTypeBool);
+  ///@}
+
 protected:
   vtkAccentedPencilDrawing();
   ~vtkAccentedPencilDrawing() override;
@@ -196,6 +206,7 @@ protected:
   int Seed;
   vtkTypeBool Uniform;
   int LICAlgorithm;
+  vtkTypeBool KeepIntermediates;
 
 private:
   vtkAccentedPencilDrawing(const vtkAccentedPencilDrawing&) = delete;

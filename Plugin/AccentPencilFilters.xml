@@ -742,6 +742,10 @@
         </EnumerationDomain>
         <Documentation>The LIC kernel's algorithm: streamline reuse (default, about twice as fast; a drawing shows no difference) or exact per pixel.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="KeepIntermediates" label="Keep Intermediates" command="SetKeepIntermediates" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>On: the output has every stage's array (Saliency, DrawMap, Orientation, MultiResolution, Edges, Strokes) beside the drawing, to colour by. Off: the drawing alone, with a lower peak memory for large photographs.</Documentation>
+      </IntVectorProperty>
       <PropertyGroup label="Attention">
         <Property name="AttentionModel"/>
         <Property name="FaceWeight"/>
@@ -764,6 +768,7 @@
         <Property name="EdgeLength"/>
         <Property name="FieldSmoothing"/>
         <Property name="LICAlgorithm"/>
+        <Property name="KeepIntermediates"/>
       </PropertyGroup>
       <PropertyGroup label="Focus Point" panel_widget="InteractiveHandle">
         <Property function="WorldPosition" name="FocusPoint"/>

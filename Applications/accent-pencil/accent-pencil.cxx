@@ -576,6 +576,8 @@ int main(int argc, char* argv[])
   {
     n.Set(drawing, *n.Value);
   }
+  // The stages' arrays only when they are written: a lower peak for large photographs.
+  drawing->SetKeepIntermediates(!o.StagesDir.empty());
   drawing->SetLICAlgorithm(
     o.Exact ? vtkLineIntegralConvolution::PER_PIXEL : vtkLineIntegralConvolution::STREAMLINE_REUSE);
   if (o.HasFocus)

@@ -47,6 +47,16 @@ DrawingResult DrawPencil(const cv::Mat& photo, const cv::Mat& paperTile,
     return result;
   result.DrawMap =
     FocusedDrawMap(result.Attention.Attention, p.Focus, p.DrawMap, p.Detail, p.Uniform, nullptr);
+  if (!p.KeepIntermediates)
+  {
+    // The Draw Map is all that is needed of the maps (the detections and warnings stay).
+    AttentionResult& a = result.Attention;
+    for (cv::Mat* map : { &a.Attention, &a.Faces, &a.CenterPrior, &a.Itti.Saliency,
+           &a.Itti.Intensity, &a.Itti.Color, &a.Itti.Orientation })
+    {
+      map->release();
+    }
+  }
   if (!report(drawMapStep, 1.0) || !report(fieldStep, 0.0))
     return result;
 
@@ -61,7 +71,7 @@ DrawingResult DrawPencil(const cv::Mat& photo, const cv::Mat& paperTile,
   {
     contrast.ContrastTop = contrast.ContrastBottom = 1.0;
   }
-  const std::vector<cv::Mat> pyramid = MultiContrastPyramid(grey, contrast); // once
+  std::vector<cv::Mat> pyramid = MultiContrastPyramid(grey, contrast); // once
   result.MultiResolution = MultiResolutionImage(pyramid, result.DrawMap);
   if (!report(multiResolutionStep, 1.0))
     return result;
@@ -71,6 +81,10 @@ DrawingResult DrawPencil(const cv::Mat& photo, const cv::Mat& paperTile,
   {
     result.Error = result.Stopped ? "" : "the edges' LIC rejected its arguments";
     return result;
+  }
+  if (!p.KeepIntermediates)
+  {
+    result.MultiResolution.release();
   }
   if (!report(edgesStep, 1.0))
     return result;
@@ -84,11 +98,19 @@ DrawingResult DrawPencil(const cv::Mat& photo, const cv::Mat& paperTile,
     result.Error = result.Stopped ? "" : "the strokes' LIC rejected its arguments";
     return result;
   }
+  pyramid.clear(); // not needed any more: its memory goes back before the composite
   if (!report(strokesStep, 1.0) || !report(compositeStep, 0.0))
     return result;
   const cv::Mat paper =
     paperTile.empty() ? ProceduralPaper(photo.size(), p.Seed) : TiledPaper(paperTile, photo.size());
   result.Pencil = PencilComposite(result.Edges, result.Strokes, paper, p.PaperStrength);
+  if (!p.KeepIntermediates)
+  {
+    result.DrawMap.release();
+    result.Field.release();
+    result.Edges.release();
+    result.Strokes.release();
+  }
   report(compositeStep, 1.0);
   return result;
 }

@@ -54,9 +54,13 @@ struct DrawingParameters
   StrokeParameters Strokes;
   double PaperStrength = 0.15;
   std::uint64_t Seed = 1; ///< the dithering and the procedural paper
+  /// Off: each intermediate is let go once the steps after it have it (the result then
+  /// holds the drawing alone), which lowers the peak memory.
+  bool KeepIntermediates = true;
 };
 
-/// The drawing and every intermediate (CV_32F, [0, 1] unless stated).
+/// The drawing and every intermediate (CV_32F, [0, 1] unless stated; only Pencil without
+/// KeepIntermediates).
 struct DrawingResult
 {
   AttentionResult Attention;

@@ -294,3 +294,32 @@ TEST(AccentedPencilDrawing, AStagesErrorReachesTheDrawingsObserversInItsOwnWords
   EXPECT_NE(errors->Errors.find("Cannot draw: Cannot use the paper texture"), std::string::npos)
     << errors->Errors;
 }
+
+TEST(AccentedPencilDrawing, WithoutIntermediatesTheSameDrawingAndOnlyIt)
+{
+  // KeepIntermediates off (the command line's choice without --save-stages, for its
+  // peak memory): the same pixels, and no stage arrays beside the drawing.
+  auto photo = t::ReadPhotograph("chelsea.png");
+  const auto whole = Draw(photo, false);
+  vtkNew<vtkAccentedPencilDrawing> drawing;
+  drawing->SetInputData(photo);
+  drawing->KeepIntermediatesOff();
+  auto errors = t::RecordErrors(drawing);
+  drawing->Update();
+  EXPECT_EQ(errors->Errors, "");
+  vtkPointData* out = drawing->GetOutput()->GetPointData();
+  for (const char* stage : { "Saliency", "DrawMap", "Orientation", "MultiResolution", "Edges",
+         "Strokes", "IttiSaliency", "CenterPrior" })
+  {
+    EXPECT_EQ(out->GetArray(stage), nullptr) << stage;
+  }
+  ASSERT_NE(out->GetArray("PencilRGB"), nullptr);
+  vtkDataArray* pencil = out->GetArray("Pencil");
+  vtkDataArray* reference = whole->GetPointData()->GetArray("Pencil");
+  ASSERT_NE(pencil, nullptr);
+  ASSERT_EQ(pencil->GetNumberOfTuples(), reference->GetNumberOfTuples());
+  for (vtkIdType i = 0; i < pencil->GetNumberOfTuples(); ++i)
+  {
+    ASSERT_EQ(pencil->GetComponent(i, 0), reference->GetComponent(i, 0)) << "pixel " << i;
+  }
+}
