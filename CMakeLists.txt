@@ -31,7 +31,9 @@ find_package(Python3 3.8 REQUIRED COMPONENTS Interpreter)
 # The command line's option parsing (Debian: libcli11-dev, header-only).
 find_package(CLI11 2 REQUIRED)
 
-# What to build besides the core, the VTK filters and the command line.
+# What to build besides the LIC (its core and its VTK module, always built).
+option(ACCENTPENCIL_BUILD_PENCIL
+  "Build the pencil drawing (its core, filters, command line); OFF: the LIC alone" ON)
 option(ACCENTPENCIL_BUILD_PLUGIN "Build the ParaView plugin" ON)
 option(ACCENTPENCIL_WRAP_PYTHON "Build the Python package (accentpencil)" ON)
 option(ACCENTPENCIL_BUILD_BENCHMARKS "Build the benchmark programs (Benchmarks/)" ON)
@@ -63,11 +65,18 @@ set(ACCENTPENCIL_PYTHON_DESTINATION
   "${CMAKE_INSTALL_LIBDIR}/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages"
   CACHE STRING "Where the accentpencil Python package goes, relative to the prefix")
 
-add_subdirectory(Filters/Core)
+add_subdirectory(Filters/LIC/Core)
+set(accentpencil_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Filters/LIC/vtk.module")
+set(accentpencil_requested AccentPencil::LIC)
+if (ACCENTPENCIL_BUILD_PENCIL)
+  add_subdirectory(Filters/Pencil/Core)
+  list(APPEND accentpencil_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Filters/Pencil/vtk.module")
+  list(APPEND accentpencil_requested AccentPencil::Filters)
+endif ()
 
 vtk_module_scan(
-  MODULE_FILES     "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module"
-  REQUEST_MODULES  AccentPencil::Filters
+  MODULE_FILES     ${accentpencil_module_files}
+  REQUEST_MODULES  ${accentpencil_requested}
   PROVIDES_MODULES accentpencil_modules
   ENABLE_TESTS     OFF)
 vtk_module_build(
@@ -75,8 +84,12 @@ vtk_module_build(
   INSTALL_EXPORT      AccentPencil
   HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/accentpencil"
   CMAKE_DESTINATION   "${CMAKE_INSTALL_LIBDIR}/cmake/accentpencil")
-install(TARGETS AccentPencilCore EXPORT AccentPencil
+install(TARGETS AccentPencilLICCore EXPORT AccentPencil
   ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}")
+if (ACCENTPENCIL_BUILD_PENCIL)
+  install(TARGETS AccentPencilCore EXPORT AccentPencil
+    ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}")
+endif ()
 
 # Python: the package `accentpencil` (import it in /usr/bin/python3, pvpython, pvbatch).
 if (ACCENTPENCIL_WRAP_PYTHON)
@@ -105,8 +118,10 @@ if (ACCENTPENCIL_BUILD_PLUGIN)
     PLUGINS_FILE_NAME    "accentpencil.plugins.xml")
 endif ()
 
-add_subdirectory(Applications/accent-pencil)
-add_subdirectory(Benchmarks)
+if (ACCENTPENCIL_BUILD_PENCIL)
+  add_subdirectory(Applications/accent-pencil)
+  add_subdirectory(Benchmarks)
+endif ()
 if (BUILD_TESTING)
   add_subdirectory(Testing)
 endif ()

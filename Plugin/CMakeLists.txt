@@ -18,10 +18,17 @@ endif ()
 
 # The module is built (and Python-wrapped) at the top level; naming it in MODULES
 # gives it client-server wrapping, so one library serves C++, Python and ParaView.
+# The LIC alone, or the LIC and the pencil drawing (ACCENTPENCIL_BUILD_PENCIL).
+set(accentpencil_plugin_modules AccentPencil::LIC)
+set(accentpencil_plugin_xml LineIntegralConvolution.xml)
+if (ACCENTPENCIL_BUILD_PENCIL)
+  list(APPEND accentpencil_plugin_modules AccentPencil::Filters)
+  list(APPEND accentpencil_plugin_xml AccentPencilFilters.xml)
+endif ()
 paraview_add_plugin(AccentPencil
   VERSION "${PROJECT_VERSION}"
-  MODULES AccentPencil::Filters
-  SERVER_MANAGER_XML AccentPencilFilters.xml
+  MODULES ${accentpencil_plugin_modules}
+  SERVER_MANAGER_XML ${accentpencil_plugin_xml}
   SOURCES AccentPencilDisplaySettings.cxx AccentPencilDisplaySettings.h ${ui_sources}
   UI_INTERFACES ${ui_interfaces}
   INITIALIZERS AccentPencilRegisterDisplaySettings
@@ -37,9 +44,10 @@ install(FILES Presets/AccentPencilPresets.json
 
 # The macros, and the flow they draw, where the plugin's GUI behaviour looks for them:
 # <prefix>/share/accentpencil, in the build tree as in an install.
-set(accentpencil_macros
-  "Macros/Photo to Pencil Drawing.py"
-  "Macros/Flow LIC of the Vortex Street.py")
+set(accentpencil_macros "Macros/Flow LIC of the Vortex Street.py")
+if (ACCENTPENCIL_BUILD_PENCIL)
+  list(APPEND accentpencil_macros "Macros/Photo to Pencil Drawing.py")
+endif ()
 foreach (macro IN LISTS accentpencil_macros)
   configure_file("${macro}" "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_DATADIR}/accentpencil/${macro}" COPYONLY)
 endforeach ()

@@ -12,9 +12,32 @@ target_compile_definitions(AccentPencilTestHelpers PUBLIC
   "ACCENTPENCIL_BINARY_DIR=\"${PROJECT_BINARY_DIR}\"")
 target_include_directories(AccentPencilTestHelpers PUBLIC Cxx)
 
-# Core kernels alone (no VTK).
+# The LIC alone (its core, then its VTK filter): built with or without the pencil.
+add_executable(TestAccentPencilLICCore Cxx/TestLineIntegralConvolutionCore.cxx)
+target_link_libraries(TestAccentPencilLICCore PRIVATE AccentPencil::LICCore GTest::gtest_main)
+gtest_discover_tests(TestAccentPencilLICCore TEST_PREFIX "Core." DISCOVERY_TIMEOUT 60)
+add_executable(TestAccentPencilLIC Cxx/TestLineIntegralConvolution.cxx)
+target_link_libraries(TestAccentPencilLIC PRIVATE
+  AccentPencil::LIC AccentPencilTestHelpers VTK::IOXML GTest::gtest_main)
+gtest_discover_tests(TestAccentPencilLIC TEST_PREFIX "Filters." DISCOVERY_TIMEOUT 60)
+
+if (NOT ACCENTPENCIL_BUILD_PENCIL)
+  # The LIC-only build: its Python test and the flow example.
+  if (ACCENTPENCIL_WRAP_PYTHON)
+    add_test(NAME Python.LineIntegralConvolution
+      COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_lic_python.py")
+    add_test(NAME Python.FlowExample
+      COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Examples/Python/flow_lic.py"
+              -o "${CMAKE_BINARY_DIR}/Testing/Temporary/flow_lic.png")
+    set_tests_properties(Python.LineIntegralConvolution Python.FlowExample PROPERTIES
+      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${ACCENTPENCIL_PYTHON_DESTINATION};ACCENTPENCIL_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+      TIMEOUT 300)
+  endif ()
+  return()
+endif ()
+
+# The pencil drawing's core kernels alone (no VTK).
 add_executable(TestAccentPencilCore
-  Cxx/TestLineIntegralConvolutionCore.cxx
   Cxx/TestSaliencyCore.cxx
   Cxx/TestPencilCore.cxx
   Cxx/TestPhotograph.cxx)
@@ -24,9 +47,8 @@ target_compile_definitions(TestAccentPencilCore PRIVATE
   "ACCENTPENCIL_BINARY_DIR=\"${PROJECT_BINARY_DIR}\"")
 gtest_discover_tests(TestAccentPencilCore TEST_PREFIX "Core." DISCOVERY_TIMEOUT 60)
 
-# The VTK filters.
+# The pencil's VTK filters.
 add_executable(TestAccentPencilFilters
-  Cxx/TestLineIntegralConvolution.cxx
   Cxx/TestSaliencyFilters.cxx
   Cxx/TestPencilFilters.cxx)
 target_link_libraries(TestAccentPencilFilters PRIVATE

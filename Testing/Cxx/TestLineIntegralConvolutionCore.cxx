@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Properties of the VTK-free LIC kernel (Filters/Core/LineIntegralConvolution).
+// Properties of the VTK-free LIC kernel (Filters/LIC/Core/LineIntegralConvolution).
 #include "ContrastEnhancement.h"
 #include "LineIntegralConvolution.h"
 #include "LineIntegralConvolutionTracer.h"

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Properties of the pencil stages (Filters/Core/Pencil, Pyramid), without VTK.
+// Properties of the pencil stages (Filters/Pencil/Core: the step files, Pyramid), without VTK.
 #include "Pencil.h"
 #include "Pyramid.h"
 

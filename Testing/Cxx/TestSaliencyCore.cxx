@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The Itti-Koch-Niebur saliency map and the Draw Map (Filters/Core), without VTK.
+// The Itti-Koch-Niebur saliency map and the Draw Map (Filters/Pencil/Core), without VTK.
 #include "Attention.h"
 #include "DrawMap.h"
 #include "Saliency.h"

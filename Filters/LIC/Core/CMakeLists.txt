@@ -1,28 +1,15 @@
-# The VTK-free kernels: plain C++ on raw buffers and cv::Mat, unit-tested on their own
-# and linked into the VTK module.
-add_library(AccentPencilCore STATIC
+# The LIC's VTK-free kernels (plain C++ on raw buffers): the LIC, its contrast
+# enhancement and the seeded noise it convolves. The pencil core builds on them.
+add_library(AccentPencilLICCore STATIC
   ContrastEnhancement.cxx
-  DrawMap.cxx
-  Drawing.cxx
   LineIntegralConvolution.cxx
-  Noise.cxx
-  Composite.cxx
-  Edges.cxx
-  MultiResolution.cxx
-  OrientationField.cxx
-  Strokes.cxx
-  Pyramid.cxx
-  Saliency.cxx
-  Attention.cxx
-  Photograph.cxx)
-add_library(AccentPencil::Core ALIAS AccentPencilCore)
-set_target_properties(AccentPencilCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
-target_include_directories(AccentPencilCore
+  Noise.cxx)
+add_library(AccentPencil::LICCore ALIAS AccentPencilLICCore)
+set_target_properties(AccentPencilLICCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(AccentPencilLICCore
   PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")
-target_link_libraries(AccentPencilCore PUBLIC ${OpenCV_LIBS})
-target_compile_features(AccentPencilCore PUBLIC cxx_std_17)
-set_source_files_properties(Attention.cxx PROPERTIES COMPILE_DEFINITIONS
-  "ACCENTPENCIL_OPENCV_DATA_DIR=\"${ACCENTPENCIL_OPENCV_DATA_DIR_DEFAULT}\"")
+target_link_libraries(AccentPencilLICCore PUBLIC opencv_core opencv_imgproc)
+target_compile_features(AccentPencilLICCore PUBLIC cxx_std_17)
 
 # The LIC tracer's AVX2 and AVX-512 twins: only these files are built for those
 # instruction sets, and the library picks one at run time, so the build still runs on
@@ -36,15 +23,15 @@ if (CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
   check_cxx_compiler_flag(-mavx2 ACCENTPENCIL_COMPILER_HAS_AVX2)
   check_cxx_compiler_flag("-mavx512f -mavx512dq" ACCENTPENCIL_COMPILER_HAS_AVX512)
   if (ACCENTPENCIL_COMPILER_HAS_AVX2)
-    target_sources(AccentPencilCore PRIVATE LineIntegralConvolutionAVX2.cxx)
+    target_sources(AccentPencilLICCore PRIVATE LineIntegralConvolutionAVX2.cxx)
     set_source_files_properties(LineIntegralConvolutionAVX2.cxx PROPERTIES COMPILE_OPTIONS
       "-mavx2;${accentpencil_fp_options}")
-    target_compile_definitions(AccentPencilCore PRIVATE ACCENTPENCIL_HAVE_AVX2_TRACER)
+    target_compile_definitions(AccentPencilLICCore PRIVATE ACCENTPENCIL_HAVE_AVX2_TRACER)
   endif ()
   if (ACCENTPENCIL_COMPILER_HAS_AVX512)
-    target_sources(AccentPencilCore PRIVATE LineIntegralConvolutionAVX512.cxx)
+    target_sources(AccentPencilLICCore PRIVATE LineIntegralConvolutionAVX512.cxx)
     set_source_files_properties(LineIntegralConvolutionAVX512.cxx PROPERTIES COMPILE_OPTIONS
       "-mavx512f;-mavx512dq;${accentpencil_fp_options}")
-    target_compile_definitions(AccentPencilCore PRIVATE ACCENTPENCIL_HAVE_AVX512_TRACER)
+    target_compile_definitions(AccentPencilLICCore PRIVATE ACCENTPENCIL_HAVE_AVX512_TRACER)
   endif ()
 endif ()

@@ -48,10 +48,10 @@
 #ifndef vtkLineIntegralConvolution_h
 #define vtkLineIntegralConvolution_h
 
-#include "AccentPencilFiltersModule.h" // for export macro
+#include "AccentPencilLICModule.h" // for export macro
 #include "vtkImageAlgorithm.h"
 
-class ACCENTPENCILFILTERS_EXPORT vtkLineIntegralConvolution : public vtkImageAlgorithm
+class ACCENTPENCILLIC_EXPORT vtkLineIntegralConvolution : public vtkImageAlgorithm
 {
 public:
   static vtkLineIntegralConvolution* New();

@@ -15,7 +15,7 @@
  * DetailMapping LINEAR is the paper's: DrawMap = DM. PLATEAU (default) draws like an
  * artist (the paper's Fig. 5): the most-attended FullDetailShare of the picture (default
  * 0.4) is 1, full detail; the least-attended OmittedShare (default 0.3) is 0, left as
- * paper; between them a smoothstep of DM. Filters/Core/DrawMap.h says why.
+ * paper; between them a smoothstep of DM. Filters/Pencil/Core/DrawMap.h says why.
  *
  * Beyond the paper, for users who know better than the model (the paper's Fig. 14
  * failure: the horse's flank instead of its head): a user focus F in [0, 1], made of a

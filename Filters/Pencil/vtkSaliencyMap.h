@@ -8,10 +8,10 @@
  * arrays: where a viewer's attention goes first. Optionally also the three conspicuity
  * maps "IntensityConspicuity", "ColorConspicuity" and "OrientationConspicuity".
  *
- * Model (see Filters/Core/Attention.h):
+ * Model (see Filters/Pencil/Core/Attention.h):
  * - ITTI_1998: the paper's attention model, the Itti map alone. With Normalization
  *   GLOBAL_1998 this is Hata et al.'s model exactly (with the colour fix written in
- *   Filters/Core/Saliency.h).
+ *   Filters/Pencil/Core/Saliency.h).
  * - ITTI_WITH_CUES (default): the cues Hata et al. name as their future work (§5.4),
  *   combined as Judd et al. (2009) do: S = SaliencyWeight x Itti + FaceWeight x faces +
  *   CenterPriorWeight x centre prior, divided by its maximum. Each cue is also an output
@@ -34,7 +34,7 @@
  * broadly tuned colour with double opponency, Gabor orientation at 0/45/90/135 degrees,
  * centre c in {2,3,4} and surround c + delta, delta in {3,4}: 42 feature maps; the N(.)
  * operator; across-scale sums at scale 4). Every deviation and open choice is written
- * in Filters/Core/Saliency.h. Images too small for 9 levels use as many as fit, with a
+ * in Filters/Pencil/Core/Saliency.h. Images too small for 9 levels use as many as fit, with a
  * warning; an image too small for any centre-surround pair gets an all-zero map and a
  * warning.
  *

@@ -1,0 +1,22 @@
+# The pencil drawing's VTK-free kernels: plain C++ on cv::Mat, unit-tested on their own
+# and linked into the VTK module; the LIC's core underneath.
+add_library(AccentPencilCore STATIC
+  DrawMap.cxx
+  Drawing.cxx
+  Composite.cxx
+  Edges.cxx
+  MultiResolution.cxx
+  OrientationField.cxx
+  Strokes.cxx
+  Pyramid.cxx
+  Saliency.cxx
+  Attention.cxx
+  Photograph.cxx)
+add_library(AccentPencil::Core ALIAS AccentPencilCore)
+set_target_properties(AccentPencilCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(AccentPencilCore
+  PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")
+target_link_libraries(AccentPencilCore PUBLIC AccentPencil::LICCore ${OpenCV_LIBS})
+target_compile_features(AccentPencilCore PUBLIC cxx_std_17)
+set_source_files_properties(Attention.cxx PROPERTIES COMPILE_DEFINITIONS
+  "ACCENTPENCIL_OPENCV_DATA_DIR=\"${ACCENTPENCIL_OPENCV_DATA_DIR_DEFAULT}\"")
