@@ -5,7 +5,7 @@
 #include "AccentPencilSetMacros.h"
 #include "Core/Composite.h"
 #include "Core/Drawing.h" // the defaults
-#include "Noise.h" // the LIC core
+#include "Noise.h"        // the LIC core
 
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
