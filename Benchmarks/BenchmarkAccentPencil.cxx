@@ -9,6 +9,8 @@
 #include "vtkDrawMap.h"
 #include "vtkGaborOrientationField.h"
 #include "vtkLineIntegralConvolution.h"
+
+#include "LineIntegralConvolution.h" // the core: its tracers
 #include "vtkMultiResolutionImage.h"
 #include "vtkPencilComposite.h"
 #include "vtkPencilEdges.h"
@@ -35,6 +37,7 @@
 #include <cstring>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 namespace
@@ -276,8 +279,25 @@ int main(int argc, char* argv[])
     }
   }
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  std::printf("accentpencil-benchmark: median of %d run(s), %d core(s), LIC tracer %s\n\n", repeat,
-    cores, vtkLineIntegralConvolution::GetTracerName());
+  std::printf("accentpencil-benchmark: median of %d run(s), %d core(s), LIC tracer %s: %s\n",
+    repeat, cores, vtkLineIntegralConvolution::GetTracerName(),
+    accentpencil::core::LICTracerChoice());
+  // Every tracer this CPU has, on the same per-pixel LIC (962 x 642, box 21, RK2): which
+  // wins where (the calibration above runs the same LIC at 96 x 72).
+  using accentpencil::core::LICTracer;
+  const std::pair<LICTracer, const char*> tracers[] = { { LICTracer::Portable, "portable" },
+    { LICTracer::AVX2, "AVX2" }, { LICTracer::AVX512, "AVX-512" } };
+  for (const auto& tracer : tracers)
+  {
+    const double ms = accentpencil::core::LICTracerTime(tracer.first, 962, 642, repeat);
+    if (ms >= 0.0)
+    {
+      std::printf(
+        "  LIC tracer %-8s 962x642, box 21, per pixel, all threads: %.1f ms (best of %d)\n",
+        tracer.second, ms, repeat);
+    }
+  }
+  std::printf("\n");
   std::printf(
     "%-34s %-11s %-34s %2s  %12s  %17s\n", "stage", "size", "setting", "th", "time", "throughput");
 

@@ -667,6 +667,11 @@ int vtkLineIntegralConvolution::RequestSurfaceData(
 }
 
 //------------------------------------------------------------------------------
+const char* vtkLineIntegralConvolution::GetTracerChoice()
+{
+  return core::LICTracerChoice();
+}
+
 const char* vtkLineIntegralConvolution::GetTracerName()
 {
   switch (core::LICFastestTracer())
@@ -724,5 +729,6 @@ void vtkLineIntegralConvolution::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "SliceResolution: " << this->SliceResolution[0] << " x "
      << this->SliceResolution[1] << "\n";
-  os << indent << "Tracer (this CPU): " << vtkLineIntegralConvolution::GetTracerName() << "\n";
+  os << indent << "Tracer (this CPU): " << vtkLineIntegralConvolution::GetTracerName() << ", "
+     << vtkLineIntegralConvolution::GetTracerChoice() << "\n";
 }

@@ -59,10 +59,14 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /**
-   * The streamline tracer this CPU and build run: "AVX-512", "AVX2" or "portable"
-   * (all give the same bits; for benchmarks and bug reports).
+   * The streamline tracer this CPU and build run: "AVX-512", "AVX2" or "portable" (all
+   * give the same bits; for benchmarks and bug reports). It is the fastest of those the
+   * CPU has in a calibration of a few milliseconds, once per process, or the one the
+   * environment variable ACCENTPENCIL_LIC_TRACER names (portable, avx2, avx512);
+   * GetTracerChoice() says which and the calibration's times.
    */
   static const char* GetTracerName();
+  static const char* GetTracerChoice();
 
   enum KernelShapes
   {

@@ -1,5 +1,6 @@
 #!/usr/bin/python3
 """vtkLineIntegralConvolution from /usr/bin/python3: import, numpy in and out, properties."""
+import os
 import unittest
 
 import numpy as np
@@ -82,6 +83,16 @@ class LineIntegralConvolutionFromPython(unittest.TestCase):
         # The tracer this CPU runs, a static method through the wrapping.
         self.assertIn(vtkLineIntegralConvolution.GetTracerName(), ("AVX-512", "AVX2", "portable"))
         self.assertIn("Tracer (this CPU)", str(lic))
+
+    def test_the_tracer_is_calibrated_or_forced_by_the_environment(self):
+        import subprocess
+        import sys
+        choice = vtkLineIntegralConvolution.GetTracerChoice()
+        self.assertTrue(choice.startswith(("calibrated", "the only")), choice)
+        probe = "from accentpencil import vtkLineIntegralConvolution as L; print(L.GetTracerName(), '|', L.GetTracerChoice())"
+        env = dict(os.environ, ACCENTPENCIL_LIC_TRACER="portable")
+        out = subprocess.run([sys.executable, "-c", probe], env=env, capture_output=True, text=True).stdout
+        self.assertTrue(out.startswith("portable | forced by ACCENTPENCIL_LIC_TRACER=portable"), out)
 
     def test_nan_or_zero_spacing_is_an_error(self):
         for spacing in (float("nan"), 0.0):

@@ -8,10 +8,14 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <memory>
+#include <string>
 
 namespace accentpencil
 {
@@ -937,12 +941,122 @@ bool LICHasTracer(LICTracer tracer)
   }
 }
 
+double LICTracerTime(LICTracer tracer, int width, int height, int runs)
+{
+  if (!LICHasTracer(tracer) || tracer == LICTracer::Fastest || width < 1 || height < 1)
+  {
+    return -1.0;
+  }
+  // A swirl with a wavy part (every direction, streamlines of every length) and white
+  // noise: the per-pixel LIC of the benchmark's kind, box 21, RK2.
+  std::vector<float> vectors(2 * static_cast<std::size_t>(width) * height);
+  std::vector<float> texture(static_cast<std::size_t>(width) * height), output(texture.size());
+  for (int j = 0; j < height; ++j)
+  {
+    for (int i = 0; i < width; ++i)
+    {
+      const std::size_t at = static_cast<std::size_t>(j) * width + i;
+      vectors[2 * at] = static_cast<float>(-(j - 0.47 * height) + 0.3 * width * std::sin(0.1 * i));
+      vectors[2 * at + 1] = static_cast<float>(i - 0.53 * width);
+    }
+  }
+  FillWhiteNoise(texture.data(), width, height, 0, 0, 0, 1, width);
+  LICWindow window;
+  window.Width = width;
+  window.Height = height;
+  LICParameters p;
+  p.Tracer = tracer;
+  const LICRegion all{ 0, width, 0, height };
+  double best = -1.0;
+  for (int r = 0; r < std::max(1, runs); ++r)
+  {
+    const auto start = std::chrono::steady_clock::now();
+    ComputeLineIntegralConvolution(window, vectors.data(), texture.data(), p, all, output.data());
+    const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    best = best < 0.0 ? ms : std::min(best, ms);
+  }
+  return best;
+}
+
+namespace
+{
+struct TracerChoice
+{
+  LICTracer Tracer = LICTracer::Portable;
+  std::string Why;
+};
+
+/// The tracer LICTracer::Fastest stands for: ACCENTPENCIL_LIC_TRACER (portable, avx2,
+/// avx512) if set and available, else the fastest of those available in a calibration of
+/// a few milliseconds. Which wins depends on the micro-architecture more than on the
+/// instruction set (AVX-512 gathers are fast on some CPUs, slow on others), and all give
+/// the same bits, so the choice never changes a picture.
+TracerChoice ChooseTracer()
+{
+  const LICTracer all[] = { LICTracer::AVX512, LICTracer::AVX2, LICTracer::Portable };
+  const char* names[] = { "avx512", "avx2", "portable" };
+  if (const char* forced = std::getenv("ACCENTPENCIL_LIC_TRACER"))
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      if (std::string(forced) == names[k] && LICHasTracer(all[k]))
+      {
+        return { all[k], std::string("forced by ACCENTPENCIL_LIC_TRACER=") + forced };
+      }
+    }
+  }
+  TracerChoice choice{ LICTracer::Portable, "the only one this CPU and build have" };
+  if (LICHasTracer(LICTracer::AVX2) != LICHasTracer(LICTracer::AVX512))
+  {
+    choice.Why = "the only vector tracer this CPU and build have";
+  }
+  double best = -1.0;
+  int candidates = 0;
+  std::string times;
+  // The portable tracer is timed only when it is the sole one: on a CPU with vector
+  // tracers it is 2-4x slower (the benchmark prints all three), and the calibration is
+  // kept to a few milliseconds.
+  const bool vectors = LICHasTracer(LICTracer::AVX2) || LICHasTracer(LICTracer::AVX512);
+  for (int k = 0; k < 3; ++k)
+  {
+    if (!LICHasTracer(all[k]) || (vectors && all[k] == LICTracer::Portable))
+    {
+      continue;
+    }
+    ++candidates;
+    const double ms = LICTracerTime(all[k], 64, 48, 2);
+    char line[64];
+    std::snprintf(line, sizeof(line), "%s%s %.2f ms", times.empty() ? "" : ", ", names[k], ms);
+    times += line;
+    if (best < 0.0 || ms < best)
+    {
+      best = ms;
+      choice.Tracer = all[k];
+    }
+  }
+  if (candidates > 1)
+  {
+    choice.Why = "calibrated (" + times + ")";
+  }
+  return choice;
+}
+
+const TracerChoice& Choice()
+{
+  static const TracerChoice choice = ChooseTracer();
+  return choice;
+}
+} // namespace
+
 LICTracer LICFastestTracer()
 {
-  static const LICTracer fastest = LICHasTracer(LICTracer::AVX512)
-    ? LICTracer::AVX512
-    : (LICHasTracer(LICTracer::AVX2) ? LICTracer::AVX2 : LICTracer::Portable);
-  return fastest;
+  return Choice().Tracer;
+}
+
+const char* LICTracerChoice()
+{
+  return Choice().Why.c_str();
 }
 
 LICInput::LICInput(int width, int height)

@@ -207,8 +207,22 @@ bool ComputeLineIntegralConvolution(const LICWindow& window, LICInput& input,
 /// True if this CPU and build can run `tracer` (Fastest and Portable always can).
 bool LICHasTracer(LICTracer tracer);
 
-/// The tracer LICTracer::Fastest stands for on this CPU and build.
+/**
+ * The tracer LICTracer::Fastest stands for: the one ACCENTPENCIL_LIC_TRACER names
+ * (portable, avx2 or avx512) if this CPU and build have it, else the fastest of those
+ * they have in a calibration run once per process (a few milliseconds). Which is fastest
+ * depends on the micro-architecture, not only on the instruction set; all give the same
+ * bits, so the choice changes the time, never the picture.
+ */
 LICTracer LICFastestTracer();
+
+/// How LICFastestTracer chose, for a log line (e.g. "calibrated (avx512 2.1 ms, ...)").
+const char* LICTracerChoice();
+
+/// The best of `runs` times, in ms, of a per-pixel LIC (box 21, RK2) of a width x height
+/// swirl with `tracer` on every thread: what the calibration compares and the benchmark
+/// prints. -1 if the CPU or build lacks the tracer.
+double LICTracerTime(LICTracer tracer, int width, int height, int runs);
 
 } // namespace core
 } // namespace accentpencil
