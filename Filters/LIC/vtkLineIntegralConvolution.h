@@ -132,6 +132,10 @@ public:
    * GAUSSIAN (sigma = KernelHalfLength / 2.5).
    */
   vtkSetClampMacro(KernelShape, int, BOX, GAUSSIAN);
+  void SetKernelShapeToBox() { this->SetKernelShape(BOX); }
+  void SetKernelShapeToTriangle() { this->SetKernelShape(TRIANGLE); }
+  void SetKernelShapeToHann() { this->SetKernelShape(HANN); }
+  void SetKernelShapeToGaussian() { this->SetKernelShape(GAUSSIAN); }
   vtkGetMacro(KernelShape, int);
   ///@}
 
@@ -141,6 +145,9 @@ public:
    * EULER, RUNGE_KUTTA_2 (midpoint, default) or RUNGE_KUTTA_4.
    */
   vtkSetClampMacro(Integrator, int, EULER, RUNGE_KUTTA_4);
+  void SetIntegratorToEuler() { this->SetIntegrator(EULER); }
+  void SetIntegratorToRungeKutta2() { this->SetIntegrator(RUNGE_KUTTA_2); }
+  void SetIntegratorToRungeKutta4() { this->SetIntegrator(RUNGE_KUTTA_4); }
   vtkGetMacro(Integrator, int);
   ///@}
 
@@ -152,6 +159,8 @@ public:
    * pixel to pixel still give smooth streamlines.
    */
   vtkSetClampMacro(VectorMode, int, VELOCITY, ORIENTATION);
+  void SetVectorModeToVelocity() { this->SetVectorMode(VELOCITY); }
+  void SetVectorModeToOrientation() { this->SetVectorMode(ORIENTATION); }
   vtkGetMacro(VectorMode, int);
   ///@}
 
@@ -181,6 +190,8 @@ public:
    * (for periodic simulations); the whole extent is then requested.
    */
   vtkSetClampMacro(Boundary, int, STOP, PERIODIC);
+  void SetBoundaryToStop() { this->SetBoundary(STOP); }
+  void SetBoundaryToPeriodic() { this->SetBoundary(PERIODIC); }
   vtkGetMacro(Boundary, int);
   ///@}
 
@@ -191,6 +202,12 @@ public:
    * statistics, so the whole extent is then requested.
    */
   vtkSetClampMacro(ContrastEnhancement, int, NO_ENHANCEMENT, HISTOGRAM_EQUALIZATION);
+  void SetContrastEnhancementToNone() { this->SetContrastEnhancement(NO_ENHANCEMENT); }
+  void SetContrastEnhancementToMinMaxStretch() { this->SetContrastEnhancement(MIN_MAX_STRETCH); }
+  void SetContrastEnhancementToHistogramEqualization()
+  {
+    this->SetContrastEnhancement(HISTOGRAM_EQUALIZATION);
+  }
   vtkGetMacro(ContrastEnhancement, int);
   ///@}
 
@@ -202,6 +219,8 @@ public:
    * KernelHalfLength. Box kernel only; other shapes use PER_PIXEL.
    */
   vtkSetClampMacro(Algorithm, int, PER_PIXEL, STREAMLINE_REUSE);
+  void SetAlgorithmToPerPixel() { this->SetAlgorithm(PER_PIXEL); }
+  void SetAlgorithmToStreamlineReuse() { this->SetAlgorithm(STREAMLINE_REUSE); }
   vtkGetMacro(Algorithm, int);
   ///@}
 

@@ -56,6 +56,17 @@ core::DrawingParameters MakeParameters(vtkAccentedPencilDrawing* self)
 
 vtkStandardNewMacro(vtkAccentedPencilDrawing);
 
+// The numbers the convenience setters use are the core's and the stages' own.
+static_assert(static_cast<int>(core::AttentionModel::Itti1998) == 0 &&
+    static_cast<int>(core::AttentionModel::IttiWithCues) == 1 &&
+    static_cast<int>(core::DetailMapping::Linear) == 0 &&
+    static_cast<int>(core::DetailMapping::Plateau) == 1 &&
+    static_cast<int>(core::FocusMode::None) == 0 && static_cast<int>(core::FocusMode::Blend) == 1 &&
+    static_cast<int>(core::FocusMode::Replace) == 2 &&
+    static_cast<int>(core::LICAlgorithm::PerPixel) == 0 &&
+    static_cast<int>(core::LICAlgorithm::StreamlineReuse) == 1,
+  "vtkAccentedPencilDrawing's enumerated settings");
+
 accentPencilSetClampedDoubleMacro(vtkAccentedPencilDrawing, FaceWeight, 0.0, 10.0);
 accentPencilSetClampedDoubleMacro(vtkAccentedPencilDrawing, CenterPriorWeight, 0.0, 10.0);
 accentPencilSetClampedDoubleMacro(vtkAccentedPencilDrawing, FullDetailShare, 0.0, 1.0);

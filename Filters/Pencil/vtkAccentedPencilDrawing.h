@@ -44,6 +44,8 @@ public:
   /// adds faces and a centre prior to the Itti map with the iterative normalization,
   /// which finds the labelled subjects and the human fixations far better (README).
   vtkSetClampMacro(AttentionModel, int, 0, 1);
+  void SetAttentionModelToItti1998() { this->SetAttentionModel(0); }
+  void SetAttentionModelToIttiWithCues() { this->SetAttentionModel(1); }
   vtkGetMacro(AttentionModel, int);
   ///@}
 
@@ -61,6 +63,8 @@ public:
   /// paper's r = DM N) or PLATEAU (default: the most-attended FullDetailShare in full
   /// detail, the least-attended OmittedShare left as paper, a smooth band between).
   vtkSetClampMacro(DetailMapping, int, 0, 1);
+  void SetDetailMappingToLinear() { this->SetDetailMapping(0); }
+  void SetDetailMappingToPlateau() { this->SetDetailMapping(1); }
   vtkGetMacro(DetailMapping, int);
   virtual void SetFullDetailShare(double value); // refuses NaN, clamps to [0.0, 1.0]
   vtkGetMacro(FullDetailShare, double);
@@ -122,6 +126,9 @@ public:
   /// User focus, as in vtkDrawMap: mode (0 none, 1 blend, 2 replace), point (world),
   /// radius (world; 0 = no spot), blend weight, mask array name.
   vtkSetClampMacro(FocusMode, int, 0, 2);
+  void SetFocusModeToNone() { this->SetFocusMode(0); }
+  void SetFocusModeToBlend() { this->SetFocusMode(1); }
+  void SetFocusModeToReplace() { this->SetFocusMode(2); }
   vtkGetMacro(FocusMode, int);
   virtual void SetFocusPoint(double x, double y, double z); // refuses non-finite
   virtual void SetFocusPoint(const double value[3]);
@@ -159,6 +166,8 @@ public:
   /// LIC algorithm of the strokes and edges: vtkLineIntegralConvolution::STREAMLINE_REUSE
   /// (default; about twice as fast, and a drawing shows no difference) or PER_PIXEL.
   vtkSetClampMacro(LICAlgorithm, int, 0, 1);
+  void SetLICAlgorithmToPerPixel() { this->SetLICAlgorithm(0); }
+  void SetLICAlgorithmToStreamlineReuse() { this->SetLICAlgorithm(1); }
   vtkGetMacro(LICAlgorithm, int);
   ///@}
 

@@ -91,6 +91,9 @@ public:
   ///@{
   /// NO_FOCUS (default), BLEND or REPLACE: how the user focus enters.
   vtkSetClampMacro(FocusMode, int, NO_FOCUS, REPLACE);
+  void SetFocusModeToNone() { this->SetFocusMode(NO_FOCUS); }
+  void SetFocusModeToBlend() { this->SetFocusMode(BLEND); }
+  void SetFocusModeToReplace() { this->SetFocusMode(REPLACE); }
   vtkGetMacro(FocusMode, int);
   ///@}
 
