@@ -9,7 +9,7 @@ import xml.etree.ElementTree as ET
 import accentpencil
 
 SOURCE = os.environ.get("ACCENTPENCIL_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
-XML = os.path.join(SOURCE, "Plugin", "AccentPencilFilters.xml")
+XMLS = [os.path.join(SOURCE, "Plugin", name) for name in ("LineIntegralConvolution.xml", "AccentPencilFilters.xml")]
 
 # Where the GUI's default differs from the class's on purpose, and why.
 DELIBERATE = {
@@ -21,7 +21,8 @@ DELIBERATE = {
 
 def numeric_properties():
     """(proxy, class, property element, setter, getter) for every Int/Double property."""
-    for proxy in ET.parse(XML).getroot().iter("SourceProxy"):
+    proxies = [p for xml in XMLS for p in ET.parse(xml).getroot().iter("SourceProxy")]
+    for proxy in proxies:
         cls = getattr(accentpencil, proxy.get("class"), None)
         if cls is None:
             continue
