@@ -11,5 +11,7 @@ set(classes
   vtkPhotographReader)
 
 vtk_module_add_module(AccentPencil::Filters
-  CLASSES ${classes})
+  CLASSES ${classes}
+  SOURCES AccentPencilPencilInputs.cxx
+  PRIVATE_HEADERS AccentPencilPencilInputs.h)
 vtk_module_link(AccentPencil::Filters PRIVATE AccentPencil::Core ${OpenCV_LIBS})

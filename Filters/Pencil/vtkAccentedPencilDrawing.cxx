@@ -2,6 +2,7 @@
 #include "vtkAccentedPencilDrawing.h"
 
 #include "AccentPencilImagePlumbing.h"
+#include "AccentPencilPencilInputs.h"
 #include "AccentPencilSetMacros.h"
 #include "Core/Drawing.h"
 #include "vtkPencilStageAlgorithm.h"
@@ -176,26 +177,18 @@ int vtkAccentedPencilDrawing::RequestData(
     vtkErrorMacro("Cannot draw: " << error << ".");
     return 0;
   }
-  if (!reading.Warning().empty())
+  const std::string photoWarning = reading.Warning();
+  if (!photoWarning.empty())
   {
-    vtkWarningMacro(<< reading.Warning());
+    vtkWarningMacro(<< photoWarning);
   }
   cv::Mat paperTile;
   if (vtkImageData* texture = vtkImageData::GetData(inputVector[1]))
   {
-    vtkDataArray* scalars = texture->GetPointData()->GetScalars();
-    int dims[3];
-    texture->GetDimensions(dims);
-    plumbing::PixelReading ignored; // the tile is rescaled: any range will do
-    paperTile =
-      scalars && dims[2] == 1 ? plumbing::ImageOf(scalars, texture, ignored, error) : cv::Mat();
+    paperTile = plumbing::PaperTile(texture, error);
     if (paperTile.empty())
     {
-      vtkErrorMacro("Cannot draw: Cannot use the paper texture (port 1): "
-        << (!scalars         ? std::string("it has no active scalars")
-               : dims[2] > 1 ? std::string("it is a 3D volume, not an image")
-                             : error)
-        << ".");
+      vtkErrorMacro("Cannot draw: Cannot use the paper texture (port 1): " << error << ".");
       return 0;
     }
   }
@@ -204,28 +197,16 @@ int vtkAccentedPencilDrawing::RequestData(
   p.Attention.Faces.RowsFromBottom = true; // the plane's second axis points up
   if (p.Focus.Mode != core::FocusMode::None)
   {
-    // The focus point and radius in index units of the plane.
-    const double* origin = input->GetOrigin();
-    const double* spacing = input->GetSpacing();
-    const int a = request.Plane.Axes[0], b = request.Plane.Axes[1];
-    p.Focus.X = (this->FocusPoint[a] - origin[a]) / spacing[a] - request.InputExtent[2 * a];
-    p.Focus.Y = (this->FocusPoint[b] - origin[b]) / spacing[b] - request.InputExtent[2 * b];
-    p.Focus.Radius = this->FocusRadius / std::sqrt(std::abs(spacing[a] * spacing[b]));
-    if (this->FocusMaskArrayName && *this->FocusMaskArrayName)
+    std::string warning;
+    if (!plumbing::FocusInPixels(input, request.InputExtent, this->FocusPoint, this->FocusRadius,
+          this->FocusMaskArrayName, p.Focus, error, warning))
     {
-      vtkDataArray* mask = input->GetPointData()->GetArray(this->FocusMaskArrayName);
-      if (!mask)
-      {
-        vtkErrorMacro(
-          "Cannot draw: no point array '" << this->FocusMaskArrayName << "' for the focus mask.");
-        return 0;
-      }
-      p.Focus.Mask = plumbing::ArrayToMap(mask, request.Width, request.Height);
+      vtkErrorMacro("Cannot draw: " << error << ".");
+      return 0;
     }
-    if (p.Focus.Radius <= 0.0 && p.Focus.Mask.empty())
+    if (!warning.empty())
     {
-      vtkWarningMacro("FocusMode is on but there is no focus: set FocusRadius > 0 or "
-                      "FocusMaskArrayName; using the attention alone.");
+      vtkWarningMacro(<< warning);
     }
   }
 

@@ -2,6 +2,7 @@
 #include "vtkDrawMap.h"
 
 #include "AccentPencilImagePlumbing.h"
+#include "AccentPencilPencilInputs.h"
 #include "AccentPencilSetMacros.h"
 #include "Core/DrawMap.h"
 
@@ -70,32 +71,18 @@ bool vtkDrawMap::ExecuteStage(vtkInformationVector** inputVector, vtkImageData* 
   }
   int width = 0, height = 0;
   plumbing::ImageSize(input, width, height);
-  const plumbing::ImagePlane plane = plumbing::PlaneOf(input);
   const cv::Mat saliency = plumbing::ArrayToMap(saliencyArray, width, height);
 
   core::FocusParameters focus;
   focus.Mode = static_cast<core::FocusMode>(this->FocusMode);
   focus.Weight = this->FocusWeight;
-  if (this->FocusMode != NO_FOCUS)
+  std::string error, warning;
+  if (this->FocusMode != NO_FOCUS &&
+    !plumbing::FocusInPixels(input, inExt, this->FocusPoint, this->FocusRadius,
+      this->FocusMaskArrayName, focus, error, warning))
   {
-    // The focus point and radius in index units of the plane.
-    const double* origin = input->GetOrigin();
-    const double* spacing = input->GetSpacing();
-    const int a = plane.Axes[0], b = plane.Axes[1];
-    focus.X = (this->FocusPoint[a] - origin[a]) / spacing[a] - inExt[2 * a];
-    focus.Y = (this->FocusPoint[b] - origin[b]) / spacing[b] - inExt[2 * b];
-    focus.Radius = this->FocusRadius / std::sqrt(std::abs(spacing[a] * spacing[b]));
-    if (this->FocusMaskArrayName && *this->FocusMaskArrayName)
-    {
-      vtkDataArray* mask = input->GetPointData()->GetArray(this->FocusMaskArrayName);
-      if (!mask)
-      {
-        vtkErrorMacro("Cannot compute a Draw Map: no point array '" << this->FocusMaskArrayName
-                                                                    << "' for the focus mask.");
-        return false;
-      }
-      focus.Mask = plumbing::ArrayToMap(mask, width, height);
-    }
+    vtkErrorMacro("Cannot compute a Draw Map: " << error << ".");
+    return false;
   }
   core::DrawMapParameters p;
   p.Exponent = this->Exponent;
@@ -104,13 +91,10 @@ bool vtkDrawMap::ExecuteStage(vtkInformationVector** inputVector, vtkImageData* 
   detail.Mapping = static_cast<core::DetailMapping>(this->DetailMapping);
   detail.FullDetailShare = this->FullDetailShare;
   detail.OmittedShare = this->OmittedShare;
-  std::string warning;
-  const cv::Mat level =
-    core::FocusedDrawMap(saliency, focus, p, detail, this->Uniform != 0, &warning);
+  const cv::Mat level = core::FocusedDrawMap(saliency, focus, p, detail, this->Uniform != 0);
   if (!warning.empty())
   {
-    vtkWarningMacro("FocusMode is on but there is no focus: set FocusRadius > 0 or "
-                    "FocusMaskArrayName; using the saliency alone.");
+    vtkWarningMacro(<< warning);
   }
   const char* name = this->OutputArrayName ? this->OutputArrayName : "DrawMap";
   plumbing::AddMap(output, name, level, inExt, outExt);

@@ -2,6 +2,7 @@
 #include "vtkPencilComposite.h"
 
 #include "AccentPencilImagePlumbing.h"
+#include "AccentPencilPencilInputs.h"
 #include "AccentPencilSetMacros.h"
 #include "Core/Composite.h"
 #include "Core/Drawing.h" // the defaults
@@ -60,14 +61,11 @@ bool vtkPencilComposite::ExecuteStage(vtkInformationVector** inputVector, vtkIma
   cv::Mat paper;
   if (vtkImageData* texture = vtkImageData::GetData(inputVector[1]))
   {
-    vtkDataArray* scalars = texture->GetPointData()->GetScalars();
-    plumbing::PixelReading reading; // the tile is normalized below: any range will do
     std::string error;
-    cv::Mat tile = scalars ? plumbing::ImageOf(scalars, texture, reading, error) : cv::Mat();
+    const cv::Mat tile = plumbing::PaperTile(texture, error);
     if (tile.empty())
     {
-      vtkErrorMacro("Cannot use the paper texture (port 1): "
-        << (scalars ? error : std::string("it has no active scalars")) << ".");
+      vtkErrorMacro("Cannot use the paper texture (port 1): " << error << ".");
       return false;
     }
     paper = core::TiledPaper(tile, cv::Size(w, h));

@@ -131,8 +131,7 @@ cv::Mat FocusSpot(const cv::Size& size, double cx, double cy, double radius)
 }
 
 cv::Mat FocusedDrawMap(const cv::Mat& attention, const FocusParameters& focus,
-  const DrawMapParameters& drawMap, const DetailParameters& detail, bool uniform,
-  std::string* warning)
+  const DrawMapParameters& drawMap, const DetailParameters& detail, bool uniform)
 {
   if (uniform)
   {
@@ -152,21 +151,11 @@ cv::Mat FocusedDrawMap(const cv::Mat& attention, const FocusParameters& focus,
       cv::min(cv::max(focus.Mask, 0.0), 1.0, mask);
       spot = spot.empty() ? mask : cv::max(spot, mask);
     }
-    if (spot.empty())
+    if (!spot.empty()) // no spot and no mask: the attention alone
     {
-      if (warning)
-      {
-        *warning = "a focus mode is on but there is no focus (no radius and no mask); using "
-                   "the attention alone";
-      }
-    }
-    else if (focus.Mode == FocusMode::Replace)
-    {
-      saliency = spot;
-    }
-    else
-    {
-      saliency = (1.0 - focus.Weight) * attention + focus.Weight * spot;
+      saliency = focus.Mode == FocusMode::Replace
+        ? spot
+        : cv::Mat((1.0 - focus.Weight) * attention + focus.Weight * spot);
     }
   }
   return DetailLevel(ComputeDrawMap(saliency, drawMap), detail);

@@ -27,8 +27,6 @@
 
 #include <opencv2/core.hpp>
 
-#include <string>
-
 namespace accentpencil
 {
 namespace core
@@ -101,11 +99,10 @@ struct FocusParameters
 /**
  * The level of detail in [0, 1] of an attention map: the focus joined (a spot and a
  * mask give their maximum), the Draw Map formed and mapped to detail; all 1 when
- * `uniform`. `warning` is set when a focus mode is on with no spot and no mask.
+ * `uniform`. A focus mode with no spot and no mask leaves the attention as it is.
  */
 cv::Mat FocusedDrawMap(const cv::Mat& attention, const FocusParameters& focus,
-  const DrawMapParameters& drawMap, const DetailParameters& detail, bool uniform,
-  std::string* warning = nullptr);
+  const DrawMapParameters& drawMap, const DetailParameters& detail, bool uniform);
 
 } // namespace core
 } // namespace accentpencil

@@ -46,7 +46,7 @@ DrawingResult DrawPencil(const cv::Mat& photo, const cv::Mat& paperTile,
   if (!report(attentionStep, 1.0) || !report(drawMapStep, 0.0))
     return result;
   result.DrawMap =
-    FocusedDrawMap(result.Attention.Attention, p.Focus, p.DrawMap, p.Detail, p.Uniform, nullptr);
+    FocusedDrawMap(result.Attention.Attention, p.Focus, p.DrawMap, p.Detail, p.Uniform);
   if (!p.KeepIntermediates)
   {
     // The Draw Map is all that is needed of the maps (the detections and warnings stay).

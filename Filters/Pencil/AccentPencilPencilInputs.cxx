@@ -1,0 +1,70 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "AccentPencilPencilInputs.h"
+
+#include "AccentPencilImagePlumbing.h"
+
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkPointData.h"
+
+#include <cmath>
+
+namespace accentpencil
+{
+namespace plumbing
+{
+
+bool FocusInPixels(vtkImageData* input, const int inputExtent[6], const double point[3],
+  double radius, const char* maskName, core::FocusParameters& focus, std::string& error,
+  std::string& warning)
+{
+  ImagePlane plane;
+  FindImagePlane(inputExtent, plane, error);
+  int width = 0, height = 0;
+  PlaneSize(inputExtent, plane, width, height);
+  const double* origin = input->GetOrigin();
+  const double* spacing = input->GetSpacing();
+  const int a = plane.Axes[0], b = plane.Axes[1];
+  focus.X = (point[a] - origin[a]) / spacing[a] - inputExtent[2 * a];
+  focus.Y = (point[b] - origin[b]) / spacing[b] - inputExtent[2 * b];
+  focus.Radius = radius / std::sqrt(std::abs(spacing[a] * spacing[b]));
+  focus.Mask.release();
+  if (maskName && *maskName)
+  {
+    vtkDataArray* mask = input->GetPointData()->GetArray(maskName);
+    if (!mask)
+    {
+      error = "no point array '" + std::string(maskName) + "' for the focus mask";
+      return false;
+    }
+    focus.Mask = ArrayToMap(mask, width, height);
+  }
+  if (focus.Radius <= 0.0 && focus.Mask.empty())
+  {
+    warning = "FocusMode is on but there is no focus: set FocusRadius > 0 or "
+              "FocusMaskArrayName; using the attention map alone.";
+  }
+  return true;
+}
+
+cv::Mat PaperTile(vtkImageData* texture, std::string& error)
+{
+  vtkDataArray* scalars = texture->GetPointData()->GetScalars();
+  int dims[3];
+  texture->GetDimensions(dims);
+  if (!scalars)
+  {
+    error = "it has no active scalars";
+    return cv::Mat();
+  }
+  if (dims[2] > 1)
+  {
+    error = "it is a 3D volume, not an image";
+    return cv::Mat();
+  }
+  PixelReading ignored; // the tile is rescaled: any range will do
+  return ImageOf(scalars, texture, ignored, error);
+}
+
+} // namespace plumbing
+} // namespace accentpencil

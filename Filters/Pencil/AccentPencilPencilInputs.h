@@ -1,0 +1,41 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file AccentPencilPencilInputs.h
+ * @brief The pencil filters' own inputs from VTK (private, not wrapped): a user focus
+ * given in world units, and a paper texture. Shared by vtkDrawMap, vtkPencilComposite
+ * and vtkAccentedPencilDrawing.
+ */
+#ifndef AccentPencilPencilInputs_h
+#define AccentPencilPencilInputs_h
+
+#include "Core/DrawMap.h"
+
+#include <opencv2/core.hpp>
+
+#include <string>
+
+class vtkImageData;
+
+namespace accentpencil
+{
+namespace plumbing
+{
+
+/**
+ * The focus geometry of `input` (laid out on `inputExtent`) in pixels of its plane: the
+ * world point and radius in index units, and the point array `maskName` (if given) as
+ * the mask. Mode and weight are left as they are. False, with `error`, if the mask array
+ * is missing; `warning` is set when there is neither a spot nor a mask.
+ */
+bool FocusInPixels(vtkImageData* input, const int inputExtent[6], const double point[3],
+  double radius, const char* maskName, core::FocusParameters& focus, std::string& error,
+  std::string& warning);
+
+/// A paper texture's active scalars as a tile for core::TiledPaper; empty, with `error`
+/// (no scalars, a 3D volume, a component count that is not an image's), otherwise.
+cv::Mat PaperTile(vtkImageData* texture, std::string& error);
+
+} // namespace plumbing
+} // namespace accentpencil
+
+#endif
