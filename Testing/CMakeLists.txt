@@ -12,6 +12,18 @@ target_compile_definitions(AccentPencilTestHelpers PUBLIC
   "ACCENTPENCIL_BINARY_DIR=\"${PROJECT_BINARY_DIR}\"")
 target_include_directories(AccentPencilTestHelpers PUBLIC Cxx)
 
+# Python: /usr/bin/python3 from the build tree, and ParaView's pvpython / pvbatch.
+set(_python_env "ACCENTPENCIL_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+if (ACCENTPENCIL_TEST_SANITIZED)
+  list(APPEND _python_env "ACCENTPENCIL_SANITIZED=1")
+endif ()
+if (ACCENTPENCIL_WRAP_PYTHON)
+  list(APPEND _python_env "PYTHONPATH=${CMAKE_BINARY_DIR}/${ACCENTPENCIL_PYTHON_DESTINATION}")
+endif ()
+if (ACCENTPENCIL_BUILD_PLUGIN)
+  list(APPEND _python_env "ACCENTPENCIL_PLUGIN=$<TARGET_FILE:AccentPencil>")
+endif ()
+
 # The LIC alone (its core, then its VTK filter): built with or without the pencil.
 add_executable(TestAccentPencilLICCore Cxx/TestLineIntegralConvolutionCore.cxx)
 target_link_libraries(TestAccentPencilLICCore PRIVATE AccentPencil::LICCore GTest::gtest_main)
@@ -30,8 +42,7 @@ if (NOT ACCENTPENCIL_BUILD_PENCIL)
       COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Examples/Python/flow_lic.py"
               -o "${CMAKE_BINARY_DIR}/Testing/Temporary/flow_lic.png")
     set_tests_properties(Python.LineIntegralConvolution Python.FlowExample PROPERTIES
-      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${ACCENTPENCIL_PYTHON_DESTINATION};ACCENTPENCIL_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
-      TIMEOUT 300)
+      ENVIRONMENT "${_python_env}" TIMEOUT 300)
   endif ()
   return()
 endif ()
@@ -63,17 +74,6 @@ target_link_libraries(TestAccentPencilAttention PRIVATE
 gtest_discover_tests(TestAccentPencilAttention TEST_PREFIX "Attention." DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 600)
 
-# Python: /usr/bin/python3 from the build tree, and ParaView's pvpython / pvbatch.
-set(_python_env "ACCENTPENCIL_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
-if (ACCENTPENCIL_TEST_SANITIZED)
-  list(APPEND _python_env "ACCENTPENCIL_SANITIZED=1")
-endif ()
-if (ACCENTPENCIL_WRAP_PYTHON)
-  list(APPEND _python_env "PYTHONPATH=${CMAKE_BINARY_DIR}/${ACCENTPENCIL_PYTHON_DESTINATION}")
-endif ()
-if (ACCENTPENCIL_BUILD_PLUGIN)
-  list(APPEND _python_env "ACCENTPENCIL_PLUGIN=$<TARGET_FILE:AccentPencil>")
-endif ()
 # The benchmark's pooling of paired runs against rlic, which the README's verdict uses.
 add_test(NAME Python.CompareRlicSummary
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_compare_rlic_summary.py")
