@@ -5,8 +5,11 @@
 #include "Saliency.h"
 
 #include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
+#include <array>
 #include <random>
 
 using namespace accentpencil::core;
@@ -237,6 +240,70 @@ TEST(SaliencyCore, GaborEnergyIsPhaseFreeAndOriented)
     cv::Scalar mean, sd;
     cv::meanStdDev(e[0](inner), mean, sd);
     EXPECT_LT(sd[0], 0.05 * mean[0]) << "phase-free energy is flat over the stripes";
+  }
+}
+
+TEST(SaliencyCore, GaborEnergyIsOneFilterTurnedFourWays)
+{
+  // A cosine wave of the preferred wavelength at each filter's own orientation: the
+  // same response from the four (the diagonal ones are two lattices filtered
+  // separately), and next to none from the filters 45 degrees off.
+  std::array<double, GaborOrientations> own{};
+  for (int o = 0; o < GaborOrientations; ++o)
+  {
+    const double theta = o * CV_PI / 4;
+    cv::Mat wave(96, 96, CV_32F);
+    for (int j = 0; j < wave.rows; ++j)
+      for (int i = 0; i < wave.cols; ++i)
+        wave.at<float>(j, i) = static_cast<float>(
+          0.5 + 0.5 * std::cos(2 * CV_PI / 6.0 * (i * std::cos(theta) + j * std::sin(theta))));
+    const GaborEnergy e = ComputeGaborEnergy(wave, GaborParameters());
+    own[o] = e[o].at<float>(48, 48);
+    for (int off : { 1, 3 })
+    {
+      EXPECT_LT(e[(o + off) % 4].at<float>(48, 48), 0.01 * own[o]) << o * 45 << " degrees";
+    }
+  }
+  const auto [lo, hi] = std::minmax_element(own.begin(), own.end());
+  EXPECT_LT(*hi - *lo, 0.01 * *hi);
+  // Uniform: no energy (the even kernels sum to zero).
+  const GaborEnergy flat = ComputeGaborEnergy(cv::Mat(40, 60, CV_32F, cv::Scalar(0.7)), {});
+  for (const cv::Mat& e : flat)
+  {
+    double most = 0;
+    cv::minMaxLoc(e, nullptr, &most);
+    EXPECT_LT(most, 1e-5);
+  }
+}
+
+TEST(SaliencyCore, GaborEnergyOfAPhotographTurnsWithIt)
+{
+  // Transposing a photograph swaps the 0 and 90 degree energies and keeps the diagonal
+  // ones; mirroring it left to right swaps 45 and 135. Exact in exact arithmetic, so it
+  // fails if a lattice, its offset or a weight is misplaced.
+  cv::Mat photo = cv::imread(
+    std::string(ACCENTPENCIL_SOURCE_DIR) + "/Data/Photographs/raccoon.jpg", cv::IMREAD_GRAYSCALE);
+  ASSERT_FALSE(photo.empty());
+  cv::Mat grey;
+  photo(cv::Rect(300, 200, 320, 240)).convertTo(grey, CV_32F, 1.0 / 255);
+  const GaborEnergy e = ComputeGaborEnergy(grey, GaborParameters());
+  cv::Mat transposed, mirrored;
+  cv::transpose(grey, transposed);
+  cv::flip(grey, mirrored, 1);
+  const GaborEnergy t = ComputeGaborEnergy(transposed, GaborParameters());
+  const GaborEnergy m = ComputeGaborEnergy(mirrored, GaborParameters());
+  double most = 0;
+  cv::minMaxLoc(e[0], nullptr, &most);
+  const auto expectSame = [&](const cv::Mat& a, const cv::Mat& b, const char* what)
+  { EXPECT_LT(cv::norm(a, b, cv::NORM_INF), 1e-4 * most) << what; };
+  const int swapUnderTranspose[4] = { 2, 1, 0, 3 }, swapUnderMirror[4] = { 0, 3, 2, 1 };
+  for (int o = 0; o < GaborOrientations; ++o)
+  {
+    cv::Mat back;
+    cv::transpose(t[swapUnderTranspose[o]], back);
+    expectSame(e[o], back, "transposed");
+    cv::flip(m[swapUnderMirror[o]], back, 1);
+    expectSame(e[o], back, "mirrored");
   }
 }
 

@@ -9,6 +9,7 @@ add_library(AccentPencilCore STATIC
   OrientationField.cxx
   Strokes.cxx
   Pyramid.cxx
+  GaborEnergy.cxx
   Saliency.cxx
   Attention.cxx
   Photograph.cxx)

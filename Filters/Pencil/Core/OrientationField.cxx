@@ -36,7 +36,8 @@ cv::Mat ToDoubledAngle(const cv::Mat& field)
 }
 
 /// The inverse: the half angle from cos(2a) = c / r by the half-angle formulas (no
-/// trigonometric calls; the sign of sin(2a) picks the quadrant), the length r.
+/// trigonometric calls; the sign of sin(2a) picks the quadrant), the length r. Written
+/// without branches so that it vectorises.
 cv::Mat FromDoubledAngle(const cv::Mat& doubled)
 {
   cv::Mat out(doubled.size(), CV_32FC2);
@@ -45,30 +46,33 @@ cv::Mat FromDoubledAngle(const cv::Mat& doubled)
     {
       for (int j = rows.start; j < rows.end; ++j)
       {
-        const cv::Vec2f* in = doubled.ptr<cv::Vec2f>(j);
-        cv::Vec2f* o = out.ptr<cv::Vec2f>(j);
+        const float* in = doubled.ptr<float>(j);
+        float* o = out.ptr<float>(j);
         for (int i = 0; i < doubled.cols; ++i)
         {
-          const float c = in[i][0], s = in[i][1], r = std::sqrt(c * c + s * s);
-          if (!(r > 0.f))
-          {
-            o[i] = cv::Vec2f(0, 0);
-            continue;
-          }
-          const float cosA = std::sqrt(std::max(0.f, 0.5f * (1.f + c / r)));
-          const float sinA = std::copysign(std::sqrt(std::max(0.f, 0.5f * (1.f - c / r))), s);
-          o[i] = cv::Vec2f(r * cosA, r * sinA);
+          const float c = in[2 * i], s = in[2 * i + 1], r = std::sqrt(c * c + s * s);
+          const float cr = r > 0.f ? c / r : 1.f; // a zero vector stays zero (r = 0)
+          const float cosA = std::sqrt(std::max(0.f, 0.5f * (1.f + cr)));
+          const float sinA = std::copysign(std::sqrt(std::max(0.f, 0.5f * (1.f - cr))), s);
+          o[2 * i] = r * cosA;
+          o[2 * i + 1] = r * sinA;
         }
       }
     });
   return out;
 }
 
-cv::Mat GaborOrientationField(const cv::Mat& grey, const GaborParameters& gabor, double smoothing)
+namespace
+{
+
+/// The Gabor orientation field in the doubled-angle representation, smoothed if asked:
+/// the form in which layers are blended, so that no layer is converted back and forth.
+cv::Mat DoubledGaborOrientationField(
+  const cv::Mat& grey, const GaborParameters& gabor, double smoothing)
 {
   const GaborEnergy G = ComputeGaborEnergy(grey, gabor);
   const float c = static_cast<float>(std::sqrt(0.5));
-  cv::Mat field(grey.size(), CV_32FC2);
+  cv::Mat doubled(grey.size(), CV_32FC2);
   cv::parallel_for_(cv::Range(0, grey.rows),
     [&](const cv::Range& rows)
     {
@@ -78,7 +82,7 @@ cv::Mat GaborOrientationField(const cv::Mat& grey, const GaborParameters& gabor,
         const float* g45 = G[1].ptr<float>(j);
         const float* g90 = G[2].ptr<float>(j);
         const float* g135 = G[3].ptr<float>(j);
-        cv::Vec2f* f = field.ptr<cv::Vec2f>(j);
+        float* d = doubled.ptr<float>(j);
         for (int i = 0; i < grey.cols; ++i)
         {
           const float m = std::min(std::min(g0[i], g45[i]), std::min(g90[i], g135[i]));
@@ -86,18 +90,26 @@ cv::Mat GaborOrientationField(const cv::Mat& grey, const GaborParameters& gabor,
           const float e0 = g135[i] > std::max(g45[i], g90[i]) ? -1.f : 1.f;
           const float vx = (g0[i] - m) * e0 + (g45[i] - m) * c - (g135[i] - m) * c;
           const float vy = (g45[i] - m) * c + (g90[i] - m) + (g135[i] - m) * c;
-          f[i] = cv::Vec2f(-vy, vx); // along the stripes, not across
+          // Along the stripes, not across: (x, y) = (-vy, vx), doubled.
+          const float len = std::sqrt(vx * vx + vy * vy), inv = len > 0.f ? 1.f / len : 0.f;
+          d[2 * i] = (vy * vy - vx * vx) * inv;
+          d[2 * i + 1] = -2.f * vx * vy * inv;
         }
       }
     });
   if (smoothing > 0.0)
   {
     // Coherence: average neighbouring orientations (doubled angles, so v and -v agree).
-    cv::Mat doubled = ToDoubledAngle(field), blurred;
-    cv::GaussianBlur(doubled, blurred, cv::Size(), smoothing, smoothing, cv::BORDER_REFLECT101);
-    field = FromDoubledAngle(blurred);
+    cv::GaussianBlur(doubled, doubled, cv::Size(), smoothing, smoothing, cv::BORDER_REFLECT101);
   }
-  return field;
+  return doubled;
+}
+
+} // namespace
+
+cv::Mat GaborOrientationField(const cv::Mat& grey, const GaborParameters& gabor, double smoothing)
+{
+  return FromDoubledAngle(DoubledGaborOrientationField(grey, gabor, smoothing));
 }
 
 cv::Mat ResampleOrientationField(const cv::Mat& field, const cv::Size& size)
@@ -127,8 +139,7 @@ cv::Mat AccentedOrientationField(const cv::Mat& grey, const cv::Mat& drawMap, in
     layers[n] = cv::Mat(level.size(), CV_32FC2, cv::Scalar(0, 0));
     if (!support.empty())
     {
-      ToDoubledAngle(GaborOrientationField(level(support).clone(), gabor, smoothing))
-        .copyTo(layers[n](support));
+      DoubledGaborOrientationField(level(support), gabor, smoothing).copyTo(layers[n](support));
     }
   }
   return FromDoubledAngle(BlendLayersByDrawMap(layers, drawMap));

@@ -32,7 +32,8 @@ namespace core
  * *along* theta, i.e. to stripes running at theta + 90 degrees, so the field returned is
  * V turned by 90 degrees: it runs along the stripes, as strokes must.
  * With only four filters this linear estimate is biased towards the filter axes between
- * them (about 15 degrees at 30 and 60 degrees; exact at multiples of 45).
+ * them (11 degrees at 15, 30, 60 and 75 degrees on clean stripes; exact at multiples of
+ * 45).
  * Beyond the paper, `smoothing` > 0 averages the orientations over a Gaussian of that
  * sigma (pixels of the layer, doubled-angle representation): fine texture otherwise
  * turns the field from pixel to pixel, and the strokes swirl instead of hatching.

@@ -17,10 +17,9 @@
  *   R = r - (g + b)/2, G = g - (r + b)/2, B = b - (r + g)/2, Y = (r + g)/2 - |r - g|/2 - b,
  *   negative values set to zero (the paper's definitions).
  * - Orientation: the paper uses Gabor pyramids (Greenspan et al. 1994). Here each level
- *   of the intensity pyramid is filtered with an even/odd Gabor pair (cv::getGaborKernel,
- *   phase 0 and -pi/2; the even kernel made zero-mean so uniform regions give no energy)
- *   and the energy sqrt(even^2 + odd^2) is taken: phase-free, as the pencil stage needs.
- *   Defaults: wavelength 6 px, sigma 2.4 px, aspect ratio 0.5, kernel 2 * ceil(3 sigma) + 1.
+ *   of the intensity pyramid is filtered with an even/odd Gabor pair and the energy
+ *   sqrt(even^2 + odd^2) is taken (ComputeGaborEnergy, GaborEnergy.h): phase-free, as
+ *   the pencil stage needs. Defaults: wavelength 6 px, sigma 2.4 px, aspect ratio 0.5.
  *   Orientation maps are only computed at the levels the centre-surround pairs use.
  * - Colour centre-surround: RG(c, s) = |RG(c) - RG(s)| with RG = R - G (and BY likewise),
  *   the centre-surround difference of the opponency map, as iLab's toolkit and Walther's
@@ -73,6 +72,8 @@
 #ifndef accentpencil_core_Saliency_h
 #define accentpencil_core_Saliency_h
 
+#include "GaborEnergy.h"
+
 #include <opencv2/core.hpp>
 
 #include <array>
@@ -83,23 +84,6 @@ namespace accentpencil
 {
 namespace core
 {
-
-struct GaborParameters
-{
-  double Wavelength = 6.0; ///< pixels of the pyramid level
-  double Sigma = 2.4;      ///< pixels of the pyramid level
-  double AspectRatio = 0.5;
-};
-
-/// The four orientations, in order: 0, 45, 90, 135 degrees (counter-clockwise from +x).
-constexpr int GaborOrientations = 4;
-using GaborEnergy = std::array<cv::Mat, GaborOrientations>;
-
-/**
- * Phase-free Gabor energy sqrt(even^2 + odd^2) of a CV_32F image at the four
- * orientations. Shared by the saliency map and the pencil orientation field.
- */
-GaborEnergy ComputeGaborEnergy(const cv::Mat& image, const GaborParameters& parameters);
 
 /// Dyadic Gaussian pyramid of a CV_32F image: level 0 is `image`; at most `levels`
 /// levels, stopping before a level smaller than 2 x 2.

@@ -1,0 +1,207 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "GaborEnergy.h"
+
+#include "TargetClones.h"
+
+#include <opencv2/core.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace accentpencil
+{
+namespace core
+{
+namespace
+{
+
+struct Tap
+{
+  int Dx, Dy;
+  float Even, Odd; ///< the weights; the pass across the wave uses Even only
+};
+
+/// One separable piece of a kernel: the pass across the wave (real, the envelope in
+/// y'), then the pass along it (even and odd weights at the same offsets).
+struct SeparablePiece
+{
+  std::vector<Tap> Across, Along;
+};
+
+int Reach(const std::vector<Tap>& taps)
+{
+  int r = 0;
+  for (const Tap& t : taps)
+  {
+    r = std::max({ r, std::abs(t.Dx), std::abs(t.Dy) });
+  }
+  return r;
+}
+
+/**
+ * The pieces of the kernel at theta = o * 45 degrees. On an axis a grid point is
+ * k a + j b, with a the pixel step along the wave and b across it: x' = k, y' = j, one
+ * piece. On a diagonal (|a| = |b| = sqrt 2) the points are k a + j b + parity (0, 1):
+ * x' = (2 k + parity) / sqrt 2 and y' = (2 j + parity) / sqrt 2, one piece per parity.
+ */
+std::vector<SeparablePiece> KernelPieces(int o, const GaborParameters& p)
+{
+  static const int along[4][2] = { { 1, 0 }, { 1, 1 }, { 0, 1 }, { -1, 1 } };
+  static const int across[4][2] = { { 0, 1 }, { -1, 1 }, { 1, 0 }, { 1, 1 } };
+  // Three sigmas of the envelope each way: sigma along the wave, sigma / gamma across
+  // (a narrow gamma is capped at four times the reach along, to bound the cost).
+  const double reachAlong = std::ceil(3.0 * p.Sigma);
+  const double reachAcross =
+    std::min(std::ceil(3.0 * p.Sigma / std::max(p.AspectRatio, 1e-3)), 4.0 * reachAlong);
+  const double omega = 2.0 * CV_PI / p.Wavelength;
+  const double s2 = 2.0 * p.Sigma * p.Sigma, gamma2 = p.AspectRatio * p.AspectRatio;
+  const bool diagonal = o % 2 == 1;
+  const double step = diagonal ? std::sqrt(0.5) : 1.0; // x' or y' per half step
+  const auto inReach = [](double t, double reach) { return std::abs(t) <= reach + 1e-9; };
+  std::vector<SeparablePiece> pieces;
+  for (int parity = 0; parity < (diagonal ? 2 : 1); ++parity)
+  {
+    SeparablePiece piece;
+    std::vector<double> envelope;
+    const int limit = static_cast<int>(std::max(reachAlong, reachAcross)) + 1;
+    for (int k = -limit; k <= limit; ++k)
+    {
+      const double t = (diagonal ? 2 * k + parity : k) * step; // x' or y'
+      if (inReach(t, reachAcross))
+      {
+        piece.Across.push_back(Tap{ k * across[o][0], k * across[o][1] + parity,
+          static_cast<float>(std::exp(-gamma2 * t * t / s2)), 0.f });
+      }
+      if (inReach(t, reachAlong))
+      {
+        envelope.push_back(std::exp(-t * t / s2));
+        piece.Along.push_back(Tap{ k * along[o][0], k * along[o][1],
+          static_cast<float>(envelope.back() * std::cos(omega * t)),
+          static_cast<float>(envelope.back() * std::sin(omega * t)) });
+      }
+    }
+    // Morlet's correction: even = envelope (cos - kappa) sums to zero on this lattice.
+    double sumEven = 0.0, sumEnvelope = 0.0;
+    for (size_t i = 0; i < envelope.size(); ++i)
+    {
+      sumEven += piece.Along[i].Even;
+      sumEnvelope += envelope[i];
+    }
+    const double kappa = sumEven / sumEnvelope;
+    for (size_t i = 0; i < envelope.size(); ++i)
+    {
+      piece.Along[i].Even = static_cast<float>(piece.Along[i].Even - kappa * envelope[i]);
+    }
+    pieces.push_back(std::move(piece));
+  }
+  return pieces;
+}
+
+ACCENTPENCIL_AVX2_CLONE
+void AddScaled(float* __restrict out, const float* __restrict in, float w, int n)
+{
+  for (int i = 0; i < n; ++i)
+  {
+    out[i] += w * in[i];
+  }
+}
+
+ACCENTPENCIL_AVX2_CLONE
+void AddScaledTwice(float* __restrict even, float* __restrict odd, const float* __restrict in,
+  float we, float wo, int n)
+{
+  for (int i = 0; i < n; ++i)
+  {
+    even[i] += we * in[i];
+    odd[i] += wo * in[i];
+  }
+}
+
+/// out(y, x) += sum over taps of w in(origin.y + y + dy, origin.x + x + dx), with the
+/// Even weights into `even` and, if given, the Odd ones into `odd`.
+void Pass(
+  const cv::Mat& in, cv::Point origin, const std::vector<Tap>& taps, cv::Mat& even, cv::Mat* odd)
+{
+  for (int y = 0; y < even.rows; ++y)
+  {
+    float* e = even.ptr<float>(y);
+    float* o = odd ? odd->ptr<float>(y) : nullptr;
+    for (const Tap& t : taps)
+    {
+      const float* s = in.ptr<float>(origin.y + y + t.Dy) + origin.x + t.Dx;
+      if (o)
+      {
+        AddScaledTwice(e, o, s, t.Even, t.Odd, even.cols);
+      }
+      else
+      {
+        AddScaled(e, s, t.Even, even.cols);
+      }
+    }
+  }
+}
+
+} // namespace
+
+GaborEnergy ComputeGaborEnergy(const cv::Mat& image, const GaborParameters& p)
+{
+  CV_Assert(image.type() == CV_32FC1);
+  std::array<std::vector<SeparablePiece>, GaborOrientations> kernels;
+  int pad = 0;
+  for (int o = 0; o < GaborOrientations; ++o)
+  {
+    kernels[o] = KernelPieces(o, p);
+    for (const SeparablePiece& piece : kernels[o])
+    {
+      pad = std::max(pad, Reach(piece.Across) + Reach(piece.Along));
+    }
+  }
+  GaborEnergy energy;
+  if (image.empty())
+  {
+    return energy;
+  }
+  cv::Mat padded;
+  cv::copyMakeBorder(image, padded, pad, pad, pad, pad, cv::BORDER_REFLECT101);
+  for (cv::Mat& e : energy)
+  {
+    e.create(image.size(), CV_32F);
+  }
+  // Tile by tile, so that a tile's intermediate images stay in the cache between the
+  // passes (the pass across the wave is computed again on each tile's margin).
+  const int tileWidth = std::min(image.cols, 256), tileHeight = std::min(image.rows, 64);
+  const int tilesX = (image.cols + tileWidth - 1) / tileWidth;
+  const int tilesY = (image.rows + tileHeight - 1) / tileHeight;
+  cv::parallel_for_(cv::Range(0, tilesX * tilesY),
+    [&](const cv::Range& range)
+    {
+      cv::Mat across, even, odd;
+      for (int t = range.start; t < range.end; ++t)
+      {
+        const cv::Rect tile((t % tilesX) * tileWidth, (t / tilesX) * tileHeight,
+          std::min(tileWidth, image.cols - (t % tilesX) * tileWidth),
+          std::min(tileHeight, image.rows - (t / tilesX) * tileHeight));
+        for (int o = 0; o < GaborOrientations; ++o)
+        {
+          even = cv::Mat::zeros(tile.size(), CV_32F);
+          odd = cv::Mat::zeros(tile.size(), CV_32F);
+          for (const SeparablePiece& piece : kernels[o])
+          {
+            // Across the wave over the tile and the margin the pass along it reads.
+            const int margin = Reach(piece.Along);
+            across = cv::Mat::zeros(tile.height + 2 * margin, tile.width + 2 * margin, CV_32F);
+            Pass(padded, tile.tl() + cv::Point(pad - margin, pad - margin), piece.Across, across,
+              nullptr);
+            Pass(across, cv::Point(margin, margin), piece.Along, even, &odd);
+          }
+          cv::Mat out = energy[o](tile);
+          cv::magnitude(even, odd, out);
+        }
+      }
+    });
+  return energy;
+}
+
+} // namespace core
+} // namespace accentpencil
