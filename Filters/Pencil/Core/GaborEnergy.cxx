@@ -98,47 +98,94 @@ std::vector<SeparablePiece> KernelPieces(int o, const GaborParameters& p)
   return pieces;
 }
 
+/// Eight floats as one value (GCC's and Clang's vector extension): one AVX register in
+/// the AVX2 clones, two SSE registers otherwise. Read and written in place through
+/// Unaligned8, which may sit anywhere and alias floats (as immintrin.h's __m256_u).
+using Float8 = float __attribute__((vector_size(32)));
+using Unaligned8 = float __attribute__((vector_size(32), aligned(1), may_alias));
+#define ACCENTPENCIL_AT8(p) (*reinterpret_cast<Unaligned8*>(p))
+#define ACCENTPENCIL_AT8_CONST(p) (*reinterpret_cast<const Unaligned8*>(p))
+
+/// even[i] += sum over taps t of we[t] rows[t][i] (and odd[i] with wo, if given), the
+/// taps added in order. Sixteen outputs stay in registers while every tap is added, so
+/// a multiply-add costs one load, not two loads and a store.
 ACCENTPENCIL_AVX2_CLONE
-void AddScaled(float* __restrict out, const float* __restrict in, float w, int n)
+void FilterRow(float* __restrict even, float* __restrict odd, const float* const* rows,
+  const float* we, const float* wo, int taps, int n)
 {
-  for (int i = 0; i < n; ++i)
+  int i = 0;
+  if (odd)
   {
-    out[i] += w * in[i];
+    for (; i + 16 <= n; i += 16)
+    {
+      Float8 e0 = ACCENTPENCIL_AT8_CONST(even + i), e1 = ACCENTPENCIL_AT8_CONST(even + i + 8);
+      Float8 o0 = ACCENTPENCIL_AT8_CONST(odd + i), o1 = ACCENTPENCIL_AT8_CONST(odd + i + 8);
+      for (int t = 0; t < taps; ++t)
+      {
+        const Float8 s0 = ACCENTPENCIL_AT8_CONST(rows[t] + i),
+                     s1 = ACCENTPENCIL_AT8_CONST(rows[t] + i + 8);
+        e0 += we[t] * s0;
+        e1 += we[t] * s1;
+        o0 += wo[t] * s0;
+        o1 += wo[t] * s1;
+      }
+      ACCENTPENCIL_AT8(even + i) = e0;
+      ACCENTPENCIL_AT8(even + i + 8) = e1;
+      ACCENTPENCIL_AT8(odd + i) = o0;
+      ACCENTPENCIL_AT8(odd + i + 8) = o1;
+    }
+  }
+  else
+  {
+    for (; i + 16 <= n; i += 16)
+    {
+      Float8 e0 = ACCENTPENCIL_AT8_CONST(even + i), e1 = ACCENTPENCIL_AT8_CONST(even + i + 8);
+      for (int t = 0; t < taps; ++t)
+      {
+        e0 += we[t] * ACCENTPENCIL_AT8_CONST(rows[t] + i);
+        e1 += we[t] * ACCENTPENCIL_AT8_CONST(rows[t] + i + 8);
+      }
+      ACCENTPENCIL_AT8(even + i) = e0;
+      ACCENTPENCIL_AT8(even + i + 8) = e1;
+    }
+  }
+  for (; i < n; ++i)
+  {
+    for (int t = 0; t < taps; ++t)
+    {
+      even[i] += we[t] * rows[t][i];
+      if (odd)
+      {
+        odd[i] += wo[t] * rows[t][i];
+      }
+    }
   }
 }
 
-ACCENTPENCIL_AVX2_CLONE
-void AddScaledTwice(float* __restrict even, float* __restrict odd, const float* __restrict in,
-  float we, float wo, int n)
-{
-  for (int i = 0; i < n; ++i)
-  {
-    even[i] += we * in[i];
-    odd[i] += wo * in[i];
-  }
-}
+#undef ACCENTPENCIL_AT8
+#undef ACCENTPENCIL_AT8_CONST
 
 /// out(y, x) += sum over taps of w in(origin.y + y + dy, origin.x + x + dx), with the
 /// Even weights into `even` and, if given, the Odd ones into `odd`.
 void Pass(
   const cv::Mat& in, cv::Point origin, const std::vector<Tap>& taps, cv::Mat& even, cv::Mat* odd)
 {
+  const int n = static_cast<int>(taps.size());
+  std::vector<const float*> rows(n);
+  std::vector<float> we(n), wo(n);
+  for (int t = 0; t < n; ++t)
+  {
+    we[t] = taps[t].Even;
+    wo[t] = taps[t].Odd;
+  }
   for (int y = 0; y < even.rows; ++y)
   {
-    float* e = even.ptr<float>(y);
-    float* o = odd ? odd->ptr<float>(y) : nullptr;
-    for (const Tap& t : taps)
+    for (int t = 0; t < n; ++t)
     {
-      const float* s = in.ptr<float>(origin.y + y + t.Dy) + origin.x + t.Dx;
-      if (o)
-      {
-        AddScaledTwice(e, o, s, t.Even, t.Odd, even.cols);
-      }
-      else
-      {
-        AddScaled(e, s, t.Even, even.cols);
-      }
+      rows[t] = in.ptr<float>(origin.y + y + taps[t].Dy) + origin.x + taps[t].Dx;
     }
+    FilterRow(even.ptr<float>(y), odd ? odd->ptr<float>(y) : nullptr, rows.data(), we.data(),
+      wo.data(), n, even.cols);
   }
 }
 
