@@ -52,7 +52,10 @@ using GaborEnergy = std::array<cv::Mat, GaborOrientations>;
 
 /**
  * Phase-free Gabor energy sqrt(even^2 + odd^2) of a CV_32FC1 image at the four
- * orientations, each the size of the image (borders reflected, as BORDER_REFLECT101).
+ * orientations, each the size of the image. Beyond its edges the image is reflected
+ * (BORDER_REFLECT101); an image that is a view into a larger one is read from the larger
+ * one where that has pixels (cv::copyMakeBorder), so the energy of a view equals that
+ * part of the larger image's energy.
  */
 GaborEnergy ComputeGaborEnergy(const cv::Mat& image, const GaborParameters& parameters);
 

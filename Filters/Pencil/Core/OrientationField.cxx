@@ -129,13 +129,16 @@ cv::Mat AccentedOrientationField(const cv::Mat& grey, const cv::Mat& drawMap, in
 {
   const std::vector<cv::Mat> levels = GaussianPyramid(grey, depth + 1);
   std::vector<cv::Mat> layers(depth + 1);
+  const std::vector<cv::Rect> used = LayerUse(drawMap, depth);
   for (int n = 0; n <= depth; ++n)
   {
     // Layer n is pyramid level depth - n (or the smallest level of a small image),
-    // computed only where the blend uses it (plus what the filters reach).
+    // computed only where the blend uses it, plus the smoothing's reach. The Gabor
+    // filters read the level's own pixels beyond the box (a view, not a copy: its
+    // border is the level's), so within the box the energy is that of the whole level.
     const cv::Mat& level = levels[std::min<size_t>(depth - n, levels.size() - 1)];
     const int reach = static_cast<int>(std::ceil(3.0 * gabor.Sigma + 3.0 * smoothing)) + 2;
-    const cv::Rect support = LayerSupport(drawMap, depth, n, level.size(), reach);
+    const cv::Rect support = LayerSupport(used[n], drawMap.size(), level.size(), reach);
     layers[n] = cv::Mat(level.size(), CV_32FC2, cv::Scalar(0, 0));
     if (!support.empty())
     {

@@ -4,7 +4,9 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
+#include <mutex>
 
 namespace accentpencil
 {
@@ -68,54 +70,89 @@ cv::Mat BlendLayersByDrawMap(const std::vector<cv::Mat>& layers, const cv::Mat& 
   return out;
 }
 
-cv::Rect LayerSupport(
-  const cv::Mat& drawMap, int depth, int n, const cv::Size& layerSize, int margin)
+std::vector<cv::Rect> LayerUse(const cv::Mat& drawMap, int depth)
 {
-  if (depth <= 0)
+  CV_Assert(drawMap.type() == CV_32FC1);
+  const int N = std::max(depth, 0);
+  struct Box
   {
-    return cv::Rect(cv::Point(0, 0), layerSize);
-  }
-  // The same clamping as BlendLayersByDrawMap: layer lo = min(floor(r), N - 1) with
-  // weight 1 - a, layer lo + 1 with weight a.
-  cv::Mat r;
-  drawMap.convertTo(r, CV_32F, depth);
-  cv::Mat used = (r > static_cast<float>(n - 1)) & (r < static_cast<float>(n + 1));
-  if (n == 0)
-  {
-    used |= r <= 0.f;
-  }
-  if (n == depth)
-  {
-    used |= r >= static_cast<float>(depth);
-  }
-  // The bounding box from the row and column projections of the mask (a list of the
-  // nonzero points of a 16-megapixel map would cost more than the box is worth).
-  cv::Mat anyInRow, anyInColumn;
-  cv::reduce(used, anyInRow, 1, cv::REDUCE_MAX);
-  cv::reduce(used, anyInColumn, 0, cv::REDUCE_MAX);
-  auto span = [](const cv::Mat& v, int& first, int& last)
-  {
-    const int n = static_cast<int>(v.total());
-    first = 0;
-    last = n - 1;
-    while (first < n && !v.ptr<unsigned char>()[first])
-      ++first;
-    while (last >= first && !v.ptr<unsigned char>()[last])
-      --last;
-    return first <= last;
+    int X0 = INT_MAX, Y0 = INT_MAX, X1 = -1, Y1 = -1;
+    void Add(int x, int y)
+    {
+      X0 = std::min(X0, x);
+      X1 = std::max(X1, x);
+      Y0 = std::min(Y0, y);
+      Y1 = std::max(Y1, y);
+    }
+    void Add(const Box& b)
+    {
+      X0 = std::min(X0, b.X0);
+      X1 = std::max(X1, b.X1);
+      Y0 = std::min(Y0, b.Y0);
+      Y1 = std::max(Y1, b.Y1);
+    }
   };
-  int r0, r1, c0, c1;
-  if (!span(anyInRow, r0, r1) || !span(anyInColumn, c0, c1))
+  std::vector<Box> boxes(N + 1);
+  std::mutex merging;
+  cv::parallel_for_(cv::Range(0, drawMap.rows),
+    [&](const cv::Range& rows)
+    {
+      std::vector<Box> local(N + 1);
+      for (int j = rows.start; j < rows.end; ++j)
+      {
+        const float* dm = drawMap.ptr<float>(j);
+        for (int i = 0; i < drawMap.cols; ++i)
+        {
+          if (N == 0)
+          {
+            local[0].Add(i, j);
+            continue;
+          }
+          // The weights of BlendLayersByDrawMap: layer lo 1 - a, layer lo + 1 a.
+          const float r = std::min(std::max(dm[i], 0.f), 1.f) * N;
+          const int lo = std::min(static_cast<int>(r), N - 1);
+          const float a = r - lo;
+          if (a < 1.f)
+          {
+            local[lo].Add(i, j);
+          }
+          if (a > 0.f)
+          {
+            local[lo + 1].Add(i, j);
+          }
+        }
+      }
+      std::lock_guard<std::mutex> guard(merging);
+      for (int n = 0; n <= N; ++n)
+      {
+        boxes[n].Add(local[n]);
+      }
+    });
+  std::vector<cv::Rect> used(N + 1);
+  for (int n = 0; n <= N; ++n)
+  {
+    if (boxes[n].X1 >= 0)
+    {
+      used[n] =
+        cv::Rect(cv::Point(boxes[n].X0, boxes[n].Y0), cv::Point(boxes[n].X1 + 1, boxes[n].Y1 + 1));
+    }
+  }
+  return used;
+}
+
+cv::Rect LayerSupport(
+  const cv::Rect& used, const cv::Size& drawMapSize, const cv::Size& layerSize, int margin)
+{
+  if (used.empty())
   {
     return cv::Rect();
   }
-  const cv::Rect box(c0, r0, c1 - c0 + 1, r1 - r0 + 1);
-  const double sx = static_cast<double>(layerSize.width) / drawMap.cols;
-  const double sy = static_cast<double>(layerSize.height) / drawMap.rows;
-  const int x0 = static_cast<int>(std::floor(box.x * sx)) - margin;
-  const int y0 = static_cast<int>(std::floor(box.y * sy)) - margin;
-  const int x1 = static_cast<int>(std::ceil((box.x + box.width) * sx)) + margin;
-  const int y1 = static_cast<int>(std::ceil((box.y + box.height) * sy)) + margin;
+  const double sx = static_cast<double>(layerSize.width) / drawMapSize.width;
+  const double sy = static_cast<double>(layerSize.height) / drawMapSize.height;
+  const int x0 = static_cast<int>(std::floor(used.x * sx)) - margin;
+  const int y0 = static_cast<int>(std::floor(used.y * sy)) - margin;
+  const int x1 = static_cast<int>(std::ceil((used.x + used.width) * sx)) + margin;
+  const int y1 = static_cast<int>(std::ceil((used.y + used.height) * sy)) + margin;
   return cv::Rect(cv::Point(x0, y0), cv::Point(x1, y1)) & cv::Rect(cv::Point(0, 0), layerSize);
 }
 

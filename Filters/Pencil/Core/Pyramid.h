@@ -35,13 +35,20 @@ cv::Mat Upsample(const cv::Mat& image, const cv::Size& size);
 cv::Mat BlendLayersByDrawMap(const std::vector<cv::Mat>& layers, const cv::Mat& drawMap);
 
 /**
- * Where layer n (0 .. depth) takes part in the blend: the bounding box, in layer-n pixels
- * of a layer of size `layerSize`, of the pixels whose r = DM N lies in (n - 1, n + 1),
- * grown by `margin` layer pixels and clipped; an empty Rect if the layer is not used.
- * Computing a layer only there gives the same blend: its weight is 0 everywhere else.
+ * Where each layer 0 .. depth takes part in the blend, in one pass over the Draw Map:
+ * the bounding box, in Draw Map pixels, of the pixels that give layer n a weight above
+ * 0 (exactly the blend's weights); an empty Rect for a layer not used.
+ */
+std::vector<cv::Rect> LayerUse(const cv::Mat& drawMap, int depth);
+
+/**
+ * A layer's box from LayerUse in the pixels of that layer (of size `layerSize`, for a
+ * Draw Map of size `drawMapSize`), grown by `margin` layer pixels and clipped; empty if
+ * the layer is not used. Computing a layer only there gives the same blend: its weight
+ * is 0 everywhere else.
  */
 cv::Rect LayerSupport(
-  const cv::Mat& drawMap, int depth, int n, const cv::Size& layerSize, int margin);
+  const cv::Rect& used, const cv::Size& drawMapSize, const cv::Size& layerSize, int margin);
 
 /// Luminance (Rec. 601 weights) of a CV_32FC3 RGB image; a CV_32FC1 image is returned as is.
 cv::Mat Grey(const cv::Mat& image);

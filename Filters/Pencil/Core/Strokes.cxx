@@ -58,11 +58,12 @@ cv::Mat PencilStrokes(const std::vector<cv::Mat>& pyramid, const cv::Mat& field,
   {
     total += static_cast<double>(layer.total());
   }
+  const std::vector<cv::Rect> used = LayerUse(drawMap, depth);
   for (int n = 0; n <= depth; ++n)
   {
     // Only where the blend uses layer n (the LIC of a region equals that region of the
     // whole); the rest stays white and carries weight 0.
-    const cv::Rect support = LayerSupport(drawMap, depth, n, noise[n].size(), 2);
+    const cv::Rect support = LayerSupport(used[n], drawMap.size(), noise[n].size(), 2);
     cv::Mat layerField = field;
     if (noise[n].size() != field.size())
     {
