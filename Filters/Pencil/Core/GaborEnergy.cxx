@@ -191,7 +191,7 @@ void Pass(
 
 } // namespace
 
-GaborEnergy ComputeGaborEnergy(const cv::Mat& image, const GaborParameters& p)
+void ForEachGaborEnergyTile(const cv::Mat& image, const GaborParameters& p, const GaborTileUse& use)
 {
   CV_Assert(image.type() == CV_32FC1);
   std::array<std::vector<SeparablePiece>, GaborOrientations> kernels;
@@ -204,31 +204,29 @@ GaborEnergy ComputeGaborEnergy(const cv::Mat& image, const GaborParameters& p)
       pad = std::max(pad, Reach(piece.Across) + Reach(piece.Along));
     }
   }
-  GaborEnergy energy;
   if (image.empty())
   {
-    return energy;
-  }
-  cv::Mat padded;
-  cv::copyMakeBorder(image, padded, pad, pad, pad, pad, cv::BORDER_REFLECT101);
-  for (cv::Mat& e : energy)
-  {
-    e.create(image.size(), CV_32F);
+    return;
   }
   // Tile by tile, so that a tile's intermediate images stay in the cache between the
-  // passes (the pass across the wave is computed again on each tile's margin).
+  // passes (the pass across the wave is computed again on each tile's margin), and no
+  // padded copy of the whole image is made.
   const int tileWidth = std::min(image.cols, 256), tileHeight = std::min(image.rows, 64);
   const int tilesX = (image.cols + tileWidth - 1) / tileWidth;
   const int tilesY = (image.rows + tileHeight - 1) / tileHeight;
   cv::parallel_for_(cv::Range(0, tilesX * tilesY),
     [&](const cv::Range& range)
     {
-      cv::Mat across, even, odd;
+      cv::Mat input, across, even, odd;
+      GaborEnergy energy;
       for (int t = range.start; t < range.end; ++t)
       {
         const cv::Rect tile((t % tilesX) * tileWidth, (t / tilesX) * tileHeight,
           std::min(tileWidth, image.cols - (t % tilesX) * tileWidth),
           std::min(tileHeight, image.rows - (t / tilesX) * tileHeight));
+        // The tile and what the kernels reach: the image's own pixels where it has them
+        // (a view's are its parent's), reflected beyond.
+        cv::copyMakeBorder(image(tile), input, pad, pad, pad, pad, cv::BORDER_REFLECT101);
         for (int o = 0; o < GaborOrientations; ++o)
         {
           even = cv::Mat::zeros(tile.size(), CV_32F);
@@ -238,13 +236,29 @@ GaborEnergy ComputeGaborEnergy(const cv::Mat& image, const GaborParameters& p)
             // Across the wave over the tile and the margin the pass along it reads.
             const int margin = Reach(piece.Along);
             across = cv::Mat::zeros(tile.height + 2 * margin, tile.width + 2 * margin, CV_32F);
-            Pass(padded, tile.tl() + cv::Point(pad - margin, pad - margin), piece.Across, across,
-              nullptr);
+            Pass(input, cv::Point(pad - margin, pad - margin), piece.Across, across, nullptr);
             Pass(across, cv::Point(margin, margin), piece.Along, even, &odd);
           }
-          cv::Mat out = energy[o](tile);
-          cv::magnitude(even, odd, out);
+          cv::magnitude(even, odd, energy[o]);
         }
+        use(tile, energy);
+      }
+    });
+}
+
+GaborEnergy ComputeGaborEnergy(const cv::Mat& image, const GaborParameters& p)
+{
+  GaborEnergy energy;
+  for (cv::Mat& e : energy)
+  {
+    e.create(image.size(), CV_32F);
+  }
+  ForEachGaborEnergyTile(image, p,
+    [&](const cv::Rect& tile, const GaborEnergy& part)
+    {
+      for (int o = 0; o < GaborOrientations; ++o)
+      {
+        part[o].copyTo(energy[o](tile));
       }
     });
   return energy;

@@ -33,6 +33,7 @@
 #include <opencv2/core.hpp>
 
 #include <array>
+#include <functional>
 
 namespace accentpencil
 {
@@ -58,6 +59,18 @@ using GaborEnergy = std::array<cv::Mat, GaborOrientations>;
  * part of the larger image's energy.
  */
 GaborEnergy ComputeGaborEnergy(const cv::Mat& image, const GaborParameters& parameters);
+
+/// Called once per tile of the image, from any thread, with the four energies of that
+/// tile (each the tile's size; valid during the call only).
+using GaborTileUse = std::function<void(const cv::Rect& tile, const GaborEnergy& energy)>;
+
+/**
+ * The same energies, tile by tile in parallel, handed to `use` instead of kept: for a
+ * caller that turns them into something smaller at once (the orientation field), so
+ * the four full-size maps are never held.
+ */
+void ForEachGaborEnergyTile(
+  const cv::Mat& image, const GaborParameters& parameters, const GaborTileUse& use);
 
 } // namespace core
 } // namespace accentpencil

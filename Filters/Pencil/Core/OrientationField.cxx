@@ -70,20 +70,19 @@ namespace
 cv::Mat DoubledGaborOrientationField(
   const cv::Mat& grey, const GaborParameters& gabor, double smoothing)
 {
-  const GaborEnergy G = ComputeGaborEnergy(grey, gabor);
   const float c = static_cast<float>(std::sqrt(0.5));
   cv::Mat doubled(grey.size(), CV_32FC2);
-  cv::parallel_for_(cv::Range(0, grey.rows),
-    [&](const cv::Range& rows)
+  ForEachGaborEnergyTile(grey, gabor,
+    [&](const cv::Rect& tile, const GaborEnergy& G)
     {
-      for (int j = rows.start; j < rows.end; ++j)
+      for (int j = 0; j < tile.height; ++j)
       {
         const float* g0 = G[0].ptr<float>(j);
         const float* g45 = G[1].ptr<float>(j);
         const float* g90 = G[2].ptr<float>(j);
         const float* g135 = G[3].ptr<float>(j);
-        float* d = doubled.ptr<float>(j);
-        for (int i = 0; i < grey.cols; ++i)
+        float* d = doubled.ptr<float>(tile.y + j) + 2 * tile.x;
+        for (int i = 0; i < tile.width; ++i)
         {
           const float m = std::min(std::min(g0[i], g45[i]), std::min(g90[i], g135[i]));
           // The 180-degree rule: next to a strong 135, 0 degrees counts as 180.
