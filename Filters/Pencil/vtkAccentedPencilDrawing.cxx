@@ -18,6 +18,7 @@
 #include <cmath>
 #include <cstdint>
 #include <string>
+#include <utility>
 
 namespace core = accentpencil::core;
 namespace plumbing = accentpencil::plumbing;
@@ -212,7 +213,7 @@ int vtkAccentedPencilDrawing::RequestData(
 
   // ParaView shows the progress text beside its bar: a user reads which step runs.
   std::string current;
-  core::DrawingResult drawn = core::DrawPencil(photo, paperTile, p,
+  core::DrawingResult drawn = core::DrawPencil(std::move(photo), paperTile, p,
     [this, &current](const char* step, double fraction)
     {
       if (current != step)
@@ -240,7 +241,6 @@ int vtkAccentedPencilDrawing::RequestData(
 
   // Every intermediate, then the drawing, cropped to the requested extent. Each result
   // is let go once it is an array, so the peak holds about one copy of each.
-  photo.release();
   paperTile.release();
   vtkImageData* output = request.Output;
   const int* inExt = request.InputExtent;

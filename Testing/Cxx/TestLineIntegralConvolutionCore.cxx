@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <functional>
 #include <limits>
@@ -432,14 +433,22 @@ TEST(LICCore, VectorTracersGiveTheSameBitsAsThePortableOne)
   std::cout << "; fastest: " << names[static_cast<int>(LICFastestTracer())] << "\n";
 #if defined(__x86_64__) && defined(__GNUC__)
   // An x86-64 build carries both vector tracers: a CPU that has the instructions must use
-  // them, the widest first.
+  // one of them. Which one is a timing (a busy host may find AVX2 faster than AVX-512),
+  // so only a forced choice is checked exactly.
   const bool avx512 =
     __builtin_cpu_supports("avx512f") != 0 && __builtin_cpu_supports("avx512dq") != 0;
   EXPECT_EQ(LICHasTracer(LICTracer::AVX2), __builtin_cpu_supports("avx2") != 0);
   EXPECT_EQ(LICHasTracer(LICTracer::AVX512), avx512);
-  EXPECT_EQ(LICFastestTracer(),
-    avx512 ? LICTracer::AVX512
-           : (LICHasTracer(LICTracer::AVX2) ? LICTracer::AVX2 : LICTracer::Portable));
+  const char* forced = std::getenv("ACCENTPENCIL_LIC_TRACER");
+  if (!forced && (avx512 || LICHasTracer(LICTracer::AVX2)))
+  {
+    EXPECT_NE(LICFastestTracer(), LICTracer::Portable);
+    EXPECT_TRUE(LICHasTracer(LICFastestTracer()));
+  }
+  if (avx512 && LICHasTracer(LICTracer::AVX2) && !forced)
+  {
+    EXPECT_EQ(std::string(LICTracerChoice()).rfind("calibrated (", 0), 0u) << LICTracerChoice();
+  }
 #endif
 }
 

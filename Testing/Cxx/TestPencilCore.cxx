@@ -90,7 +90,8 @@ TEST(PencilCore, MultiResolutionImageIsLayerNAtDrawMapOneAndLayerZeroAtZero)
   cv::Mat dm(grey.size(), CV_32F, cv::Scalar(0));
   dm.colRange(0, 80) = 1.0;
   const cv::Mat mi = MultiResolutionImage(pyramid, dm);
-  const cv::Mat low = Upsample(pyramid[0], grey.size());
+  cv::Mat low;
+  cv::resize(pyramid[0], low, grey.size(), 0, 0, cv::INTER_LINEAR);
   for (int j = 0; j < 120; j += 7)
   {
     EXPECT_FLOAT_EQ(mi.at<float>(j, 10), pyramid[3].at<float>(j, 10));
@@ -99,8 +100,49 @@ TEST(PencilCore, MultiResolutionImageIsLayerNAtDrawMapOneAndLayerZeroAtZero)
   // Contrast falls with resolution.
   cv::Scalar m3, s3, m0, s0;
   cv::meanStdDev(pyramid[3], m3, s3);
-  cv::meanStdDev(Upsample(pyramid[0], grey.size()), m0, s0);
+  cv::meanStdDev(low, m0, s0);
   EXPECT_GT(s3[0], 3 * s0[0]);
+}
+
+TEST(PencilCore, BlendSamplesEachLayerAsCvResizeWould)
+{
+  // The blend interpolates the layers in place; it must equal up-sampling each one with
+  // cv::resize (bilinear) and mixing them, for odd sizes and two channels too.
+  cv::RNG rng(7);
+  for (const cv::Size size : { cv::Size(97, 61), cv::Size(64, 48) })
+  {
+    for (int channels : { 1, 2 })
+    {
+      std::vector<cv::Mat> layers;
+      for (int n = 0; n <= 3; ++n)
+      {
+        layers.emplace_back(LayerSize(size, 3, n), CV_32FC(channels));
+        rng.fill(layers.back(), cv::RNG::UNIFORM, -1.0, 1.0);
+      }
+      cv::Mat dm(size, CV_32F);
+      rng.fill(dm, cv::RNG::UNIFORM, -0.2, 1.2); // clamped to [0, 1] by the blend
+      const cv::Mat blended = BlendLayersByDrawMap(layers, dm);
+      std::vector<cv::Mat> full(layers.size());
+      for (size_t n = 0; n < layers.size(); ++n)
+        cv::resize(layers[n], full[n], size, 0, 0, cv::INTER_LINEAR);
+      double worst = 0;
+      for (int j = 0; j < size.height; ++j)
+        for (int i = 0; i < size.width; ++i)
+        {
+          const float r = std::min(std::max(dm.at<float>(j, i), 0.f), 1.f) * 3;
+          const int lo = std::min(static_cast<int>(r), 2);
+          const float a = r - lo;
+          for (int c = 0; c < channels; ++c)
+          {
+            const float expected = (1 - a) * full[lo].ptr<float>(j)[i * channels + c] +
+              a * full[lo + 1].ptr<float>(j)[i * channels + c];
+            worst = std::max(worst,
+              static_cast<double>(std::abs(blended.ptr<float>(j)[i * channels + c] - expected)));
+          }
+        }
+      EXPECT_LT(worst, 1e-5) << size << ", " << channels << " channel(s)";
+    }
+  }
 }
 
 TEST(PencilCore, BlendIsLinearBetweenAdjacentLayers)

@@ -8,7 +8,7 @@ namespace accentpencil
 namespace core
 {
 
-DrawingResult DrawPencil(const cv::Mat& photo, const cv::Mat& paperTile,
+DrawingResult DrawPencil(cv::Mat photo, const cv::Mat& paperTile,
   const DrawingParameters& parameters, const DrawingProgress& progress)
 {
   // Each step's share of the whole (measured at 962 x 642), for the progress bar.
@@ -60,7 +60,9 @@ DrawingResult DrawPencil(const cv::Mat& photo, const cv::Mat& paperTile,
   if (!report(drawMapStep, 1.0) || !report(fieldStep, 0.0))
     return result;
 
-  const cv::Mat grey = Grey(photo); // once, for the field and the pyramid
+  cv::Mat grey = Grey(photo); // once, for the field and the pyramid
+  const cv::Size size = photo.size();
+  photo.release(); // the caller's copy, if it moved it in, goes now
   result.Field = AccentedOrientationField(
     grey, result.DrawMap, p.Depth, p.Gabor, published ? 0.0 : p.FieldSmoothing);
   if (!report(fieldStep, 1.0) || !report(multiResolutionStep, 0.0))
@@ -72,6 +74,7 @@ DrawingResult DrawPencil(const cv::Mat& photo, const cv::Mat& paperTile,
     contrast.ContrastTop = contrast.ContrastBottom = 1.0;
   }
   std::vector<cv::Mat> pyramid = MultiContrastPyramid(grey, contrast); // once
+  grey.release(); // the pyramid holds all that is needed of it
   result.MultiResolution = MultiResolutionImage(pyramid, result.DrawMap);
   if (!report(multiResolutionStep, 1.0))
     return result;
@@ -99,15 +102,18 @@ DrawingResult DrawPencil(const cv::Mat& photo, const cv::Mat& paperTile,
     return result;
   }
   pyramid.clear(); // not needed any more: its memory goes back before the composite
-  if (!report(strokesStep, 1.0) || !report(compositeStep, 0.0))
-    return result;
-  const cv::Mat paper =
-    paperTile.empty() ? ProceduralPaper(photo.size(), p.Seed) : TiledPaper(paperTile, photo.size());
-  result.Pencil = PencilComposite(result.Edges, result.Strokes, paper, p.PaperStrength);
   if (!p.KeepIntermediates)
   {
     result.DrawMap.release();
     result.Field.release();
+  }
+  if (!report(strokesStep, 1.0) || !report(compositeStep, 0.0))
+    return result;
+  const cv::Mat paper =
+    paperTile.empty() ? ProceduralPaper(size, p.Seed) : TiledPaper(paperTile, size);
+  result.Pencil = PencilComposite(result.Edges, result.Strokes, paper, p.PaperStrength);
+  if (!p.KeepIntermediates)
+  {
     result.Edges.release();
     result.Strokes.release();
   }

@@ -79,8 +79,10 @@ using DrawingProgress = std::function<bool(const char* step, double fraction)>;
  * The accentuated pencil drawing of a CV_32FC3 (RGB) or CV_32FC1 photo in [0, 1], on the
  * procedural paper or on `paperTile` tiled (if not empty). Every setting comes from
  * `parameters`; Depth, Seed and Uniform override the sub-structs' own copies.
+ * The photo is let go once its grey image and its attention map are made: passed with
+ * std::move, its memory is free for the later steps (at 16 Mpixel, 192 MB).
  */
-DrawingResult DrawPencil(const cv::Mat& photo, const cv::Mat& paperTile,
+DrawingResult DrawPencil(cv::Mat photo, const cv::Mat& paperTile,
   const DrawingParameters& parameters, const DrawingProgress& progress = DrawingProgress());
 
 } // namespace core

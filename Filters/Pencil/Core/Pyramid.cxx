@@ -23,32 +23,62 @@ cv::Size LayerSize(const cv::Size& full, int depth, int n)
   return size;
 }
 
-cv::Mat Upsample(const cv::Mat& image, const cv::Size& size)
+namespace
 {
-  if (image.size() == size)
+
+/// Where cv::resize (INTER_LINEAR) reads output coordinate d of `dst` pixels from a
+/// source of `src` pixels: the left sample and the right one's weight.
+struct LinearTap
+{
+  int Index;
+  float Weight;
+};
+
+std::vector<LinearTap> LinearTaps(int src, int dst)
+{
+  std::vector<LinearTap> taps(dst);
+  const double scale = static_cast<double>(src) / dst;
+  for (int d = 0; d < dst; ++d)
   {
-    return image;
+    const double f = (d + 0.5) * scale - 0.5;
+    int i = static_cast<int>(std::floor(f));
+    float w = static_cast<float>(f - i);
+    if (i < 0)
+    {
+      i = 0;
+      w = 0.f;
+    }
+    if (i >= src - 1)
+    {
+      i = src - 1;
+      w = 0.f;
+    }
+    taps[d] = { i, w };
   }
-  cv::Mat out;
-  cv::resize(image, out, size, 0, 0, cv::INTER_LINEAR);
-  return out;
+  return taps;
 }
+
+} // namespace
 
 cv::Mat BlendLayersByDrawMap(const std::vector<cv::Mat>& layers, const cv::Mat& drawMap)
 {
   CV_Assert(!layers.empty() && drawMap.type() == CV_32FC1);
   const int N = static_cast<int>(layers.size()) - 1;
   const int channels = layers[0].channels();
-  std::vector<cv::Mat> full(layers.size());
+  // Each layer is up-sampled bilinearly as cv::resize would, but only at the pixels that
+  // use it: no full-size copy of a layer is made (at 16 Mpixel that was up to 384 MB).
+  std::vector<std::vector<LinearTap>> columns(layers.size()), rows(layers.size());
   for (size_t n = 0; n < layers.size(); ++n)
   {
-    full[n] = Upsample(layers[n], drawMap.size());
+    CV_Assert(layers[n].depth() == CV_32F && layers[n].channels() == channels);
+    columns[n] = LinearTaps(layers[n].cols, drawMap.cols);
+    rows[n] = LinearTaps(layers[n].rows, drawMap.rows);
   }
   cv::Mat out(drawMap.size(), CV_32FC(channels));
   cv::parallel_for_(cv::Range(0, drawMap.rows),
-    [&](const cv::Range& rows)
+    [&](const cv::Range& range)
     {
-      for (int j = rows.start; j < rows.end; ++j)
+      for (int j = range.start; j < range.end; ++j)
       {
         const float* dm = drawMap.ptr<float>(j);
         float* o = out.ptr<float>(j);
@@ -58,11 +88,32 @@ cv::Mat BlendLayersByDrawMap(const std::vector<cv::Mat>& layers, const cv::Mat& 
           const int lo = std::min(static_cast<int>(r), std::max(N - 1, 0));
           const int hi = std::min(lo + 1, N);
           const float a = r - lo;
-          const float* l0 = full[lo].ptr<float>(j) + i * channels;
-          const float* l1 = full[hi].ptr<float>(j) + i * channels;
           for (int c = 0; c < channels; ++c)
           {
-            o[i * channels + c] = (1.f - a) * l0[c] + a * l1[c];
+            o[i * channels + c] = 0.f;
+          }
+          for (int k = 0; k < 2; ++k)
+          {
+            const int n = k == 0 ? lo : hi;
+            const float weight = k == 0 ? 1.f - a : a;
+            if (weight == 0.f || (k == 1 && hi == lo))
+            {
+              continue;
+            }
+            const LinearTap x = columns[n][i], y = rows[n][j];
+            const cv::Mat& L = layers[n];
+            const int x1 = std::min(x.Index + 1, L.cols - 1),
+                      y1 = std::min(y.Index + 1, L.rows - 1);
+            const float* r0 = L.ptr<float>(y.Index);
+            const float* r1 = L.ptr<float>(y1);
+            for (int c = 0; c < channels; ++c)
+            {
+              const float top =
+                r0[x.Index * channels + c] * (1.f - x.Weight) + r0[x1 * channels + c] * x.Weight;
+              const float bottom =
+                r1[x.Index * channels + c] * (1.f - x.Weight) + r1[x1 * channels + c] * x.Weight;
+              o[i * channels + c] += weight * (top * (1.f - y.Weight) + bottom * y.Weight);
+            }
           }
         }
       }

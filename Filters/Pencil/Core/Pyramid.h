@@ -25,9 +25,6 @@ namespace core
 /// rounded up, at least 1 x 1 (the sizes cv::pyrDown makes).
 cv::Size LayerSize(const cv::Size& full, int depth, int n);
 
-/// Bilinear resize of any CV_32F image (any channel count) to `size`.
-cv::Mat Upsample(const cv::Mat& image, const cv::Size& size);
-
 /**
  * Blend layers 0 .. N (each at its own size, any channel count, CV_32F) by the Draw
  * Map `drawMap` (full size, [0, 1]) as above; the result has the Draw Map's size.

@@ -155,15 +155,26 @@ cv::Mat NormalizeMapIteratively(const cv::Mat& map, int iterations)
   return m;
 }
 
-SaliencyResult ComputeSaliency(const cv::Mat& image, const SaliencyParameters& p, bool conspicuity)
+SaliencyResult ComputeSaliency(const cv::Mat& photo, const SaliencyParameters& p, bool conspicuity)
 {
   SaliencyResult result;
-  CV_Assert(image.depth() == CV_32F && (image.channels() == 1 || image.channels() == 3));
-  const cv::Size fullSize = image.size();
+  CV_Assert(photo.depth() == CV_32F && (photo.channels() == 1 || photo.channels() == 3));
+  const cv::Size fullSize = photo.size();
   result.Saliency = cv::Mat(fullSize, CV_32F, cv::Scalar(0));
-  if (image.empty())
+  if (photo.empty())
   {
     return result;
+  }
+  // At most the working size (see SaliencyParameters::WorkingSize); the maps are
+  // returned at the photo's size.
+  cv::Mat image = photo;
+  const int larger = std::max(photo.cols, photo.rows);
+  if (p.WorkingSize > 0 && larger > p.WorkingSize)
+  {
+    const double scale = static_cast<double>(p.WorkingSize) / larger;
+    const cv::Size reduced(std::max(1, static_cast<int>(std::lround(photo.cols * scale))),
+      std::max(1, static_cast<int>(std::lround(photo.rows * scale))));
+    cv::resize(photo, image, reduced, 0, 0, cv::INTER_AREA);
   }
 
   // Intensity I = (r + g + b) / 3, and the broadly tuned colour channels.

@@ -68,6 +68,8 @@
  *   paper; a grayscale input leaves the colour term (and its weight) out.
  * - The full-resolution map is S up-sampled from the output scale (bicubic, clamped at
  *   zero) and divided by its maximum, so it spans [0, 1] (all zero if S is all zero).
+ * - Beyond the paper: a photo larger than the working size (1024 pixels by default) is
+ *   reduced to it first, so the same scene gets the same map at any resolution.
  */
 #ifndef accentpencil_core_Saliency_h
 #define accentpencil_core_Saliency_h
@@ -98,6 +100,13 @@ enum class SaliencyNormalization
 
 struct SaliencyParameters
 {
+  /// The larger side, in pixels, the map is computed at: a larger photo is first reduced
+  /// to it (area averaging), and the maps are up-sampled back to the photo's size. The
+  /// model's scales are pyramid levels, so without this a 16-megapixel photo would be
+  /// judged by other features (five times smaller in the scene) than the same photo at
+  /// 1000 pixels, where the model was measured, at many times the memory (about 1 GB
+  /// of colour maps at 16 Mpixel). 0: always at the photo's size.
+  int WorkingSize = 1024;
   int PyramidLevels = 9; ///< sigma 0 .. sigma 8
   int CenterMin = 2, CenterMax = 4;
   int DeltaMin = 3, DeltaMax = 4;

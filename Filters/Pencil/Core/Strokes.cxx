@@ -52,7 +52,25 @@ cv::Mat PencilStrokes(const std::vector<cv::Mat>& pyramid, const cv::Mat& field,
   lic.Algorithm = p.Algorithm;
   std::vector<cv::Mat> layers(noise.size());
   const int depth = static_cast<int>(noise.size()) - 1;
-  const cv::Mat doubled = ToDoubledAngle(field); // once, for every layer's resampling
+  // Every smaller layer's field first, from one doubled-angle copy that then goes (at
+  // 16 Mpixel 128 MB, not held through the convolutions).
+  std::vector<cv::Mat> layerFields(noise.size(), field);
+  {
+    cv::Mat doubled;
+    for (int n = 0; n <= depth; ++n)
+    {
+      if (noise[n].size() != field.size())
+      {
+        if (doubled.empty())
+        {
+          doubled = ToDoubledAngle(field);
+        }
+        cv::Mat resized;
+        cv::resize(doubled, resized, noise[n].size(), 0, 0, cv::INTER_AREA);
+        layerFields[n] = FromDoubledAngle(resized);
+      }
+    }
+  }
   double total = 0.0, done = 0.0; // pixels, for the progress: layer n is 4^-n of layer 0
   for (const cv::Mat& layer : noise)
   {
@@ -64,20 +82,18 @@ cv::Mat PencilStrokes(const std::vector<cv::Mat>& pyramid, const cv::Mat& field,
     // Only where the blend uses layer n (the LIC of a region equals that region of the
     // whole); the rest stays white and carries weight 0.
     const cv::Rect support = LayerSupport(used[n], drawMap.size(), noise[n].size(), 2);
-    cv::Mat layerField = field;
-    if (noise[n].size() != field.size())
-    {
-      cv::Mat resized;
-      cv::resize(doubled, resized, noise[n].size(), 0, 0, cv::INTER_AREA);
-      layerField = FromDoubledAngle(resized);
-    }
     const double share = static_cast<double>(noise[n].total()) / total;
     LICProgress layerProgress;
     if (progress)
     {
       layerProgress = [&](double f) { return progress((done + share * f)); };
     }
-    layers[n] = ConvolveAlongField(noise[n], layerField, lic, support, layerProgress);
+    layers[n] = ConvolveAlongField(noise[n], layerFields[n], lic, support, layerProgress);
+    layerFields[n].release();
+    if (!noiseOut)
+    {
+      noise[n].release();
+    }
     if (layers[n].empty())
     {
       return cv::Mat(); // aborted
