@@ -103,6 +103,11 @@
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Normalization" value="1"/>
         </Hints>
       </IntVectorProperty>
+      <IntVectorProperty name="WorkingSize" label="Working Size" command="SetWorkingSize"
+                         number_of_elements="1" default_values="1024" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="65536"/>
+        <Documentation>The larger side, in pixels, the saliency map is computed at: a larger photo is reduced to it first and the map is up-sampled back, so every photo is judged at the scale the model was measured on, with far less memory. 0 computes at the photo's own size. Default 1024.</Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="SaliencyWeight" label="Saliency Weight" command="SetSaliencyWeight"
                             number_of_elements="1" default_values="1.0" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="10"/>

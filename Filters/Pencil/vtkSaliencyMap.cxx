@@ -50,6 +50,7 @@ vtkSaliencyMap::vtkSaliencyMap()
   this->Model = static_cast<int>(defaults.Model);
   this->Normalization = static_cast<int>(defaults.Saliency.Normalization);
   this->NormalizationIterations = defaults.Saliency.NormalizationIterations;
+  this->WorkingSize = defaults.Saliency.WorkingSize;
   this->SaliencyWeight = defaults.SaliencyWeight;
   this->FaceWeight = defaults.FaceWeight;
   this->CenterPriorWeight = defaults.CenterWeight;
@@ -101,6 +102,7 @@ bool vtkSaliencyMap::ExecuteStage(vtkInformationVector** inputVector, vtkImageDa
   core::SaliencyParameters& p = attention.Saliency;
   p.Normalization = static_cast<core::SaliencyNormalization>(this->Normalization);
   p.NormalizationIterations = this->NormalizationIterations;
+  p.WorkingSize = this->WorkingSize;
   p.PyramidLevels = this->PyramidLevels;
   p.CenterMin = this->CenterMin;
   p.CenterMax = std::max(this->CenterMin, this->CenterMax);
@@ -157,6 +159,7 @@ void vtkSaliencyMap::PrintSelf(ostream& os, vtkIndent indent)
      << "Normalization: " << (this->Normalization == GLOBAL_1998 ? "GLOBAL_1998" : "ITERATIVE_2001")
      << "\n";
   os << indent << "NormalizationIterations: " << this->NormalizationIterations << "\n";
+  os << indent << "WorkingSize: " << this->WorkingSize << "\n";
   os << indent << "Cue weights (saliency, faces, centre prior): " << this->SaliencyWeight << ", "
      << this->FaceWeight << ", " << this->CenterPriorWeight << "\n";
   os << indent << "CenterPriorSigma: " << this->CenterPriorSigma << "\n";

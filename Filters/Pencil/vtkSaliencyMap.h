@@ -91,6 +91,15 @@ public:
   ///@}
 
   ///@{
+  /// The larger side, in pixels, the map is computed at (core::SaliencyParameters::
+  /// WorkingSize): a larger photo is reduced to it first and the maps are up-sampled
+  /// back, so the model judges every photo at the scale it was measured on, with far
+  /// less memory. Default 1024; 0 computes at the photo's own size.
+  vtkSetClampMacro(WorkingSize, int, 0, 65536);
+  vtkGetMacro(WorkingSize, int);
+  ///@}
+
+  ///@{
   /// ITTI_WITH_CUES: the weights of the Itti map, the faces and the centre prior.
   /// Defaults 1, 1 and 1 (only their ratios matter); a cue of weight 0 is not computed.
   virtual void SetSaliencyWeight(double value); // refuses NaN, clamps to [0.0, 10.0]
@@ -201,6 +210,7 @@ protected:
   int Model;
   int Normalization;
   int NormalizationIterations;
+  int WorkingSize;
   double SaliencyWeight;
   double FaceWeight;
   double CenterPriorWeight;

@@ -307,6 +307,32 @@ TEST(SaliencyCore, GaborEnergyOfAPhotographTurnsWithIt)
   }
 }
 
+TEST(SaliencyCore, APhotographTwiceAsLargeGetsTheSameMap)
+{
+  // Above the working size the photo is reduced first: the raccoon at 2048 x 1536 gets
+  // the map it gets at 1024 x 768 (up-sampled), where at its own size it would not.
+  cv::Mat bytes = cv::imread(
+    std::string(ACCENTPENCIL_SOURCE_DIR) + "/Data/Photographs/raccoon.jpg", cv::IMREAD_COLOR);
+  ASSERT_EQ(bytes.size(), cv::Size(1024, 768));
+  cv::Mat photo, large;
+  bytes.convertTo(photo, CV_32FC3, 1.0 / 255);
+  cv::resize(photo, large, cv::Size(2048, 1536), 0, 0, cv::INTER_CUBIC);
+  SaliencyParameters p;
+  const cv::Mat own = ComputeSaliency(photo, p).Saliency;
+  const auto correlation = [&](const cv::Mat& map)
+  {
+    cv::Mat reduced;
+    cv::resize(map, reduced, own.size(), 0, 0, cv::INTER_AREA);
+    cv::Mat a = own - cv::mean(own)[0], b = reduced - cv::mean(reduced)[0];
+    return a.dot(b) / std::sqrt(a.dot(a) * b.dot(b));
+  };
+  const cv::Mat atWorkingSize = ComputeSaliency(large, p).Saliency;
+  EXPECT_EQ(atWorkingSize.size(), large.size());
+  EXPECT_GT(correlation(atWorkingSize), 0.99); // 0.99997
+  p.WorkingSize = 0;
+  EXPECT_LT(correlation(ComputeSaliency(large, p).Saliency), 0.97); // 0.92
+}
+
 TEST(DrawMapCore, SigmaFollowsTheImageSizeAndTheRangeIsTheUnitInterval)
 {
   // A single salient point: the Draw Map's half-maximum radius scales with the image.
