@@ -56,13 +56,19 @@ include(CTest)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
-# Installed binaries find the module library wherever the prefix is.
-set(CMAKE_INSTALL_RPATH "${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}")
-set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
-
-# Debian's python3 reads /usr/local/lib/python3.X/dist-packages (not site-packages).
-set(ACCENTPENCIL_PYTHON_DESTINATION
-  "${CMAKE_INSTALL_LIBDIR}/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages"
+# A system install (-DCMAKE_INSTALL_PREFIX=/usr, as the .deb is built, Packaging/) puts
+# the libraries in the linker's own folders and the Python package in Debian's; any
+# other prefix gets an RPATH to its libraries and the python3.X folder Debian's python3
+# reads under it (/usr/local/lib/python3.X/dist-packages).
+if (CMAKE_INSTALL_PREFIX STREQUAL "/usr")
+  set(_accentpencil_python_destination "lib/python3/dist-packages")
+else ()
+  set(CMAKE_INSTALL_RPATH "${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}")
+  set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
+  set(_accentpencil_python_destination
+    "${CMAKE_INSTALL_LIBDIR}/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages")
+endif ()
+set(ACCENTPENCIL_PYTHON_DESTINATION "${_accentpencil_python_destination}"
   CACHE STRING "Where the accentpencil Python package goes, relative to the prefix")
 
 add_subdirectory(Filters/LIC/Core)
@@ -115,13 +121,17 @@ if (ACCENTPENCIL_BUILD_PLUGIN)
     RUNTIME_DESTINATION  "${CMAKE_INSTALL_BINDIR}"
     LIBRARY_DESTINATION  "${CMAKE_INSTALL_LIBDIR}"
     LIBRARY_SUBDIRECTORY "${PARAVIEW_PLUGIN_SUBDIR}"
-    PLUGINS_FILE_NAME    "accentpencil.plugins.xml")
+    PLUGINS_FILE_NAME    "accentpencil.plugins.xml"
+    AUTOLOAD             AccentPencil)
 endif ()
 
 if (ACCENTPENCIL_BUILD_PENCIL)
   add_subdirectory(Applications/accent-pencil)
   add_subdirectory(Benchmarks)
 endif ()
+# The man page, the Debian copyright and changelog, the sample photos, the file that
+# makes ParaView load the plugin at start, and CPack's DEB generator.
+add_subdirectory(Packaging)
 if (BUILD_TESTING)
   add_subdirectory(Testing)
 endif ()

@@ -237,6 +237,15 @@ void BenchmarkDrawing(int width, int height, int repeat, int threads, int licAlg
       drawing->Update();
     });
   Row("Accentuated drawing (one filter)", width, height, lic, threads, whole);
+  // As accent-pencil runs it: the drawing alone, no intermediate arrays.
+  drawing->KeepIntermediatesOff();
+  const Timing alone = MedianMilliseconds(repeat,
+    [&]
+    {
+      drawing->Modified();
+      drawing->Update();
+    });
+  Row("  the drawing alone (no stages kept)", width, height, lic, threads, alone);
 
   // OpenCV's pencilSketch on the same pixels (BGR, top row first does not matter here).
   vtkDataArray* rgb = photo->GetPointData()->GetScalars();
@@ -251,6 +260,10 @@ void BenchmarkDrawing(int width, int height, int repeat, int threads, int licAlg
   cv::Mat grey, colour;
   const Timing sketch = MedianMilliseconds(repeat, [&] { cv::pencilSketch(bgr, grey, colour); });
   Row("cv::pencilSketch (no accentuation)", width, height, "defaults", threads, sketch);
+  std::printf("%-34s %5dx%-5d ratios (medians, this run): drawing alone / pencilSketch %.2f, "
+              "one filter / pencilSketch %.2f, one filter / sum of the stages %.2f\n",
+    "", width, height, alone.Median / sketch.Median, whole.Median / sketch.Median,
+    whole.Median / total.Median);
   std::printf(
     "%-34s %5dx%-5d peak resident memory so far: %.0f MB\n", "", width, height, PeakMegabytes());
 }

@@ -163,6 +163,16 @@ add_test(NAME CommandLine.MemoryBudget
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_command_line_budget.py"
           "${_cli}" "${_tmp}/budget")
 set_tests_properties(CommandLine.MemoryBudget PROPERTIES ENVIRONMENT "${_python_env}" TIMEOUT 300)
+# The .deb, built, installed with apt-get, checked outside the tree with no environment,
+# purged (needs root; skipped without it). Its build folder is kept in ${_tmp}/package,
+# so a second run rebuilds only what changed. `ctest -LE package` leaves it out.
+if (ACCENTPENCIL_BUILD_PLUGIN AND ACCENTPENCIL_WRAP_PYTHON)
+  add_test(NAME Package.InstallsAndPurges
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_debian_package.py")
+  set_tests_properties(Package.InstallsAndPurges PROPERTIES
+    ENVIRONMENT "ACCENTPENCIL_SOURCE_DIR=${PROJECT_SOURCE_DIR};ACCENTPENCIL_PACKAGE_WORK=${_tmp}/package"
+    SKIP_RETURN_CODE 77 LABELS package TIMEOUT 3600 RUN_SERIAL TRUE)
+endif ()
 # A few hundred damaged and hostile files (fixed seed) under a time and memory limit:
 # no crash, no hang, no exit 0 on a surely broken file (see the script).
 add_test(NAME CommandLine.FuzzedPhotographs
