@@ -18,7 +18,7 @@ PACKAGES=(
   libgdal-dev libavformat-dev libavcodec-dev libavutil-dev libswscale-dev libswresample-dev
   libtheora-dev libboost-dev libexpat1-dev liblz4-dev liblzma-dev libjpeg-dev libtiff-dev
   libpng-dev libfreetype-dev libxml2-dev libopenmpi-dev libx11-dev libgl-dev libeigen3-dev
-  openmpi-bin xvfb xauth
+  openmpi-bin xvfb xauth dpkg-dev lintian
 )
 
 missing=()
