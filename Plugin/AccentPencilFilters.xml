@@ -405,7 +405,7 @@
         <Documentation>Optional paper texture (any image, tiled).</Documentation>
       </InputProperty>
       <StringVectorProperty name="ImageArray" label="Image Array" command="SetInputArrayToProcess"
-                            number_of_elements="5" element_types="0 0 0 0 2" default_values="0" animateable="0">
+                            number_of_elements="5" element_types="0 0 0 0 2" animateable="0">
         <ArrayListDomain name="array_list" key_locations="vtkPencilStageAlgorithm vtkAbstractArray" key_names="STAGE_OUTPUT GUI_HIDE" key_strategies="reject_key reject_key" attribute_type="Scalars" input_domain_name="input_image">
           <RequiredProperties>
             <Property name="Input" function="Input"/>
@@ -621,7 +621,7 @@
         <Documentation>The photograph with a DrawMap array (run Saliency Map and Draw Map first).</Documentation>
       </InputProperty>
       <StringVectorProperty name="ImageArray" label="Image Array" command="SetInputArrayToProcess"
-                            number_of_elements="5" element_types="0 0 0 0 2" default_values="0" animateable="0">
+                            number_of_elements="5" element_types="0 0 0 0 2" animateable="0">
         <ArrayListDomain name="array_list" key_locations="vtkPencilStageAlgorithm vtkAbstractArray" key_names="STAGE_OUTPUT GUI_HIDE" key_strategies="reject_key reject_key" attribute_type="Scalars" input_domain_name="input_image">
           <RequiredProperties>
             <Property name="Input" function="Input"/>
@@ -679,7 +679,7 @@
         <Documentation>The photograph with a DrawMap array.</Documentation>
       </InputProperty>
       <StringVectorProperty name="ImageArray" label="Image Array" command="SetInputArrayToProcess"
-                            number_of_elements="5" element_types="0 0 0 0 2" default_values="0" animateable="0">
+                            number_of_elements="5" element_types="0 0 0 0 2" animateable="0">
         <ArrayListDomain name="array_list" key_locations="vtkPencilStageAlgorithm vtkAbstractArray" key_names="STAGE_OUTPUT GUI_HIDE" key_strategies="reject_key reject_key" attribute_type="Scalars" input_domain_name="input_image">
           <RequiredProperties>
             <Property name="Input" function="Input"/>
@@ -788,7 +788,7 @@
         <Documentation>The photograph with DrawMap and Orientation arrays.</Documentation>
       </InputProperty>
       <StringVectorProperty name="ImageArray" label="Image Array" command="SetInputArrayToProcess"
-                            number_of_elements="5" element_types="0 0 0 0 2" default_values="0" animateable="0">
+                            number_of_elements="5" element_types="0 0 0 0 2" animateable="0">
         <ArrayListDomain name="array_list" key_locations="vtkPencilStageAlgorithm vtkAbstractArray" key_names="STAGE_OUTPUT GUI_HIDE" key_strategies="reject_key reject_key" attribute_type="Scalars" input_domain_name="input_image">
           <RequiredProperties>
             <Property name="Input" function="Input"/>

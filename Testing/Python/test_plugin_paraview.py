@@ -54,6 +54,17 @@ photo2 = PNGSeriesReader(FileNames=[os.path.join(source, "Data", "Photographs", 
 photo2.UpdatePipeline()
 SetActiveSource(photo2)
 drawing = AccentuatedPencilDrawing(Input=photo2)  # noqa: F821
+# The Image Array takes the photo's pixel array from its domain, as the stages' do, also
+# behind the plugin's reader opened by OpenDataFile (an XML default of "0" used to leave
+# it naming an array "0", shown as "0 (?)" in the GUI).
+from paraview.simple import OpenDataFile  # noqa: E402
+
+opened = OpenDataFile(os.path.join(source, "Data", "Photographs", "chelsea.png"))
+early = AccentuatedPencilDrawing(Input=opened)  # noqa: F821 (before the reader has run)
+opened.UpdatePipeline()
+for made in (drawing, AccentuatedPencilDrawing(Input=opened)):  # noqa: F821
+    if list(made.ImageArray)[1] not in ("PNGImage", "Photograph"):
+        sys.exit(f"FAIL: the drawing's Image Array is {list(made.ImageArray)}, not the photo's")
 drawing.StrokeLength = 8
 drawing.UpdatePipeline()
 pd = drawing.GetDataInformation().GetPointDataInformation()
