@@ -24,8 +24,8 @@
  * interleaved diagonal lattices, each filtered separably (each with its own kappa, so
  * the whole kernel sums to zero). About 300 multiply-adds a pixel for the four
  * orientations, done tile by tile in the cache and in parallel: at 962 x 642 about
- * 25-40 ms on two cores, where transforming 192-pixel tiles (the previous method, the
- * same kernels but cut to a 17 x 17 square) took about 225 ms.
+ * 25-40 ms on two cores. Convolving through the Fourier domain (one forward and four
+ * inverse transforms per 192-pixel tile) took about 225 ms for smaller kernels.
  */
 #ifndef accentpencil_core_GaborEnergy_h
 #define accentpencil_core_GaborEnergy_h
