@@ -331,6 +331,12 @@ TEST(SaliencyCore, APhotographTwiceAsLargeGetsTheSameMap)
   EXPECT_GT(correlation(atWorkingSize), 0.99); // 0.99997
   p.WorkingSize = 0;
   EXPECT_LT(correlation(ComputeSaliency(large, p).Saliency), 0.97); // 0.92
+  // A long strip keeps its smaller side: 3000 x 40 is not reduced to 1024 x 14, which
+  // would cost it a pyramid level.
+  const cv::Mat strip = large(cv::Rect(0, 700, 2048, 40)).clone();
+  const SaliencyResult s = ComputeSaliency(strip, SaliencyParameters());
+  EXPECT_EQ(s.LevelsUsed, static_cast<int>(GaussianPyramid(strip, 9).size()));
+  EXPECT_EQ(s.Saliency.size(), strip.size());
 }
 
 TEST(DrawMapCore, SigmaFollowsTheImageSizeAndTheRangeIsTheUnitInterval)

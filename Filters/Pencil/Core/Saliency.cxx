@@ -169,11 +169,16 @@ SaliencyResult ComputeSaliency(const cv::Mat& photo, const SaliencyParameters& p
   // returned at the photo's size.
   cv::Mat image = photo;
   const int larger = std::max(photo.cols, photo.rows);
-  if (p.WorkingSize > 0 && larger > p.WorkingSize)
+  const int smaller = std::min(photo.cols, photo.rows);
+  // The smaller side is kept at 64 pixels or more (a long strip is reduced less, or not
+  // at all), so the reduction never costs the model a level a long strip has.
+  const double reduction = p.WorkingSize > 0 && larger > p.WorkingSize
+    ? std::min(1.0, std::max(static_cast<double>(p.WorkingSize) / larger, 64.0 / smaller))
+    : 1.0;
+  if (reduction < 1.0)
   {
-    const double scale = static_cast<double>(p.WorkingSize) / larger;
-    const cv::Size reduced(std::max(1, static_cast<int>(std::lround(photo.cols * scale))),
-      std::max(1, static_cast<int>(std::lround(photo.rows * scale))));
+    const cv::Size reduced(std::max(1, static_cast<int>(std::lround(photo.cols * reduction))),
+      std::max(1, static_cast<int>(std::lround(photo.rows * reduction))));
     cv::resize(photo, image, reduced, 0, 0, cv::INTER_AREA);
   }
 

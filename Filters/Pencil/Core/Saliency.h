@@ -101,7 +101,8 @@ enum class SaliencyNormalization
 struct SaliencyParameters
 {
   /// The larger side, in pixels, the map is computed at: a larger photo is first reduced
-  /// to it (area averaging), and the maps are up-sampled back to the photo's size. The
+  /// to it (area averaging; never below 64 pixels on its smaller side), and the maps
+  /// are up-sampled back to the photo's size. The
   /// model's scales are pyramid levels, so without this a 16-megapixel photo would be
   /// judged by other features (five times smaller in the scene) than the same photo at
   /// 1000 pixels, where the model was measured, at many times the memory (about 1 GB
