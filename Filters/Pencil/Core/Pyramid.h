@@ -6,8 +6,9 @@
  * Hata et al. number the layers the other way round from a Gaussian pyramid: with depth
  * N, layer N is the full resolution and layer 0 the lowest (1 / 2^N). A pixel takes
  * r = DM(x, y) N and blends layers floor(r) and floor(r) + 1 with weight a = r - floor(r),
- * every layer first up-sampled to full size. This one blend serves the multi-resolution
- * image, the orientation field and the strokes.
+ * each layer up-sampled to full size bilinearly (as cv::resize does, sampled at the
+ * pixel itself, so no full-size copy of a layer is made). This one blend serves the
+ * multi-resolution image, the orientation field and the strokes.
  */
 #ifndef accentpencil_core_Pyramid_h
 #define accentpencil_core_Pyramid_h
