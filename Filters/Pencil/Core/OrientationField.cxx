@@ -13,6 +13,17 @@ namespace accentpencil
 namespace core
 {
 
+namespace
+{
+/// (x, y) -> (x^2 - y^2, 2 x y) / |(x, y)|, (0, 0) for the zero vector.
+inline void DoubleAngle(float x, float y, float* doubled)
+{
+  const float len = std::sqrt(x * x + y * y);
+  doubled[0] = len > 0.f ? (x * x - y * y) / len : 0.f;
+  doubled[1] = len > 0.f ? 2.f * x * y / len : 0.f;
+}
+} // namespace
+
 /// (vx, vy) -> (vx^2 - vy^2, 2 vx vy) / |v|, whose angle is twice the vector's and whose
 /// length is |v|: v and -v map to the same point.
 cv::Mat ToDoubledAngle(const cv::Mat& field)
@@ -23,12 +34,11 @@ cv::Mat ToDoubledAngle(const cv::Mat& field)
     {
       for (int j = rows.start; j < rows.end; ++j)
       {
-        const cv::Vec2f* in = field.ptr<cv::Vec2f>(j);
-        cv::Vec2f* o = out.ptr<cv::Vec2f>(j);
+        const float* in = field.ptr<float>(j);
+        float* o = out.ptr<float>(j);
         for (int i = 0; i < field.cols; ++i)
         {
-          const float x = in[i][0], y = in[i][1], len = std::sqrt(x * x + y * y);
-          o[i] = len > 0.f ? cv::Vec2f((x * x - y * y) / len, 2.f * x * y / len) : cv::Vec2f(0, 0);
+          DoubleAngle(in[2 * i], in[2 * i + 1], o + 2 * i);
         }
       }
     });
@@ -89,10 +99,7 @@ cv::Mat DoubledGaborOrientationField(
           const float e0 = g135[i] > std::max(g45[i], g90[i]) ? -1.f : 1.f;
           const float vx = (g0[i] - m) * e0 + (g45[i] - m) * c - (g135[i] - m) * c;
           const float vy = (g45[i] - m) * c + (g90[i] - m) + (g135[i] - m) * c;
-          // Along the stripes, not across: (x, y) = (-vy, vx), doubled.
-          const float len = std::sqrt(vx * vx + vy * vy), inv = len > 0.f ? 1.f / len : 0.f;
-          d[2 * i] = (vy * vy - vx * vx) * inv;
-          d[2 * i + 1] = -2.f * vx * vy * inv;
+          DoubleAngle(-vy, vx, d + 2 * i); // along the stripes, not across
         }
       }
     });
@@ -111,16 +118,17 @@ cv::Mat GaborOrientationField(const cv::Mat& grey, const GaborParameters& gabor,
   return FromDoubledAngle(DoubledGaborOrientationField(grey, gabor, smoothing));
 }
 
+cv::Mat ResampleDoubledField(const cv::Mat& doubled, const cv::Size& size)
+{
+  cv::Mat resized;
+  cv::resize(doubled, resized, size, 0, 0,
+    size.area() < doubled.size().area() ? cv::INTER_AREA : cv::INTER_LINEAR);
+  return FromDoubledAngle(resized);
+}
+
 cv::Mat ResampleOrientationField(const cv::Mat& field, const cv::Size& size)
 {
-  if (field.size() == size)
-  {
-    return field;
-  }
-  cv::Mat resized;
-  cv::resize(ToDoubledAngle(field), resized, size, 0, 0,
-    size.area() < field.size().area() ? cv::INTER_AREA : cv::INTER_LINEAR);
-  return FromDoubledAngle(resized);
+  return field.size() == size ? field : ResampleDoubledField(ToDoubledAngle(field), size);
 }
 
 cv::Mat AccentedOrientationField(const cv::Mat& grey, const cv::Mat& drawMap, int depth,

@@ -60,6 +60,10 @@ cv::Mat FromDoubledAngle(const cv::Mat& doubled);
 /// representation, so that v and -v do not cancel); the length is kept as the mean.
 cv::Mat ResampleOrientationField(const cv::Mat& field, const cv::Size& size);
 
+/// The same from a field already in the doubled-angle representation (for a caller that
+/// resamples one field to several sizes); returns the vector field at `size`.
+cv::Mat ResampleDoubledField(const cv::Mat& doubled, const cv::Size& size);
+
 /// LIC of a grey image along an orientation field of the same size (the one LIC kernel),
 /// in orientation mode; only `region` is computed (default: all), the rest is 1 (paper).
 /// An empty Mat if `progress` asked to stop.

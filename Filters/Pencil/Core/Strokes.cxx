@@ -65,9 +65,7 @@ cv::Mat PencilStrokes(const std::vector<cv::Mat>& pyramid, const cv::Mat& field,
         {
           doubled = ToDoubledAngle(field);
         }
-        cv::Mat resized;
-        cv::resize(doubled, resized, noise[n].size(), 0, 0, cv::INTER_AREA);
-        layerFields[n] = FromDoubledAngle(resized);
+        layerFields[n] = ResampleDoubledField(doubled, noise[n].size());
       }
     }
   }
