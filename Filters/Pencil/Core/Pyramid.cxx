@@ -58,6 +58,14 @@ std::vector<LinearTap> LinearTaps(int src, int dst)
   return taps;
 }
 
+/// The blend's rule for one Draw Map value: layers lo (weight 1 - a) and lo + 1 (a).
+inline void BlendWeights(float dm, int N, int& lo, float& a)
+{
+  const float r = std::min(std::max(dm, 0.f), 1.f) * N;
+  lo = std::min(static_cast<int>(r), std::max(N - 1, 0));
+  a = r - lo;
+}
+
 } // namespace
 
 cv::Mat BlendLayersByDrawMap(const std::vector<cv::Mat>& layers, const cv::Mat& drawMap)
@@ -84,10 +92,10 @@ cv::Mat BlendLayersByDrawMap(const std::vector<cv::Mat>& layers, const cv::Mat& 
         float* o = out.ptr<float>(j);
         for (int i = 0; i < drawMap.cols; ++i)
         {
-          const float r = std::min(std::max(dm[i], 0.f), 1.f) * N;
-          const int lo = std::min(static_cast<int>(r), std::max(N - 1, 0));
+          int lo = 0;
+          float a = 0.f;
+          BlendWeights(dm[i], N, lo, a);
           const int hi = std::min(lo + 1, N);
-          const float a = r - lo;
           for (int c = 0; c < channels; ++c)
           {
             o[i * channels + c] = 0.f;
@@ -137,10 +145,11 @@ std::vector<cv::Rect> LayerUse(const cv::Mat& drawMap, int depth)
     }
     void Add(const Box& b)
     {
-      X0 = std::min(X0, b.X0);
-      X1 = std::max(X1, b.X1);
-      Y0 = std::min(Y0, b.Y0);
-      Y1 = std::max(Y1, b.Y1);
+      if (b.X1 >= 0)
+      {
+        Add(b.X0, b.Y0);
+        Add(b.X1, b.Y1);
+      }
     }
   };
   std::vector<Box> boxes(N + 1);
@@ -154,15 +163,9 @@ std::vector<cv::Rect> LayerUse(const cv::Mat& drawMap, int depth)
         const float* dm = drawMap.ptr<float>(j);
         for (int i = 0; i < drawMap.cols; ++i)
         {
-          if (N == 0)
-          {
-            local[0].Add(i, j);
-            continue;
-          }
-          // The weights of BlendLayersByDrawMap: layer lo 1 - a, layer lo + 1 a.
-          const float r = std::min(std::max(dm[i], 0.f), 1.f) * N;
-          const int lo = std::min(static_cast<int>(r), N - 1);
-          const float a = r - lo;
+          int lo = 0;
+          float a = 0.f;
+          BlendWeights(dm[i], N, lo, a); // the blend's own weights
           if (a < 1.f)
           {
             local[lo].Add(i, j);
