@@ -796,3 +796,122 @@ TEST(LICCore, AnInputFilledInPlaceGivesTheSameBitsAsPlainArrays)
   EXPECT_FALSE(ComputeLineIntegralConvolution(
     LICWindow{ f.W, f.H, 0, 0 }, other, LICParameters(), LICRegion{ 0, f.W, 0, f.H }, out.data()));
 }
+
+TEST(LICCore, SeveralTexturesGiveEachTheBitsItGivesAlone)
+{
+  // Up to LICMaxTextures textures traced along the same streamlines: each output is what
+  // that texture alone gives, bit for bit, with every tracer and algorithm, both
+  // boundaries, iterated or not, in a piece of a larger image. The first texture is
+  // constant on its left half (where StreamlineReuse may skip a tile only if every
+  // texture is constant there), one has NaN holes, one is a smooth ramp.
+  Field f(140, 100,
+    [](float x, float y, float& vx, float& vy)
+    {
+      vx = -(y - 45.f) + 8.f * std::sin(0.2f * x);
+      vy = x - 66.f;
+    });
+  std::vector<std::vector<float>> textures(LICMaxTextures, f.T);
+  FillWhiteNoise(textures[1].data(), f.W, f.H, 37, -21, 0, 99);
+  for (int j = 0; j < f.H; ++j)
+  {
+    for (int i = 0; i < f.W; ++i)
+    {
+      const int at = j * f.W + i;
+      textures[0][at] = i < f.W / 2 ? 1.f : textures[0][at];
+      textures[2][at] = at % 11 == 0 ? std::numeric_limits<float>::quiet_NaN() : textures[2][at];
+      textures[3][at] = static_cast<float>(i + 2 * j) / (f.W + 2 * f.H);
+    }
+  }
+  std::vector<LICTracer> tracers{ LICTracer::Portable };
+  for (LICTracer t : { LICTracer::AVX2, LICTracer::AVX512 })
+  {
+    if (LICHasTracer(t))
+    {
+      tracers.push_back(t);
+    }
+  }
+  const LICWindow window{ f.W, f.H, 37, -21 };
+  const LICRegion region{ 3, f.W - 5, 2, f.H - 1 };
+  int compared = 0;
+  for (LICTracer tracer : tracers)
+  {
+    for (LICAlgorithm algorithm : { LICAlgorithm::PerPixel, LICAlgorithm::StreamlineReuse })
+    {
+      for (LICBoundary boundary : { LICBoundary::Stop, LICBoundary::Periodic })
+      {
+        for (int iterations : { 1, 2 })
+        {
+          LICParameters p;
+          p.Tracer = tracer;
+          p.Algorithm = algorithm;
+          p.Boundary = boundary;
+          p.Iterations = iterations;
+          p.VectorMode = LICVectorMode::Orientation;
+          std::vector<std::vector<float>> alone(
+            LICMaxTextures, std::vector<float>(f.W * f.H, -1.f));
+          for (int k = 0; k < LICMaxTextures; ++k)
+          {
+            ASSERT_TRUE(ComputeLineIntegralConvolution(
+              window, f.V.data(), textures[k].data(), p, region, alone[k].data()));
+          }
+          for (int count : { 2, LICMaxTextures })
+          {
+            std::vector<std::vector<float>> together(count, std::vector<float>(f.W * f.H, -1.f));
+            std::vector<const float*> in;
+            std::vector<float*> out;
+            for (int k = 0; k < count; ++k)
+            {
+              in.push_back(textures[k].data());
+              out.push_back(together[k].data());
+            }
+            ASSERT_TRUE(ComputeLineIntegralConvolution(window, f.V.data(), in, p, region, out));
+            for (int k = 0; k < count; ++k)
+            {
+              ASSERT_EQ(
+                std::memcmp(alone[k].data(), together[k].data(), alone[k].size() * sizeof(float)),
+                0)
+                << "texture " << k << " of " << count << ", tracer " << int(tracer)
+                << ", algorithm " << int(algorithm) << ", boundary " << int(boundary)
+                << ", iterations " << iterations;
+            }
+            ++compared;
+          }
+          // An LICInput of two textures, filled in place, gives the same.
+          LICInput input(f.W, f.H, 2);
+          ASSERT_EQ(input.Textures(), 2);
+          for (int j = 0; j < f.H; ++j)
+          {
+            std::copy_n(f.V.data() + 2 * j * f.W, 2 * f.W, input.VectorRow(j));
+            for (int k = 0; k < 2; ++k)
+            {
+              std::copy_n(textures[k].data() + j * f.W, f.W, input.TextureRow(j, k));
+            }
+          }
+          std::vector<float> first(f.W * f.H, -1.f), second(f.W * f.H, -1.f);
+          ASSERT_TRUE(ComputeLineIntegralConvolution(
+            window, input, p, region, std::vector<float*>{ first.data(), second.data() }));
+          EXPECT_EQ(std::memcmp(alone[0].data(), first.data(), first.size() * sizeof(float)), 0);
+          EXPECT_EQ(std::memcmp(alone[1].data(), second.data(), second.size() * sizeof(float)), 0);
+        }
+      }
+    }
+  }
+  EXPECT_EQ(compared, 16 * static_cast<int>(tracers.size()));
+  // Refused: no texture, too many, outputs that do not match, a missing buffer.
+  std::vector<float> out(f.W * f.H);
+  const std::vector<const float*> one{ f.T.data() }, none;
+  const std::vector<const float*> tooMany(LICMaxTextures + 1, f.T.data());
+  const LICParameters p;
+  EXPECT_FALSE(
+    ComputeLineIntegralConvolution(window, f.V.data(), none, p, region, std::vector<float*>{}));
+  EXPECT_FALSE(ComputeLineIntegralConvolution(
+    window, f.V.data(), tooMany, p, region, std::vector<float*>(LICMaxTextures + 1, out.data())));
+  EXPECT_FALSE(ComputeLineIntegralConvolution(
+    window, f.V.data(), one, p, region, std::vector<float*>{ out.data(), out.data() }));
+  EXPECT_FALSE(ComputeLineIntegralConvolution(
+    window, f.V.data(), one, p, region, std::vector<float*>{ nullptr }));
+  EXPECT_FALSE(ComputeLineIntegralConvolution(window, f.V.data(),
+    std::vector<const float*>{ nullptr }, p, region, std::vector<float*>{ out.data() }));
+  LICInput two(f.W, f.H, 2);
+  EXPECT_FALSE(ComputeLineIntegralConvolution(window, two, p, region, out.data()));
+}

@@ -185,11 +185,11 @@ inline int SelectIndex(bool condition, int a, int b)
 template <LICVectorMode Mode, LICBoundary Bound, LICIntegrator Integrator>
 struct BatchTracer
 {
-  BatchTracer(int maxSteps, LICTracer kind)
-    : Tex(static_cast<size_t>(std::max(maxSteps, 1)) * LICTraceBatch::Lanes)
-    , Distance(Tex.size())
-    , CrossedDistance(Tex.size())
-    , Pixel(Tex.size())
+  BatchTracer(int maxSteps, int planes, LICTracer kind)
+    : Tex(static_cast<size_t>(std::max(maxSteps, 1)) * LICTraceBatch::Lanes * planes)
+    , Distance(Tex.size() / planes)
+    , CrossedDistance(Distance.size())
+    , Pixel(Distance.size())
     , Kind(kind)
   {
     Batch.MaxSteps = maxSteps;
@@ -263,18 +263,20 @@ struct LICPass
 
   /// PerPixel: every pixel of `region` integrates its own streamline.
   static bool PerPixel(const Stepper& f, const std::vector<float>& w, const LICRegion& region,
-    LICTracer kind, float* out, double doneBefore, double share, const LICProgress& progress)
+    LICTracer kind, float* const* out, double doneBefore, double share, const LICProgress& progress)
   {
     const int L = static_cast<int>(w.size()) - 1;
+    const int planes = f.Planes;
     auto rows = [&](int begin, int end)
     {
-      Tracer tracer(L, kind);
+      Tracer tracer(L, planes, kind);
+      const int ringPlane = tracer.Batch.MaxSteps * Lanes;
       for (int j = begin; j < end; ++j)
       {
         for (int i0 = region.X0; i0 < region.X1; i0 += Half)
         {
           const int n = std::min(Half, region.X1 - i0);
-          float sum[Half], wsum[Half];
+          float sum[LICMaxTextures][Half], wsum[LICMaxTextures][Half];
           for (int l = 0; l < Half; ++l)
           {
             float sx = 0.f, sy = 0.f;
@@ -283,10 +285,13 @@ struct LICPass
             const float x = static_cast<float>(f.OX + i), y = static_cast<float>(f.OY + j);
             tracer.Start(l, x, y, 1.f, sx, sy, seeded);
             tracer.Start(l + Half, x, y, -1.f, sx, sy, seeded);
-            const float tc = f.TextureAt(i, j);
-            const bool ok = std::isfinite(tc);
-            sum[l] = ok ? w[0] * tc : 0.f;
-            wsum[l] = ok ? w[0] : 0.f;
+            for (int p = 0; p < planes; ++p)
+            {
+              const float tc = f.TextureAt(i, j, p);
+              const bool ok = std::isfinite(tc);
+              sum[p][l] = ok ? w[0] * tc : 0.f;
+              wsum[p][l] = ok ? w[0] : 0.f;
+            }
           }
           tracer.Trace(f);
           for (int l = 0; l < n; ++l)
@@ -296,16 +301,22 @@ struct LICPass
               tracer.Batch.ForEachSample(lane,
                 [&](int k, int r)
                 {
-                  const float t = tracer.Batch.Tex[r];
-                  if (std::isfinite(t))
+                  for (int p = 0; p < planes; ++p)
                   {
-                    sum[l] += w[k] * t;
-                    wsum[l] += w[k];
+                    const float t = tracer.Batch.Tex[r + p * ringPlane];
+                    if (std::isfinite(t))
+                    {
+                      sum[p][l] += w[k] * t;
+                      wsum[p][l] += w[k];
+                    }
                   }
                 });
             }
-            out[static_cast<std::int64_t>(j) * f.W + i0 + l] =
-              wsum[l] > 0.f ? sum[l] / wsum[l] : 0.f;
+            for (int p = 0; p < planes; ++p)
+            {
+              out[p][static_cast<std::int64_t>(j) * f.W + i0 + l] =
+                wsum[p][l] > 0.f ? sum[p][l] / wsum[p][l] : 0.f;
+            }
           }
         }
       }
@@ -318,26 +329,29 @@ struct LICPass
       });
   }
 
-  /// True (and the value) if the texture is one finite constant over [x0, x1) x [y0, y1)
-  /// clipped to the window.
-  static bool ConstantTexture(const Stepper& f, int x0, int x1, int y0, int y1, float& value)
+  /// True (and the values) if every texture is one finite constant over [x0, x1) x
+  /// [y0, y1) clipped to the window.
+  static bool ConstantTexture(const Stepper& f, int x0, int x1, int y0, int y1, float* values)
   {
     x0 = std::max(x0, 0);
     y0 = std::max(y0, 0);
     x1 = std::min(x1, f.W);
     y1 = std::min(y1, f.H);
-    value = f.TextureAt(x0, y0);
-    if (!std::isfinite(value))
+    for (int p = 0; p < f.Planes; ++p)
     {
-      return false;
-    }
-    for (int j = y0; j < y1; ++j)
-    {
-      for (int i = x0; i < x1; ++i)
+      const float value = values[p] = f.TextureAt(x0, y0, p);
+      if (!std::isfinite(value))
       {
-        if (f.TextureAt(i, j) != value)
+        return false;
+      }
+      for (int j = y0; j < y1; ++j)
+      {
+        for (int i = x0; i < x1; ++i)
         {
-          return false;
+          if (f.TextureAt(i, j, p) != value)
+          {
+            return false;
+          }
         }
       }
     }
@@ -366,10 +380,13 @@ struct LICPass
     /// are summed as it is collected: the samples [a, b) add up to Sum[b] - Sum[a], where
     /// Sum[c] = 0, Sum[c + k + 1] = Sum[c + k] + sample c + k, Sum[c - k] = Sum[c - k + 1]
     /// - sample c - k. Count likewise counts the finite samples (a non-finite one adds 0).
+    /// With several textures, Sum and Count hold one plane of SumStride per texture, and
+    /// Best one of Pixels + 1 (its sink included).
     std::vector<float> Distance;
     std::vector<int> Pixel;
     std::vector<double> Sum;
     std::vector<int> Count;
+    int SumStride = 0;
     std::vector<float> Best;
     /// Per half (0 forward, 1 backward), in the order traced, the steps that crossed a
     /// pixel of the tile without a sample in it (CrossedPixel in LICTraceBatch): the step's
@@ -395,8 +412,9 @@ struct LICPass
   /// and feeds the halves of their streamlines to the lanes of one batch tracer as lanes
   /// free up.
   static bool Reuse(const Stepper& f, const LICWindow& win, int L, int M, const LICRegion& region,
-    LICTracer kind, float* out, double doneBefore, double share, const LICProgress& progress)
+    LICTracer kind, float* const* out, double doneBefore, double share, const LICProgress& progress)
   {
+    const int planes = f.Planes;
     // Tiles in flight per worker. Each offers at most its two halves to the lanes; as many
     // tiles as lanes keep about 90 % of the lanes busy on the benchmark vortex; more tiles
     // only take more cache.
@@ -429,10 +447,15 @@ struct LICPass
     {
       const int rx0 = std::max(tile.X0, region.X0), rx1 = std::min(tile.X1, region.X1);
       const int ry0 = std::max(tile.Y0, region.Y0), ry1 = std::min(tile.Y1, region.Y1);
-      for (int j = ry0; j < ry1; ++j)
+      const size_t plane = tile.Best.size() / planes;
+      for (int p = 0; p < planes; ++p)
       {
-        const float* best = tile.Best.data() + (j - tile.Y0) * tile.TW - tile.X0;
-        std::copy(best + rx0, best + rx1, out + static_cast<std::int64_t>(j) * win.Width + rx0);
+        for (int j = ry0; j < ry1; ++j)
+        {
+          const float* best = tile.Best.data() + p * plane + (j - tile.Y0) * tile.TW - tile.X0;
+          std::copy(
+            best + rx0, best + rx1, out[p] + static_cast<std::int64_t>(j) * win.Width + rx0);
+        }
       }
     };
     // Give `tile` the next tile that needs tracing; false if none is left. Tiles whose
@@ -456,20 +479,27 @@ struct LICPass
         // Streamlines serving this tile read the texture only within `margin` (+ the
         // bilinear neighbour) of it. If it is constant there, so is the LIC (blank
         // paper, flat regions). Periodic windows wrap: only Stop takes the shortcut.
-        float constant = 0.f;
+        // (With several textures, only if all are: a trace serves them all at once.)
+        float constant[LICMaxTextures];
         const int reach = static_cast<int>(margin) + 2;
         if (Bound == LICBoundary::Stop &&
           ConstantTexture(
             f, tile.X0 - reach, tile.X1 + reach, tile.Y0 - reach, tile.Y1 + reach, constant))
         {
-          tile.Best.assign(static_cast<size_t>(tile.TW) * th, constant);
+          const size_t pixels = static_cast<size_t>(tile.TW) * th;
+          tile.Best.resize(pixels * planes);
+          for (int p = 0; p < planes; ++p)
+          {
+            std::fill(
+              tile.Best.begin() + p * pixels, tile.Best.begin() + (p + 1) * pixels, constant[p]);
+          }
           writeTile(tile);
           continue;
         }
         // The extra element takes the samples outside the tile: its distance never
         // improves, so serving needs no branch for them (see ServeSamples).
         tile.Pixels = tile.TW * th;
-        tile.Best.assign(static_cast<size_t>(tile.Pixels) + 1, 0.f);
+        tile.Best.assign((static_cast<size_t>(tile.Pixels) + 1) * planes, 0.f);
         std::fill(tile.BestDistance, tile.BestDistance + tile.Pixels, unserved);
         tile.BestDistance[tile.Pixels] = -1.f;
         tile.Cursor = 0;
@@ -481,7 +511,7 @@ struct LICPass
     };
     auto work = [&]()
     {
-      Tracer tracer(maxSamples, kind);
+      Tracer tracer(maxSamples, planes, kind);
       tracer.Batch.ReturnAfterStops = 2;
       tracer.Batch.RecordPixels = true;
       // A half that served no pixel for L + 1 samples in a row ends there: its last
@@ -497,8 +527,9 @@ struct LICPass
         tile.BestDistance = coverage.data() + (&tile - tiles.data()) * coverageSlot;
         tile.Distance.resize(2 * maxSamples + 1);
         tile.Pixel.resize(2 * maxSamples + 1);
-        tile.Sum.resize(2 * maxSamples + 2);
-        tile.Count.resize(2 * maxSamples + 2);
+        tile.SumStride = 2 * maxSamples + 2;
+        tile.Sum.resize(static_cast<size_t>(tile.SumStride) * planes);
+        tile.Count.resize(tile.Sum.size());
         for (typename ReuseTile::Crossings& crossed : tile.Crossed)
         {
           // One more than a half's steps: CollectHalf writes before it counts.
@@ -537,14 +568,19 @@ struct LICPass
           tile.SeedJ = tile.Y0 + tile.Cursor / tile.TW;
           ++tile.Cursor;
           const int c = maxSamples;
-          const float tc = f.TextureAt(tile.SeedI, tile.SeedJ);
-          const bool finite = f.TextureFinite || std::isfinite(tc);
           tile.Pixel[c] = tile.Cursor - 1;
           tile.Distance[c] = 0.f;
-          tile.Sum[c] = 0.0;
-          tile.Sum[c + 1] = finite ? tc : 0.f;
-          tile.Count[c] = 0;
-          tile.Count[c + 1] = finite ? 1 : 0;
+          for (int p = 0; p < planes; ++p)
+          {
+            const float tc = f.TextureAt(tile.SeedI, tile.SeedJ, p);
+            const bool finite = f.TextureFinite || std::isfinite(tc);
+            double* sum = tile.Sum.data() + p * tile.SumStride;
+            int* count = tile.Count.data() + p * tile.SumStride;
+            sum[c] = 0.0;
+            sum[c + 1] = finite ? tc : 0.f;
+            count[c] = 0;
+            count[c + 1] = finite ? 1 : 0;
+          }
           tile.Crossed[0].Count = tile.Crossed[1].Count = 0;
           if (!f.Seed(tile.SeedI, tile.SeedJ, tile.SX, tile.SY))
           {
@@ -607,11 +643,11 @@ struct LICPass
           tile.Stopped[side] = (tracer.Batch.Stopped >> l & 1u) != 0;
           if (f.TextureFinite)
           {
-            CollectHalf<true>(tracer.Batch, l, side, maxSamples, tile);
+            CollectHalf<true>(tracer.Batch, l, side, maxSamples, planes, tile);
           }
           else
           {
-            CollectHalf<false>(tracer.Batch, l, side, maxSamples, tile);
+            CollectHalf<false>(tracer.Batch, l, side, maxSamples, planes, tile);
           }
           if (--tile.HalvesLeft == 0)
           {
@@ -644,34 +680,49 @@ struct LICPass
   /// or c - k for the k-th, its running sums go on from the seed (ReuseTile::Sum), and
   /// its steps that crossed a pixel of the tile go to ReuseTile::Crossed. Summing while
   /// copying keeps the chain of dependent additions off the serve loop's path.
-  /// `Finite`: the texture has no NaN or infinity: nothing to check or count.
+  /// `Finite`: the texture has no NaN or infinity: nothing to check or count. With
+  /// several textures each gets its own sums; the pixels are the first one's loop.
   template <bool Finite>
-  static void CollectHalf(const LICTraceBatch& batch, int lane, int side, int c, ReuseTile& tile)
+  static void CollectHalf(
+    const LICTraceBatch& batch, int lane, int side, int c, int planes, ReuseTile& tile)
   {
     const int step = side ? -1 : 1;
     float* distance = tile.Distance.data() + c;
     int* pixel = tile.Pixel.data() + c;
-    // Sample k forward ends the sum at c + k + 1, backward the one at c - k.
-    double* sum = tile.Sum.data() + c + (side ? 0 : 1);
-    int* count = tile.Count.data() + c + (side ? 0 : 1);
-    double running = sum[0];
-    int n = count[0];
-    batch.ForEachSample(lane,
-      [&](int k, int index)
-      {
-        const float t = batch.Tex[index];
-        pixel[k * step] = NearestOf(batch.Pixel[index]);
-        distance[k * step] = batch.Distance[index];
-        const bool ok = Finite || std::isfinite(t);
-        // + (-t) is - t exactly: both halves round as a sum outward from the seed.
-        running += static_cast<double>(step) * (ok ? t : 0.f);
-        sum[k * step] = running;
-        if (!Finite)
+    const int ringPlane = batch.MaxSteps * LICTraceBatch::Lanes;
+    auto collect = [&](int p, auto withPixels)
+    {
+      const float* tex = batch.Tex + p * ringPlane;
+      // Sample k forward ends the sum at c + k + 1, backward the one at c - k.
+      double* sum = tile.Sum.data() + p * tile.SumStride + c + (side ? 0 : 1);
+      int* count = tile.Count.data() + p * tile.SumStride + c + (side ? 0 : 1);
+      double running = sum[0];
+      int n = count[0];
+      batch.ForEachSample(lane,
+        [&](int k, int index)
         {
-          n += ok ? step : 0;
-          count[k * step] = n;
-        }
-      });
+          const float t = tex[index];
+          if (decltype(withPixels)::value)
+          {
+            pixel[k * step] = NearestOf(batch.Pixel[index]);
+            distance[k * step] = batch.Distance[index];
+          }
+          const bool ok = Finite || std::isfinite(t);
+          // + (-t) is - t exactly: both halves round as a sum outward from the seed.
+          running += static_cast<double>(step) * (ok ? t : 0.f);
+          sum[k * step] = running;
+          if (!Finite)
+          {
+            n += ok ? step : 0;
+            count[k * step] = n;
+          }
+        });
+    };
+    collect(0, std::true_type());
+    for (int p = 1; p < planes; ++p)
+    {
+      collect(p, std::false_type());
+    }
     // The steps that crossed a pixel of the tile (about a quarter), kept without a
     // branch; a loop of its own, as the one above already needs every register.
     typename ReuseTile::Crossings& crossed = tile.Crossed[side];
@@ -699,25 +750,52 @@ struct LICPass
   static void ServeSeed(
     const Stepper& f, int L, int maxSamples, ReuseTile& tile, const std::vector<double>& inverse)
   {
-    if (f.TextureFinite)
+    // The texture count is a template argument, so that one texture's serve loop is the
+    // plain one.
+    switch (f.Planes)
     {
-      ServeSamples<true>(L, maxSamples, tile, inverse.data());
-    }
-    else
-    {
-      ServeSamples<false>(L, maxSamples, tile, inverse.data());
+      case 1:
+        ServeFor<1>(f, L, maxSamples, tile, inverse);
+        break;
+      case 2:
+        ServeFor<2>(f, L, maxSamples, tile, inverse);
+        break;
+      case 3:
+        ServeFor<3>(f, L, maxSamples, tile, inverse);
+        break;
+      default:
+        ServeFor<LICMaxTextures>(f, L, maxSamples, tile, inverse);
+        break;
     }
   }
 
-  /// ServeSeed; `Finite` as in CollectHalf (the counts are then the lengths).
-  template <bool Finite>
+  template <int Planes>
+  static void ServeFor(
+    const Stepper& f, int L, int maxSamples, ReuseTile& tile, const std::vector<double>& inverse)
+  {
+    if (f.TextureFinite)
+    {
+      ServeSamples<true, Planes>(L, maxSamples, tile, inverse.data());
+    }
+    else
+    {
+      ServeSamples<false, Planes>(L, maxSamples, tile, inverse.data());
+    }
+  }
+
+  /// ServeSeed; `Finite` as in CollectHalf (the counts are then the lengths). Which
+  /// sample is nearest is one decision for all `Planes` textures.
+  template <bool Finite, int Planes>
   static void ServeSamples(int L, int c, ReuseTile& tile, const double* inverse)
   {
+    static_assert(Planes >= 1 && Planes <= LICMaxTextures, "a texture count LICInput allows");
     const double* sum = tile.Sum.data();
     const int* count = tile.Count.data();
+    const int sumStride = tile.SumStride;
     const float* distance = tile.Distance.data();
     const int* pixel = tile.Pixel.data();
     float* best = tile.Best.data();
+    const int bestStride = tile.Pixels + 1;
     float* bestDistance = tile.BestDistance;
     const int first = c - tile.Reach[1], last = c + tile.Reach[0];
     // Only samples whose whole kernel was traced (or cut by a real stop) serve.
@@ -733,12 +811,17 @@ struct LICPass
     // nearer than its best so far.
     auto offer = [&](int q, float d, int a, int b)
     {
-      const int nv = Finite ? b - a : count[b] - count[a];
-      const float mean = static_cast<float>((sum[b] - sum[a]) * inverse[nv]);
       const float before = bestDistance[q];
       const bool nearer = d < before;
       bestDistance[q] = nearer ? d : before;
-      best[SelectIndex(nearer, q, sink)] = mean;
+      const int at = SelectIndex(nearer, q, sink);
+      for (int p = 0; p < Planes; ++p)
+      {
+        const double* s = sum + p * sumStride;
+        const int* n = count + p * sumStride;
+        const int nv = Finite ? b - a : n[b] - n[a];
+        best[p * bestStride + at] = static_cast<float>((s[b] - s[a]) * inverse[nv]);
+      }
     };
     auto serve = [&](int s, int a, int b) { offer(pixel[s], distance[s], a, b); };
     // Most boxes are whole: those need no cutting (the same a and b).
@@ -790,18 +873,22 @@ LICTracer ResolveTracer(LICTracer requested)
 struct PaddedInput
 {
   const float* Vectors;
-  const float* Texture;
+  const float* Texture; ///< Planes textures, PlaneStride floats apart
   bool TextureFinite;
+  int Planes;
+  std::int64_t PlaneStride;
 };
 
 template <LICVectorMode Mode, LICBoundary Bound, LICIntegrator Integrator>
 bool RunPass(const LICWindow& win, const PaddedInput& in, const LICParameters& p,
-  const std::vector<float>& w, bool reuse, const LICRegion& region, float* out, double doneBefore,
-  double share, const LICProgress& progress)
+  const std::vector<float>& w, bool reuse, const LICRegion& region, float* const* out,
+  double doneBefore, double share, const LICProgress& progress)
 {
   FieldStepper<Mode, Bound> f{ win.Width, win.Height, in.Vectors, in.Texture,
     static_cast<float>(p.StepSize), p.NormalizeVectors, win.OriginX, win.OriginY };
   f.TextureFinite = in.TextureFinite;
+  f.Planes = in.Planes;
+  f.PlaneStride = in.PlaneStride;
   using Pass = LICPass<Mode, Bound, Integrator>;
   // The vector tracers index the padded window with 32-bit offsets of floats, and wrap
   // periodic indices in float arithmetic (exact for indices below 2^22 in magnitude).
@@ -818,7 +905,7 @@ bool RunPass(const LICWindow& win, const PaddedInput& in, const LICParameters& p
 template <LICVectorMode Mode, LICBoundary Bound>
 bool DispatchIntegrator(LICIntegrator integrator, const LICWindow& win, const PaddedInput& in,
   const LICParameters& p, const std::vector<float>& w, bool reuse, const LICRegion& region,
-  float* out, double done, double share, const LICProgress& progress)
+  float* const* out, double done, double share, const LICProgress& progress)
 {
   switch (integrator)
   {
@@ -835,7 +922,7 @@ bool DispatchIntegrator(LICIntegrator integrator, const LICWindow& win, const Pa
 }
 
 bool Dispatch(const LICWindow& win, const PaddedInput& in, const LICParameters& p,
-  const std::vector<float>& w, bool reuse, const LICRegion& region, float* out, double done,
+  const std::vector<float>& w, bool reuse, const LICRegion& region, float* const* out, double done,
   double share, const LICProgress& progress)
 {
   const bool orientation = p.VectorMode == LICVectorMode::Orientation;
@@ -1059,15 +1146,16 @@ const char* LICTracerChoice()
   return Choice().Why.c_str();
 }
 
-LICInput::LICInput(int width, int height)
+LICInput::LICInput(int width, int height, int textures)
   : W(std::max(width, 0))
   , H(std::max(height, 0))
+  , Planes(std::min(LICMaxTextures, std::max(1, textures)))
 {
   // Every element the tracers read is written (by the caller, or the padding): no
   // zeroing, which std::vector would do, of buffers this big.
   const size_t cells = (static_cast<size_t>(this->W) + 1) * (static_cast<size_t>(this->H) + 1);
   this->Vectors.reset(new float[2 * cells]);
-  this->Texture.reset(new float[cells]);
+  this->Texture.reset(new float[cells * this->Planes]);
 }
 
 void LICInput::FillTextureWithWhiteNoise(
@@ -1075,14 +1163,26 @@ void LICInput::FillTextureWithWhiteNoise(
 {
   FillWhiteNoise(
     this->TextureRow(0), this->W, this->H, originX, originY, k, seed, this->TextureStride());
-  this->TextureFinite = true;
+  this->TextureFinite = this->Planes == 1; // the others are the caller's, still to check
 }
 
 bool ComputeLineIntegralConvolution(const LICWindow& win, const float* vectors,
   const float* texture, const LICParameters& p, const LICRegion& region, float* output,
   const LICProgress& progress)
 {
-  if (!vectors || !texture || !ValidArguments(win, p, region, output))
+  return ComputeLineIntegralConvolution(win, vectors, std::vector<const float*>{ texture }, p,
+    region, std::vector<float*>{ output }, progress);
+}
+
+bool ComputeLineIntegralConvolution(const LICWindow& win, const float* vectors,
+  const std::vector<const float*>& textures, const LICParameters& p, const LICRegion& region,
+  const std::vector<float*>& outputs, const LICProgress& progress)
+{
+  const int planes = static_cast<int>(textures.size());
+  if (!vectors || planes < 1 || planes > LICMaxTextures || outputs.size() != textures.size() ||
+    std::count(textures.begin(), textures.end(), nullptr) > 0 ||
+    std::count(outputs.begin(), outputs.end(), nullptr) > 0 ||
+    !ValidArguments(win, p, region, outputs[0]))
   {
     return false;
   }
@@ -1090,17 +1190,30 @@ bool ComputeLineIntegralConvolution(const LICWindow& win, const float* vectors,
   {
     return true;
   }
-  LICInput input(win.Width, win.Height);
+  LICInput input(win.Width, win.Height, planes);
   CopyIntoPadded(vectors, win.Width, win.Height, 2, input.VectorRow(0));
-  CopyIntoPadded(texture, win.Width, win.Height, 1, input.TextureRow(0));
-  return ComputeLineIntegralConvolution(win, input, p, region, output, progress);
+  for (int k = 0; k < planes; ++k)
+  {
+    CopyIntoPadded(textures[k], win.Width, win.Height, 1, input.TextureRow(0, k));
+  }
+  return ComputeLineIntegralConvolution(win, input, p, region, outputs, progress);
 }
 
 bool ComputeLineIntegralConvolution(const LICWindow& win, LICInput& input, const LICParameters& p,
   const LICRegion& region, float* output, const LICProgress& progress)
 {
+  return ComputeLineIntegralConvolution(
+    win, input, p, region, std::vector<float*>{ output }, progress);
+}
+
+bool ComputeLineIntegralConvolution(const LICWindow& win, LICInput& input, const LICParameters& p,
+  const LICRegion& region, const std::vector<float*>& outputs, const LICProgress& progress)
+{
+  const int planes = input.Planes;
   if (input.W != win.Width || input.H != win.Height || input.Finished ||
-    !ValidArguments(win, p, region, output))
+    static_cast<int>(outputs.size()) != planes ||
+    std::count(outputs.begin(), outputs.end(), nullptr) > 0 ||
+    !ValidArguments(win, p, region, outputs[0]))
   {
     return false;
   }
@@ -1115,26 +1228,36 @@ bool ComputeLineIntegralConvolution(const LICWindow& win, LICInput& input, const
   const LICRegion all{ 0, win.Width, 0, win.Height };
   const bool periodic = p.Boundary == LICBoundary::Periodic;
   FinishPadding(input.Vectors.get(), win.Width, win.Height, 2, periodic, p.NormalizeVectors);
+  const size_t pixels = static_cast<size_t>(win.Width) * win.Height;
   std::vector<float> next;
+  std::vector<float*> intermediate(planes);
   for (int it = 0; it < iterations; ++it)
   {
     const bool lastPass = it + 1 == iterations;
-    float* dst = output;
-    if (!lastPass)
+    if (!lastPass && next.empty())
     {
-      next.resize(static_cast<size_t>(win.Width) * win.Height);
-      dst = next.data();
+      next.resize(pixels * planes);
+      for (int k = 0; k < planes; ++k)
+      {
+        intermediate[k] = next.data() + k * pixels;
+      }
     }
-    if (it > 0) // this pass convolves the last one's result
+    bool finite = true;
+    for (int k = 0; k < planes; ++k)
     {
-      CopyIntoPadded(next.data(), win.Width, win.Height, 1, input.Texture.get());
+      if (it > 0) // this pass convolves the last one's result
+      {
+        CopyIntoPadded(intermediate[k], win.Width, win.Height, 1, input.TextureRow(0, k));
+      }
+      // A LIC's result is always finite, so only the caller's texture needs the check.
+      finite &= FinishPadding(input.TextureRow(0, k), win.Width, win.Height, 1, periodic, false,
+        it > 0 || input.TextureFinite);
     }
-    // A LIC's result is always finite, so only the caller's texture needs the check.
-    const bool finite = FinishPadding(input.Texture.get(), win.Width, win.Height, 1, periodic,
-      false, it > 0 || input.TextureFinite);
-    const PaddedInput in{ input.Vectors.get(), input.Texture.get(), finite };
-    if (!Dispatch(win, in, p, w, reuse, lastPass ? region : all, dst,
-          static_cast<double>(it) / iterations, 1.0 / iterations, progress))
+    const PaddedInput in{ input.Vectors.get(), input.Texture.get(), finite, planes,
+      input.PlaneStride() };
+    if (!Dispatch(win, in, p, w, reuse, lastPass ? region : all,
+          lastPass ? outputs.data() : intermediate.data(), static_cast<double>(it) / iterations,
+          1.0 / iterations, progress))
     {
       return false;
     }

@@ -111,6 +111,9 @@ struct LICParameters
   LICTracer Tracer = LICTracer::Fastest;
 };
 
+/// Most textures one LIC convolves along the same streamlines at once (LICInput).
+constexpr int LICMaxTextures = 4;
+
 /// Side length, in pixels, of the global tiles StreamlineReuse works in.
 constexpr int LICReuseTileSize = 64;
 
@@ -154,29 +157,37 @@ using LICProgress = std::function<bool(double)>;
  * interleaved, index units) and of its texture to TextureRow(j) (Width floats), then
  * hand the input to ComputeLineIntegralConvolution, which finishes it in place (the
  * padding, and the vectors prepared as the conventions above say): it is spent afterwards.
+ *
+ * With `textures` > 1 (at most LICMaxTextures) the LIC convolves several textures along
+ * the same streamlines, traced once: write texture k's rows to TextureRow(j, k).
  */
 class LICInput
 {
 public:
-  LICInput(int width, int height);
+  LICInput(int width, int height, int textures = 1);
   int Width() const { return this->W; }
   int Height() const { return this->H; }
+  int Textures() const { return this->Planes; }
   /// Floats from one vector row to the next, and from one texture row to the next.
   std::int64_t VectorStride() const { return 2 * this->TextureStride(); }
   std::int64_t TextureStride() const { return std::int64_t{ this->W } + 1; }
   float* VectorRow(int j) { return this->Vectors.get() + j * this->VectorStride(); }
-  float* TextureRow(int j) { return this->Texture.get() + j * this->TextureStride(); }
-  /// Write the texture as FillWhiteNoise (Noise.h) would for this window, whose pixel
-  /// (0, 0) is global pixel (originX, originY); the LIC then knows it is finite and need
-  /// not check it.
+  float* TextureRow(int j, int k = 0)
+  {
+    return this->Texture.get() + k * this->PlaneStride() + j * this->TextureStride();
+  }
+  /// Write the (one) texture as FillWhiteNoise (Noise.h) would for this window, whose
+  /// pixel (0, 0) is global pixel (originX, originY); the LIC then knows it is finite and
+  /// need not check it.
   void FillTextureWithWhiteNoise(
     std::int64_t originX, std::int64_t originY, std::int64_t k, std::uint64_t seed);
 
 private:
   friend bool ComputeLineIntegralConvolution(const LICWindow&, LICInput&, const LICParameters&,
-    const LICRegion&, float*, const LICProgress&);
-  int W = 0, H = 0;
-  /// (W + 1) x (H + 1): the last column and row are the padding the tracers read.
+    const LICRegion&, const std::vector<float*>&, const LICProgress&);
+  std::int64_t PlaneStride() const { return this->TextureStride() * (std::int64_t{ this->H } + 1); }
+  int W = 0, H = 0, Planes = 1;
+  /// (W + 1) x (H + 1) a texture: the last column and row are the padding the tracers read.
   std::unique_ptr<float[]> Vectors, Texture;
   bool TextureFinite = false; ///< known to hold no NaN or infinity
   bool Finished = false;
@@ -198,10 +209,26 @@ bool ComputeLineIntegralConvolution(const LICWindow& window, const float* vector
   const float* texture, const LICParameters& parameters, const LICRegion& region, float* output,
   const LICProgress& progress = LICProgress());
 
+/**
+ * Several textures (at most LICMaxTextures, W * H floats each) along the same
+ * streamlines: output k is, bit for bit, what texture k alone would give, but each
+ * streamline is traced once for all of them (two textures cost about 1.3 times one).
+ * For the layers of a colour pencil drawing, or the channels of a colour texture.
+ */
+bool ComputeLineIntegralConvolution(const LICWindow& window, const float* vectors,
+  const std::vector<const float*>& textures, const LICParameters& parameters,
+  const LICRegion& region, const std::vector<float*>& outputs,
+  const LICProgress& progress = LICProgress());
+
 /// The same from an LICInput of the window's size, which it finishes and spends; false
 /// also if the input does not match the window or was spent already.
 bool ComputeLineIntegralConvolution(const LICWindow& window, LICInput& input,
   const LICParameters& parameters, const LICRegion& region, float* output,
+  const LICProgress& progress = LICProgress());
+
+/// The same for an LICInput of several textures: one output per texture.
+bool ComputeLineIntegralConvolution(const LICWindow& window, LICInput& input,
+  const LICParameters& parameters, const LICRegion& region, const std::vector<float*>& outputs,
   const LICProgress& progress = LICProgress());
 
 /// True if this CPU and build can run `tracer` (Fastest and Portable always can).

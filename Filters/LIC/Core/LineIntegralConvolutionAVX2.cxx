@@ -27,7 +27,7 @@ namespace
 struct Window8
 {
   template <LICVectorMode Mode, LICBoundary Bound>
-  explicit Window8(const FieldStepper<Mode, Bound>& f)
+  Window8(const FieldStepper<Mode, Bound>& f, int ringPlane)
     : V(f.V)
     , T(f.T)
     , S(_mm256_set1_epi32(static_cast<int>(f.S)))
@@ -46,6 +46,9 @@ struct Window8
     , InverseHeight(_mm256_set1_ps(1.f / static_cast<float>(f.H)))
     , Normalize(f.Normalize)
     , TextureFinite(f.TextureFinite)
+    , Planes(f.Planes)
+    , PlaneStride(f.PlaneStride)
+    , RingPlane(ringPlane)
     , RowFloats(static_cast<int>(2 * f.S))
     , Stride(static_cast<int>(f.S))
   {
@@ -57,8 +60,11 @@ struct Window8
   __m256 WidthF, HeightF, InverseWidth, InverseHeight; ///< for Periodic's wrapping
   bool Normalize;
   bool TextureFinite;
-  int RowFloats; ///< floats per padded vector row
-  int Stride;    ///< floats per padded texture row
+  int Planes;               ///< textures (FieldStepper::Planes)
+  std::int64_t PlaneStride; ///< floats from one texture's padded plane to the next
+  int RingPlane;            ///< floats from one texture's ring plane to the next
+  int RowFloats;            ///< floats per padded vector row
+  int Stride;               ///< floats per padded texture row
 };
 
 struct Cell8
@@ -153,12 +159,13 @@ inline void GatherPair(const float* base, const PairIndex& ix, __m256& first, __
 }
 
 /// FieldStepper::Texture.
-inline __m256 Texture(const Window8& w, const Cell8& c)
+inline __m256 Texture(const Window8& w, const Cell8& c, int k)
 {
+  const float* T = w.T + k * w.PlaneStride;
   const PairIndex ix(c.Id);
   __m256 t00, t10, t01, t11;
-  GatherPair<4>(w.T, ix, t00, t10);
-  GatherPair<4>(w.T + w.Stride, ix, t01, t11);
+  GatherPair<4>(T, ix, t00, t10);
+  GatherPair<4>(T + w.Stride, ix, t01, t11);
   __m256 a = Lerp(t00, t10, c.Fx), b = Lerp(t01, t11, c.Fx);
   if (w.TextureFinite)
   {
@@ -366,7 +373,10 @@ inline void Move(const Window8& w, Group8& g, __m256 ok, __m256 dx, __m256 dy, b
   g.C = Locate<Bound>(w, g.X, g.Y, go);
   g.Steps = _mm256_sub_epi32(g.Steps, goi); // a true lane is -1
   g.Alive = _mm256_and_ps(go, _mm256_castsi256_ps(_mm256_cmpgt_epi32(g.MaxSteps, g.Steps)));
-  _mm256_maskstore_ps(ring.Tex, goi, Texture(w, g.C));
+  for (int k = 0; k < w.Planes; ++k)
+  {
+    _mm256_maskstore_ps(ring.Tex + k * w.RingPlane, goi, Texture(w, g.C, k));
+  }
   if (recordPixels)
   {
     const __m256i gi = NearestCentre(g.X), gj = NearestCentre(g.Y);
@@ -514,7 +524,7 @@ void TraceLICBatchAVX2(const FieldStepper<Mode, Bound>& f, LICTraceBatch& b)
   {
     return;
   }
-  const Window8 w(f);
+  const Window8 w(f, b.MaxSteps * LICTraceBatch::Lanes);
   const float* coverage = b.RecordPixels && b.IdleLimit > 0 ? b.Coverage : nullptr;
   Group8 g[Groups];
   for (int i = 0; i < Groups; ++i)

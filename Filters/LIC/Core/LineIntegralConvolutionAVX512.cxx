@@ -31,7 +31,7 @@ static_assert(LICTraceBatch::Lanes == 32, "two groups of sixteen lanes");
 struct Window16
 {
   template <LICVectorMode Mode, LICBoundary Bound>
-  explicit Window16(const FieldStepper<Mode, Bound>& f)
+  Window16(const FieldStepper<Mode, Bound>& f, int ringPlane)
     : V(f.V)
     , T(f.T)
     , S(_mm512_set1_epi32(static_cast<int>(f.S)))
@@ -50,6 +50,9 @@ struct Window16
     , InverseHeight(_mm512_set1_ps(1.f / static_cast<float>(f.H)))
     , Normalize(f.Normalize)
     , TextureFinite(f.TextureFinite)
+    , Planes(f.Planes)
+    , PlaneStride(f.PlaneStride)
+    , RingPlane(ringPlane)
     , RowFloats(static_cast<int>(2 * f.S))
     , Stride(static_cast<int>(f.S))
   {
@@ -61,8 +64,11 @@ struct Window16
   __m512 WidthF, HeightF, InverseWidth, InverseHeight; ///< for Periodic's wrapping
   bool Normalize;
   bool TextureFinite;
-  int RowFloats; ///< floats per padded vector row
-  int Stride;    ///< floats per padded texture row
+  int Planes;               ///< textures (FieldStepper::Planes)
+  std::int64_t PlaneStride; ///< floats from one texture's padded plane to the next
+  int RingPlane;            ///< floats from one texture's ring plane to the next
+  int RowFloats;            ///< floats per padded vector row
+  int Stride;               ///< floats per padded texture row
 };
 
 struct Cell16
@@ -150,11 +156,12 @@ inline void GatherPair(const float* base, __m512i id, __m512& first, __m512& sec
 }
 
 /// FieldStepper::Texture.
-inline __m512 Texture(const Window16& w, const Cell16& c)
+inline __m512 Texture(const Window16& w, const Cell16& c, int k)
 {
+  const float* T = w.T + k * w.PlaneStride;
   __m512 t00, t10, t01, t11;
-  GatherPair<4>(w.T, c.Id, t00, t10);
-  GatherPair<4>(w.T + w.Stride, c.Id, t01, t11);
+  GatherPair<4>(T, c.Id, t00, t10);
+  GatherPair<4>(T + w.Stride, c.Id, t01, t11);
   __m512 a = Lerp(t00, t10, c.Fx), b = Lerp(t01, t11, c.Fx);
   if (w.TextureFinite)
   {
@@ -348,7 +355,10 @@ inline void Move(const Window16& w, Group16& g, __mmask16 ok, __m512 dx, __m512 
   g.C = Locate<Bound>(w, g.X, g.Y, go);
   g.Steps = _mm512_mask_add_epi32(g.Steps, go, g.Steps, _mm512_set1_epi32(1));
   g.Alive = _mm512_mask_cmpgt_epi32_mask(go, g.MaxSteps, g.Steps);
-  _mm512_mask_storeu_ps(ring.Tex, go, Texture(w, g.C));
+  for (int k = 0; k < w.Planes; ++k)
+  {
+    _mm512_mask_storeu_ps(ring.Tex + k * w.RingPlane, go, Texture(w, g.C, k));
+  }
   if (recordPixels)
   {
     // NearestPixel: floor(x + 0.5) is the nearest centre.
@@ -492,7 +502,7 @@ void TraceLICBatchAVX512(const FieldStepper<Mode, Bound>& f, LICTraceBatch& b)
   {
     return;
   }
-  const Window16 w(f);
+  const Window16 w(f, b.MaxSteps * LICTraceBatch::Lanes);
   Group16 g[2] = { Load<Bound>(b, w, 0), Load<Bound>(b, w, 16) };
   const float* coverage = b.RecordPixels && b.IdleLimit > 0 ? b.Coverage : nullptr;
   auto alive = [&] { return __builtin_popcount(g[0].Alive) + __builtin_popcount(g[1].Alive); };

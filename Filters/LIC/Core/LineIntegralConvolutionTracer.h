@@ -96,6 +96,10 @@ struct FieldStepper
   int IMax, JMax;               ///< the last lower-left corner of a bilinear cell
   /// T holds no NaN or infinity, so no texture sample is ever skipped (set by the pass).
   bool TextureFinite = false;
+  /// Textures traced along the same streamlines (1..LICMaxTextures): texture k's padded
+  /// plane starts at T + k * PlaneStride.
+  int Planes = 1;
+  std::int64_t PlaneStride = 0;
 
   /// True if (x, y) may be sampled: inside the window (Stop), always (Periodic).
   /// Comparisons with NaN are false, so NaN positions are outside.
@@ -129,9 +133,9 @@ struct FieldStepper
   /// The bilinear texture sample in cell `c`. A corner whose weight is 0 takes no part
   /// even if it is not finite (0 * NaN is NaN), so that a sample at a pixel centre is that
   /// pixel's value; for a finite texture that changes nothing, so only the other needs it.
-  inline float Texture(const Cell& c) const
+  inline float Texture(const Cell& c, int k = 0) const
   {
-    const float* r0 = T + c.Id;
+    const float* r0 = T + k * PlaneStride + c.Id;
     const float* r1 = r0 + S;
     const bool noFx = !TextureFinite && c.Fx == 0.f;
     const float a = noFx ? r0[0] : r0[0] + c.Fx * (r0[1] - r0[0]);
@@ -139,8 +143,8 @@ struct FieldStepper
     return !TextureFinite && c.Fy == 0.f ? a : a + c.Fy * (b - a);
   }
 
-  /// The texture at window pixel (i, j).
-  inline float TextureAt(int i, int j) const { return T[j * S + i]; }
+  /// Texture k at window pixel (i, j).
+  inline float TextureAt(int i, int j, int k = 0) const { return T[k * PlaneStride + j * S + i]; }
 
   /// The step vector in cell `c`: `sign` orients a velocity field (+1 forward, -1
   /// backward); an orientation field is flipped to agree with (rx, ry) instead.
@@ -371,7 +375,8 @@ struct LICTraceBatch
   alignas(64) int CoverageOffset[Lanes] = {};
   alignas(64) int Idle[Lanes] = {};
   /// The ring, MaxSteps * Lanes elements each, owned by the caller (the last three only
-  /// with RecordPixels).
+  /// with RecordPixels). Tex has one such plane per texture of the stepper (Planes): the
+  /// sample of texture k is at index + k * MaxSteps * Lanes.
   float* Tex = nullptr;
   int* Pixel = nullptr; ///< PackPixels(nearest pixel, crossed pixel)
   float* Distance = nullptr;
@@ -472,6 +477,7 @@ template <LICVectorMode Mode, LICBoundary Bound, LICIntegrator Integrator>
 void TraceLICBatchPortable(const FieldStepper<Mode, Bound>& f, LICTraceBatch& b)
 {
   constexpr int Lanes = LICTraceBatch::Lanes;
+  const int ringPlane = b.MaxSteps * Lanes;
   Cell cell[Lanes];
   int live[Lanes], n = 0;
   for (int l = 0; l < Lanes; ++l)
@@ -500,7 +506,10 @@ void TraceLICBatchPortable(const FieldStepper<Mode, Bound>& f, LICTraceBatch& b)
         continue; // left the box: not recorded
       }
       const int s = ((b.First[l] + b.Steps[l]++) % b.MaxSteps) * Lanes + l;
-      b.Tex[s] = f.Texture(cell[l]);
+      for (int k = 0; k < f.Planes; ++k)
+      {
+        b.Tex[s + k * ringPlane] = f.Texture(cell[l], k);
+      }
       const int crossed =
         b.RecordPixels ? CrossedPixel(f, b, l, b.X[l], b.Y[l], x, y, b.CrossedDistance[s]) : 0;
       b.X[l] = x;
