@@ -176,6 +176,44 @@ TEST(PencilCore, NoiseDensityFollowsTheDitheringRule)
   EXPECT_GT(cv::norm(noise[3], other[3], cv::NORM_L1), 1000.0);
 }
 
+TEST(PencilCore, TonesDrawnTogetherAreEachTheStrokesDrawnAlone)
+{
+  // The colour layers' strokes come from one LIC of all their noise pyramids: each must
+  // be, bit for bit, the strokes of its tone drawn alone, with its own seed. One tone is
+  // white on a third of the picture (tiles the LIC of that tone alone skips).
+  const cv::Size size(200, 150);
+  const cv::Mat stripes = Stripes(size, 30.0, 7.0);
+  cv::Mat patchy = Stripes(size, 100.0, 5.0);
+  patchy(cv::Rect(0, 0, size.width / 3, size.height)).setTo(1.0);
+  cv::Mat drawMap(size, CV_32F);
+  for (int j = 0; j < size.height; ++j)
+    for (int i = 0; i < size.width; ++i)
+      drawMap.at<float>(j, i) = static_cast<float>(i) / (size.width - 1);
+  const cv::Mat field = GaborOrientationField(stripes, GaborParameters(), 3.0);
+  MultiResolutionParameters mp;
+  StrokeParameters sp;
+  const std::vector<std::vector<cv::Mat>> pyramids{ MultiContrastPyramid(stripes, mp),
+    MultiContrastPyramid(patchy, mp), MultiContrastPyramid(1.0 - stripes, mp) };
+  const std::vector<std::uint64_t> seeds{ 5, 6, 1234567 };
+  for (LICAlgorithm algorithm : { LICAlgorithm::PerPixel, LICAlgorithm::StreamlineReuse })
+  {
+    sp.Algorithm = algorithm;
+    const std::vector<cv::Mat> together = PencilStrokes(pyramids, seeds, field, drawMap, sp);
+    ASSERT_EQ(together.size(), pyramids.size());
+    for (size_t k = 0; k < pyramids.size(); ++k)
+    {
+      StrokeParameters alone = sp;
+      alone.Seed = seeds[k];
+      const cv::Mat strokes = PencilStrokes(pyramids[k], field, drawMap, alone);
+      ASSERT_EQ(together[k].size(), strokes.size());
+      EXPECT_EQ(cv::norm(together[k], strokes, cv::NORM_INF), 0.0)
+        << "tone " << k << ", algorithm " << int(algorithm);
+    }
+    // And the tones differ, so the comparison could fail.
+    EXPECT_GT(cv::norm(together[0], together[1], cv::NORM_L1), 100.0);
+  }
+}
+
 TEST(PencilCore, FewerEdgesWhereTheDrawMapIsLow)
 {
   cv::Mat grey(128, 256, CV_32F);

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <utility>
 
 namespace accentpencil
 {
@@ -861,28 +862,26 @@ std::vector<cv::Mat> ColorPencilStrokes(PencilLayers& layers, const cv::Mat& fie
   MultiResolutionParameters flat; // the pressures as they are: the colours stay true
   flat.Depth = p.Depth;
   flat.ContrastTop = flat.ContrastBottom = 1.0;
-  std::vector<cv::Mat> strokes;
+  std::vector<std::vector<cv::Mat>> pressures;
+  std::vector<std::uint64_t> seeds;
+  std::vector<cv::Mat> details;
   for (int k = 0; k < count; ++k)
   {
-    const std::vector<cv::Mat> pressure = MultiContrastPyramid(1.0 - layers.Amount[k], flat);
-    const cv::Mat detail = PressureDetail(layers.Amount[k], drawMap);
+    pressures.push_back(MultiContrastPyramid(1.0 - layers.Amount[k], flat));
+    details.push_back(PressureDetail(layers.Amount[k], drawMap));
     if (releasePressures)
     {
       layers.Amount[k].release();
     }
-    StrokeParameters layer = p;
-    layer.Seed = HashMix64(p.Seed ^ (0x636f6c6f72ull + static_cast<std::uint64_t>(k)));
-    LICProgress layerProgress;
-    if (progress)
-    {
-      layerProgress = [&](double f) { return progress((k + f) / count); };
-    }
-    strokes.push_back(PencilStrokes(pressure, field, drawMap, layer, nullptr, layerProgress));
-    if (strokes.back().empty())
-    {
-      return std::vector<cv::Mat>();
-    }
-    ApplyPressureDetail(strokes.back(), detail);
+    seeds.push_back(HashMix64(p.Seed ^ (0x636f6c6f72ull + static_cast<std::uint64_t>(k))));
+  }
+  // All layers along the same streamlines, traced once.
+  static_assert(MaxPencilsPerPixel <= LICMaxTextures, "one LIC takes every layer");
+  std::vector<cv::Mat> strokes =
+    PencilStrokes(std::move(pressures), seeds, field, drawMap, p, progress);
+  for (size_t k = 0; k < strokes.size(); ++k)
+  {
+    ApplyPressureDetail(strokes[k], details[k]);
   }
   return strokes;
 }

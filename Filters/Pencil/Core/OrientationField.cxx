@@ -158,19 +158,51 @@ cv::Mat AccentedOrientationField(const cv::Mat& grey, const cv::Mat& drawMap, in
 cv::Mat ConvolveAlongField(const cv::Mat& texture, const cv::Mat& field, LICParameters p,
   cv::Rect region, const LICProgress& progress)
 {
-  CV_Assert(
-    texture.type() == CV_32FC1 && field.type() == CV_32FC2 && texture.size() == field.size());
-  cv::Mat vectors = field.isContinuous() ? field : field.clone(),
-          tex = texture.isContinuous() ? texture : texture.clone();
+  std::vector<cv::Mat> out =
+    ConvolveAlongField(std::vector<cv::Mat>{ texture }, field, p, region, progress);
+  return out.empty() ? cv::Mat() : out[0];
+}
+
+std::vector<cv::Mat> ConvolveAlongField(std::vector<cv::Mat> textures, const cv::Mat& field,
+  LICParameters p, cv::Rect region, const LICProgress& progress)
+{
+  const int count = static_cast<int>(textures.size());
+  CV_Assert(count >= 1 && count <= LICMaxTextures && field.type() == CV_32FC2);
+  for (const cv::Mat& texture : textures)
+  {
+    CV_Assert(texture.type() == CV_32FC1 && texture.size() == field.size());
+  }
+  // Written straight into the LIC's own layout, so that no texture is held twice.
+  LICInput input(field.cols, field.rows, count);
+  cv::parallel_for_(cv::Range(0, field.rows),
+    [&](const cv::Range& rows)
+    {
+      for (int j = rows.start; j < rows.end; ++j)
+      {
+        const float* v = field.ptr<float>(j);
+        std::copy(v, v + 2 * field.cols, input.VectorRow(j));
+        for (int k = 0; k < count; ++k)
+        {
+          const float* t = textures[k].ptr<float>(j);
+          std::copy(t, t + field.cols, input.TextureRow(j, k));
+        }
+      }
+    });
+  textures.clear();
+  std::vector<cv::Mat> out;
+  std::vector<float*> result;
+  for (int k = 0; k < count; ++k)
+  {
+    out.emplace_back(field.size(), CV_32F, cv::Scalar(1.0));
+    result.push_back(out.back().ptr<float>());
+  }
   p.VectorMode = LICVectorMode::Orientation; // a Gabor field has no sign
-  const cv::Rect all(0, 0, texture.cols, texture.rows);
+  const cv::Rect all(0, 0, field.cols, field.rows);
   region = region.width < 0 ? all : (region & all);
-  cv::Mat out(texture.size(), CV_32F, cv::Scalar(1.0));
-  const bool done = ComputeLineIntegralConvolution(LICWindow{ texture.cols, texture.rows, 0, 0 },
-    vectors.ptr<float>(), tex.ptr<float>(), p,
-    LICRegion{ region.x, region.x + region.width, region.y, region.y + region.height },
-    out.ptr<float>(), progress);
-  return done ? out : cv::Mat();
+  const bool done = ComputeLineIntegralConvolution(LICWindow{ field.cols, field.rows, 0, 0 }, input,
+    p, LICRegion{ region.x, region.x + region.width, region.y, region.y + region.height }, result,
+    progress);
+  return done ? out : std::vector<cv::Mat>();
 }
 
 } // namespace core

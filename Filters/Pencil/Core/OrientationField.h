@@ -70,6 +70,13 @@ cv::Mat ResampleDoubledField(const cv::Mat& doubled, const cv::Size& size);
 cv::Mat ConvolveAlongField(const cv::Mat& texture, const cv::Mat& field, LICParameters p,
   cv::Rect region = cv::Rect(0, 0, -1, -1), const LICProgress& progress = LICProgress());
 
+/// The same for several textures (at most LICMaxTextures) along the same streamlines,
+/// traced once: element k is, bit for bit, ConvolveAlongField(textures[k], ...). Taken
+/// by value: moved in, each texture goes once the LIC has its copy.
+std::vector<cv::Mat> ConvolveAlongField(std::vector<cv::Mat> textures, const cv::Mat& field,
+  LICParameters p, cv::Rect region = cv::Rect(0, 0, -1, -1),
+  const LICProgress& progress = LICProgress());
+
 } // namespace core
 } // namespace accentpencil
 

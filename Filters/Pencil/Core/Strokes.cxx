@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace accentpencil
 {
@@ -42,67 +43,122 @@ std::vector<cv::Mat> NoisePyramid(const std::vector<cv::Mat>& pyramid, std::uint
   return noise;
 }
 
-cv::Mat PencilStrokes(const std::vector<cv::Mat>& pyramid, const cv::Mat& field,
-  const cv::Mat& drawMap, const StrokeParameters& p, std::vector<cv::Mat>* noiseOut,
+namespace
+{
+/// PencilStrokes of every tone in `pyramids`; noiseOut (if any) gets their noise pyramids.
+std::vector<cv::Mat> StrokesOfTones(std::vector<std::vector<cv::Mat>>& pyramids,
+  const std::vector<std::uint64_t>& seeds, const cv::Mat& field, const cv::Mat& drawMap,
+  const StrokeParameters& p, std::vector<std::vector<cv::Mat>>* noiseOut,
   const LICProgress& progress)
 {
-  std::vector<cv::Mat> noise = NoisePyramid(pyramid, p.Seed);
+  CV_Assert(!pyramids.empty() && pyramids.size() == seeds.size() &&
+    static_cast<int>(pyramids.size()) <= LICMaxTextures);
+  const int tones = static_cast<int>(pyramids.size());
+  const int depth = static_cast<int>(pyramids[0].size()) - 1;
+  std::vector<std::vector<cv::Mat>> noise;
+  for (int t = 0; t < tones; ++t)
+  {
+    CV_Assert(static_cast<int>(pyramids[t].size()) == depth + 1);
+    noise.push_back(NoisePyramid(pyramids[t], seeds[t]));
+    pyramids[t].clear(); // the last reference if the caller moved it in
+  }
   LICParameters lic;
   lic.KernelHalfLength = p.KernelHalfLength;
   lic.Algorithm = p.Algorithm;
-  std::vector<cv::Mat> layers(noise.size());
-  const int depth = static_cast<int>(noise.size()) - 1;
   // Every smaller layer's field first, from one doubled-angle copy that then goes (at
   // 16 Mpixel 128 MB, not held through the convolutions).
-  std::vector<cv::Mat> layerFields(noise.size(), field);
+  std::vector<cv::Mat> layerFields(depth + 1, field);
   {
     cv::Mat doubled;
     for (int n = 0; n <= depth; ++n)
     {
-      if (noise[n].size() != field.size())
+      const cv::Size size = noise[0][n].size();
+      if (size != field.size())
       {
         if (doubled.empty())
         {
           doubled = ToDoubledAngle(field);
         }
-        layerFields[n] = ResampleDoubledField(doubled, noise[n].size());
+        layerFields[n] = ResampleDoubledField(doubled, size);
       }
     }
   }
-  double total = 0.0, done = 0.0; // pixels, for the progress: layer n is 4^-n of layer 0
-  for (const cv::Mat& layer : noise)
+  double total = 0.0, done = 0.0; // pixels, for the progress
+  for (const cv::Mat& layer : noise[0])
   {
     total += static_cast<double>(layer.total());
   }
+  std::vector<std::vector<cv::Mat>> layers(tones, std::vector<cv::Mat>(depth + 1));
   const std::vector<cv::Rect> used = LayerUse(drawMap, depth);
   for (int n = 0; n <= depth; ++n)
   {
     // Only where the blend uses layer n (the LIC of a region equals that region of the
     // whole); the rest stays white and carries weight 0.
-    const cv::Rect support = LayerSupport(used[n], drawMap.size(), noise[n].size(), 2);
-    const double share = static_cast<double>(noise[n].total()) / total;
+    const cv::Rect support = LayerSupport(used[n], drawMap.size(), noise[0][n].size(), 2);
+    const double share = static_cast<double>(noise[0][n].total()) / total;
     LICProgress layerProgress;
     if (progress)
     {
       layerProgress = [&](double f) { return progress((done + share * f)); };
     }
-    layers[n] = ConvolveAlongField(noise[n], layerFields[n], lic, support, layerProgress);
-    layerFields[n].release();
-    if (!noiseOut)
+    std::vector<cv::Mat> textures;
+    for (int t = 0; t < tones; ++t)
     {
-      noise[n].release();
+      textures.push_back(noise[t][n]);
+      if (!noiseOut)
+      {
+        noise[t][n].release(); // `textures` holds it through the LIC
+      }
     }
-    if (layers[n].empty())
+    std::vector<cv::Mat> convolved =
+      ConvolveAlongField(std::move(textures), layerFields[n], lic, support, layerProgress);
+    layerFields[n].release();
+    if (convolved.empty())
     {
-      return cv::Mat(); // aborted
+      return std::vector<cv::Mat>(); // aborted
+    }
+    for (int t = 0; t < tones; ++t)
+    {
+      layers[t][n] = convolved[t];
     }
     done += share;
   }
   if (noiseOut)
   {
-    *noiseOut = noise;
+    *noiseOut = std::move(noise);
   }
-  return BlendLayersByDrawMap(layers, drawMap);
+  std::vector<cv::Mat> strokes;
+  for (const std::vector<cv::Mat>& tone : layers)
+  {
+    strokes.push_back(BlendLayersByDrawMap(tone, drawMap));
+  }
+  return strokes;
+}
+} // namespace
+
+cv::Mat PencilStrokes(const std::vector<cv::Mat>& pyramid, const cv::Mat& field,
+  const cv::Mat& drawMap, const StrokeParameters& p, std::vector<cv::Mat>* noiseOut,
+  const LICProgress& progress)
+{
+  std::vector<std::vector<cv::Mat>> tone{ pyramid }, noise;
+  std::vector<cv::Mat> strokes =
+    StrokesOfTones(tone, { p.Seed }, field, drawMap, p, noiseOut ? &noise : nullptr, progress);
+  if (strokes.empty())
+  {
+    return cv::Mat();
+  }
+  if (noiseOut)
+  {
+    *noiseOut = noise[0];
+  }
+  return strokes[0];
+}
+
+std::vector<cv::Mat> PencilStrokes(std::vector<std::vector<cv::Mat>> pyramids,
+  const std::vector<std::uint64_t>& seeds, const cv::Mat& field, const cv::Mat& drawMap,
+  const StrokeParameters& p, const LICProgress& progress)
+{
+  return StrokesOfTones(pyramids, seeds, field, drawMap, p, nullptr, progress);
 }
 
 } // namespace core

@@ -51,6 +51,17 @@ cv::Mat PencilStrokes(const std::vector<cv::Mat>& pyramid, const cv::Mat& field,
   const cv::Mat& drawMap, const StrokeParameters& p, std::vector<cv::Mat>* noise = nullptr,
   const LICProgress& progress = LICProgress());
 
+/**
+ * The strokes of several tones along the same field at once (the pencil layers of a
+ * colour drawing, at most LICMaxTextures): element k is, bit for bit, PencilStrokes of
+ * pyramids[k] with Seed = seeds[k], but the field is resampled once for all and each
+ * streamline traced once for all. The pyramids are taken by value: moved in, each goes
+ * as soon as its noise is made.
+ */
+std::vector<cv::Mat> PencilStrokes(std::vector<std::vector<cv::Mat>> pyramids,
+  const std::vector<std::uint64_t>& seeds, const cv::Mat& field, const cv::Mat& drawMap,
+  const StrokeParameters& p, const LICProgress& progress = LICProgress());
+
 } // namespace core
 } // namespace accentpencil
 
