@@ -68,10 +68,76 @@ inline void BlendWeights(float dm, int N, int& lo, float& a)
 
 } // namespace
 
+namespace
+{
+/// Rows [range) of BlendLayersByDrawMap; `Channels` 0 means `channels` (the common
+/// counts are compiled apart, so that their inner loops have no loop over channels).
+template <int Channels>
+void BlendRows(const std::vector<cv::Mat>& layers, const cv::Mat& drawMap,
+  const std::vector<std::vector<LinearTap>>& columns,
+  const std::vector<std::vector<LinearTap>>& rows, int channels, const cv::Range& range,
+  cv::Mat& out)
+{
+  const int C = Channels > 0 ? Channels : channels;
+  const int N = static_cast<int>(layers.size()) - 1;
+  // Per layer, the two source rows of the output row and their weight.
+  std::vector<const float*> top(layers.size()), bottom(layers.size());
+  std::vector<float> down(layers.size());
+  std::vector<int> lastColumn(layers.size());
+  for (size_t n = 0; n < layers.size(); ++n)
+  {
+    lastColumn[n] = layers[n].cols - 1;
+  }
+  for (int j = range.start; j < range.end; ++j)
+  {
+    for (size_t n = 0; n < layers.size(); ++n)
+    {
+      const LinearTap y = rows[n][j];
+      top[n] = layers[n].ptr<float>(y.Index);
+      bottom[n] = layers[n].ptr<float>(std::min(y.Index + 1, layers[n].rows - 1));
+      down[n] = y.Weight;
+    }
+    const float* dm = drawMap.ptr<float>(j);
+    float* o = out.ptr<float>(j);
+    for (int i = 0; i < drawMap.cols; ++i)
+    {
+      int lo = 0;
+      float a = 0.f;
+      BlendWeights(dm[i], N, lo, a);
+      const int hi = std::min(lo + 1, N);
+      float* oi = o + i * C;
+      for (int c = 0; c < C; ++c)
+      {
+        oi[c] = 0.f;
+      }
+      for (int k = 0; k < 2; ++k)
+      {
+        const int n = k == 0 ? lo : hi;
+        const float weight = k == 0 ? 1.f - a : a;
+        if (weight == 0.f || (k == 1 && hi == lo))
+        {
+          continue;
+        }
+        const LinearTap x = columns[n][i];
+        const int x0 = x.Index * C, x1 = std::min(x.Index + 1, lastColumn[n]) * C;
+        const float* r0 = top[n];
+        const float* r1 = bottom[n];
+        const float wy = down[n];
+        for (int c = 0; c < C; ++c)
+        {
+          const float t = r0[x0 + c] * (1.f - x.Weight) + r0[x1 + c] * x.Weight;
+          const float b = r1[x0 + c] * (1.f - x.Weight) + r1[x1 + c] * x.Weight;
+          oi[c] += weight * (t * (1.f - wy) + b * wy);
+        }
+      }
+    }
+  }
+}
+} // namespace
+
 cv::Mat BlendLayersByDrawMap(const std::vector<cv::Mat>& layers, const cv::Mat& drawMap)
 {
   CV_Assert(!layers.empty() && drawMap.type() == CV_32FC1);
-  const int N = static_cast<int>(layers.size()) - 1;
   const int channels = layers[0].channels();
   // Each layer is up-sampled bilinearly as cv::resize would, but only at the pixels that
   // use it: no full-size copy of a layer is made (at 16 Mpixel that was up to 384 MB).
@@ -86,44 +152,17 @@ cv::Mat BlendLayersByDrawMap(const std::vector<cv::Mat>& layers, const cv::Mat& 
   cv::parallel_for_(cv::Range(0, drawMap.rows),
     [&](const cv::Range& range)
     {
-      for (int j = range.start; j < range.end; ++j)
+      switch (channels)
       {
-        const float* dm = drawMap.ptr<float>(j);
-        float* o = out.ptr<float>(j);
-        for (int i = 0; i < drawMap.cols; ++i)
-        {
-          int lo = 0;
-          float a = 0.f;
-          BlendWeights(dm[i], N, lo, a);
-          const int hi = std::min(lo + 1, N);
-          for (int c = 0; c < channels; ++c)
-          {
-            o[i * channels + c] = 0.f;
-          }
-          for (int k = 0; k < 2; ++k)
-          {
-            const int n = k == 0 ? lo : hi;
-            const float weight = k == 0 ? 1.f - a : a;
-            if (weight == 0.f || (k == 1 && hi == lo))
-            {
-              continue;
-            }
-            const LinearTap x = columns[n][i], y = rows[n][j];
-            const cv::Mat& L = layers[n];
-            const int x1 = std::min(x.Index + 1, L.cols - 1),
-                      y1 = std::min(y.Index + 1, L.rows - 1);
-            const float* r0 = L.ptr<float>(y.Index);
-            const float* r1 = L.ptr<float>(y1);
-            for (int c = 0; c < channels; ++c)
-            {
-              const float top =
-                r0[x.Index * channels + c] * (1.f - x.Weight) + r0[x1 * channels + c] * x.Weight;
-              const float bottom =
-                r1[x.Index * channels + c] * (1.f - x.Weight) + r1[x1 * channels + c] * x.Weight;
-              o[i * channels + c] += weight * (top * (1.f - y.Weight) + bottom * y.Weight);
-            }
-          }
-        }
+        case 1:
+          BlendRows<1>(layers, drawMap, columns, rows, channels, range, out);
+          break;
+        case 2:
+          BlendRows<2>(layers, drawMap, columns, rows, channels, range, out);
+          break;
+        default:
+          BlendRows<0>(layers, drawMap, columns, rows, channels, range, out);
+          break;
       }
     });
   return out;
