@@ -105,7 +105,10 @@ void BlendRows(const std::vector<cv::Mat>& layers, const cv::Mat& drawMap,
       float a = 0.f;
       BlendWeights(dm[i], N, lo, a);
       const int hi = std::min(lo + 1, N);
-      float* oi = o + i * C;
+      // Summed in registers when the channel count is known (the output may alias
+      // nothing, but the compiler cannot tell).
+      float local[Channels > 0 ? Channels : 1];
+      float* oi = Channels > 0 ? local : o + i * C;
       for (int c = 0; c < C; ++c)
       {
         oi[c] = 0.f;
@@ -129,6 +132,10 @@ void BlendRows(const std::vector<cv::Mat>& layers, const cv::Mat& drawMap,
           const float b = r1[x0 + c] * (1.f - x.Weight) + r1[x1 + c] * x.Weight;
           oi[c] += weight * (t * (1.f - wy) + b * wy);
         }
+      }
+      if (Channels > 0)
+      {
+        std::copy(local, local + C, o + i * C);
       }
     }
   }
