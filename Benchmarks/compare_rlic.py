@@ -14,7 +14,7 @@ of 11, 21, 41 and 81 samples, on a uniform noise texture, each called from Pytho
 its own conversion costs included (rlic: the numpy call; ours: the VTK filter update,
 noise made inside). Median and best of N runs. rlic runs one thread, nearest-pixel stepping;
 ours RK2 with bilinear sampling, per pixel and with streamline reuse, on 1 and 2 threads,
-and Euler steps with bilinear sampling (reuse, 2 threads).
+and Euler steps with bilinear sampling (per pixel and reuse, 2 threads).
 
 This host's speed drifts by tens of percent within minutes, so `--rounds R` repeats the
 whole comparison R times, each of ours right after its rlic run, and ends with the
@@ -22,8 +22,8 @@ ratios rlic / ours (of the medians) per configuration over the rounds: lowest, m
 highest. `--sizes 962x642 --kernels 21` restricts it to the issue's case.
 
 `--pairs N` instead times single runs in turn, N times over: rlic, then ours (RK2 reuse
-on two threads and on one, Euler reuse on two), so each ratio compares runs a fraction of
-a second apart. It prints the median ratio, how many pairs reach 4x, the ratio of the
+on two threads and on one, Euler reuse on two, and the exact per-pixel LIC with RK2 and
+with Euler on two), so each ratio compares runs a fraction of a second apart. It prints the median ratio, how many pairs reach 4x, the ratio of the
 best runs, and ours two threads / one thread: near 2 when the host gives this process
 both cores, near 1 when another guest is using one. `--csv FILE` appends every pair's
 times to FILE (one row per pair, with the time of the run and the code that ran: the
@@ -89,9 +89,11 @@ def vortex_image(width, height):
     return u, v, image
 
 
-# Ours in --pairs: name, integrator (0 Euler, 1 RK2), threads; all with streamline reuse.
-CONFIGURATIONS = (("RK2 2 th", 1, 2), ("RK2 1 th", 1, 1), ("Euler 2 th", 0, 2))
-NAMES = tuple(name for name, _, _ in CONFIGURATIONS)
+# Ours in --pairs: name, integrator (0 Euler, 1 RK2), threads, algorithm (0 the exact
+# per-pixel LIC, 1 streamline reuse).
+CONFIGURATIONS = (("RK2 2 th", 1, 2, 1), ("RK2 1 th", 1, 1, 1), ("Euler 2 th", 0, 2, 1),
+                  ("exact RK2 2 th", 1, 2, 0), ("exact Euler 2 th", 0, 2, 0))
+NAMES = tuple(name for name, _, _, _ in CONFIGURATIONS)
 
 
 def pairs(count, width, height, kernel, csv_path=None):
@@ -100,12 +102,12 @@ def pairs(count, width, height, kernel, csv_path=None):
     texture = np.random.default_rng(0).random((height, width), dtype=np.float32)
     weights = np.ones(kernel, dtype=np.float32)
     runs = {"rlic": lambda: rlic.convolve(texture, u, v, kernel=weights)}
-    for name, integrator, threads in CONFIGURATIONS:
+    for name, integrator, threads, algorithm in CONFIGURATIONS:
         lic = vtkLineIntegralConvolution()
         lic.SetInputData(image)
         lic.SetKernelHalfLength(kernel // 2)
         lic.SetIntegrator(integrator)
-        lic.SetAlgorithm(1)
+        lic.SetAlgorithm(algorithm)
         lic.SetNumberOfThreads(threads)
         runs[name] = lambda lic=lic: (lic.Modified(), lic.Update())
     times = {name: [] for name in runs}
@@ -120,9 +122,10 @@ def pairs(count, width, height, kernel, csv_path=None):
           f"and rlic / ours per pair")
     print(f"  {'rlic 0.5 (1 thread, nearest pixel)':44s} {statistics.median(times['rlic']):7.1f}"
           f" {min(times['rlic']):7.1f}")
-    for name in NAMES:
+    for name, _, _, algorithm in CONFIGURATIONS:
         r = [a / b for a, b in zip(times["rlic"], times[name])]
-        print(f"  {'AccentPencil ' + name + ' bilinear, reuse':44s} "
+        how = "per pixel" if algorithm == 0 else "reuse"
+        print(f"  {'AccentPencil ' + name + ' bilinear, ' + how:44s} "
               f"{statistics.median(times[name]):7.1f} {min(times[name]):7.1f}   ratio median "
               f"{statistics.median(r):4.2f}x, {sum(x >= 4 for x in r)}/{count} pairs >= 4x, "
               f"best / best {min(times['rlic']) / min(times[name]):4.2f}x")
@@ -203,7 +206,10 @@ def summarize(paths):
         print(f"{case[0]}, box {case[1]}: {sum(map(len, pairs_of.values()))} pairs in "
               f"{len(runs)} runs, {runs[0]} to {runs[-1]}; rlic / ours per pair")
         for name in NAMES:
-            print(f"  {name:10s} " + pooled(pairs_of, runs, name.replace(" ", "_") + "_ms", rng))
+            key = name.replace(" ", "_") + "_ms"
+            timed = [run for run in runs if key in pairs_of[run][0] and pairs_of[run][0][key]]
+            if timed:  # files from before a configuration was added lack its column
+                print(f"  {name:16s} " + pooled(pairs_of, timed, key, rng))
         # RK2 on two threads (the case) by the code that ran and by the host's
         # state, told by our one-thread runs: in its slowest state they take twice their
         # best time or more (another guest on our core, or memory contended; see the
@@ -271,6 +277,7 @@ def main():
                                        lambda: rlic.convolve(texture, u, v, kernel=weights))
                     row("rlic 0.5 (1 thread, nearest pixel)", width, height, kernel, theirs)
                 runs = [(1, 0, "per pixel", t) for t in (1, 2)]
+                runs += [(0, 0, "per pixel", 2)]  # the exact LIC in rlic's order of stepping
                 runs += [(1, 1, "streamline reuse", t) for t in (1, 2)]
                 runs += [(0, 1, "streamline reuse", 2)]  # Euler: rlic's own order of stepping
                 for integrator, algorithm, name, threads in runs:
