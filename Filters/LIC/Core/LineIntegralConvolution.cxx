@@ -296,26 +296,25 @@ struct LICPass
           tracer.Trace(f);
           for (int l = 0; l < n; ++l)
           {
-            for (const int lane : { l, l + Half })
-            {
-              tracer.Batch.ForEachSample(lane,
-                [&](int k, int r)
-                {
-                  for (int p = 0; p < planes; ++p)
-                  {
-                    const float t = tracer.Batch.Tex[r + p * ringPlane];
-                    if (std::isfinite(t))
-                    {
-                      sum[p][l] += w[k] * t;
-                      wsum[p][l] += w[k];
-                    }
-                  }
-                });
-            }
             for (int p = 0; p < planes; ++p)
             {
-              out[p][static_cast<std::int64_t>(j) * f.W + i0 + l] =
-                wsum[p][l] > 0.f ? sum[p][l] / wsum[p][l] : 0.f;
+              // Summed in registers (in memory, each addition waited for the last store).
+              float s = sum[p][l], ws = wsum[p][l];
+              const float* tex = tracer.Batch.Tex + p * ringPlane;
+              for (const int lane : { l, l + Half })
+              {
+                tracer.Batch.ForEachSample(lane,
+                  [&](int k, int r)
+                  {
+                    const float t = tex[r];
+                    if (f.TextureFinite || std::isfinite(t))
+                    {
+                      s += w[k] * t;
+                      ws += w[k];
+                    }
+                  });
+              }
+              out[p][static_cast<std::int64_t>(j) * f.W + i0 + l] = ws > 0.f ? s / ws : 0.f;
             }
           }
         }
