@@ -39,12 +39,13 @@
         <DataTypeDomain name="input_type">
           <DataType value="vtkImageData"/>
         </DataTypeDomain>
-        <InputArrayDomain name="input_texture" attribute_type="point" number_of_components="1"/>
+        <InputArrayDomain name="input_texture" attribute_type="point" number_of_components="1,2,3,4"/>
         <Hints>
           <Optional/>
         </Hints>
         <Documentation>Optional texture to convolve: an image on the same extent with a
-        scalar point array. Without it, seeded white noise is used.</Documentation>
+        point array of 1 to 4 components (each is convolved along the same streamlines: an
+        RGB image gives an RGB LIC). Without it, seeded white noise is used.</Documentation>
       </InputProperty>
       <StringVectorProperty name="Vectors" label="Vectors" command="SetInputArrayToProcess"
                             number_of_elements="5" element_types="0 0 0 0 2" animateable="0">
@@ -63,7 +64,7 @@
             <Property name="Texture" function="Input"/>
           </RequiredProperties>
         </ArrayListDomain>
-        <Documentation>The scalar array of the Texture input to convolve. Empty (default): the texture's active scalars.</Documentation>
+        <Documentation>The array of the Texture input to convolve (1 to 4 components). Empty (default): the texture's active scalars.</Documentation>
       </StringVectorProperty>
       <IntVectorProperty name="KernelHalfLength" label="Kernel Half Length" command="SetKernelHalfLength"
                          number_of_elements="1" default_values="10">

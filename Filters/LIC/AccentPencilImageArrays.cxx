@@ -459,13 +459,14 @@ void AddField(vtkImageData* output, const char* name, const cv::Mat& field, vtkI
   output->GetPointData()->AddArray(vectors);
 }
 
-vtkSmartPointer<vtkFloatArray> CropToFloatArray(
-  const char* name, const float* window, const int windowExtent[6], const int outputExtent[6])
+vtkSmartPointer<vtkFloatArray> CropToFloatArray(const char* name, const float* window,
+  const int windowExtent[6], const int outputExtent[6], int components)
 {
   auto array = vtkSmartPointer<vtkFloatArray>::New();
   array->SetName(name);
+  array->SetNumberOfComponents(components);
   array->SetNumberOfTuples(ExtentPoints(outputExtent));
-  CropWindow(window, 1, windowExtent, outputExtent, array->GetPointer(0));
+  CropWindow(window, components, windowExtent, outputExtent, array->GetPointer(0));
   return array;
 }
 

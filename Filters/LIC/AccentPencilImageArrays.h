@@ -60,11 +60,12 @@ bool ExtractComponent(
   vtkDataArray* array, int component, int width, int height, float* out, std::int64_t rowStride);
 
 /**
- * A float array named `name` holding the part of a window buffer (laid out on
- * `windowExtent`) that lies in `outputExtent`.
+ * A float array named `name` of `components` components holding the part of a window
+ * buffer (laid out on `windowExtent`, `components` values a pixel) that lies in
+ * `outputExtent`.
  */
-vtkSmartPointer<vtkFloatArray> CropToFloatArray(
-  const char* name, const float* window, const int windowExtent[6], const int outputExtent[6]);
+vtkSmartPointer<vtkFloatArray> CropToFloatArray(const char* name, const float* window,
+  const int windowExtent[6], const int outputExtent[6], int components = 1);
 
 /// What ArrayToImage made of an array's values, for the stage's warning.
 struct PixelReading

@@ -255,24 +255,16 @@ int vtkLineIntegralConvolution::RequestData(
   window.OriginX = inExt[2 * plane.Axes[0]];
   window.OriginY = inExt[2 * plane.Axes[1]];
 
-  // The arrays go straight into the layout the LIC reads (no intermediate copies).
-  core::LICInput licInput(window.Width, window.Height);
-  plumbing::VectorReading found;
-  if (!plumbing::ExtractPlaneVectors(vectors, plane, input->GetSpacing(), window.Width,
-        window.Height, licInput.VectorRow(0), licInput.VectorStride(), p.NormalizeVectors, &found))
-  {
-    vtkErrorMacro("Cannot compute a LIC: the vector array does not cover the image.");
-    return 0;
-  }
-  this->WarnAboutSpeeds(found.Longest, found.BeyondFloat, std::max(window.Width, window.Height));
+  // The texture first: each of its components (at most LICMaxTextures) is convolved
+  // along the same streamlines, traced once.
+  vtkDataArray* tex = nullptr;
   if (this->GetNumberOfInputConnections(1) > 0)
   {
     vtkImageData* texImage = vtkImageData::GetData(inputVector[1]);
     // Look the array up on the texture itself: ParaView's array property may not
     // carry port 1 in its (idx, port, connection, association, name) tuple.
     int texAssociation = -1;
-    vtkDataArray* tex =
-      texImage ? this->GetInputArrayToProcess(1, texImage, texAssociation) : nullptr;
+    tex = texImage ? this->GetInputArrayToProcess(1, texImage, texAssociation) : nullptr;
     if (!tex && texImage && texImage->GetPointData()->GetScalars())
     {
       // No array named (ParaView's hidden selector leaves it empty): the active scalars.
@@ -296,19 +288,37 @@ int vtkLineIntegralConvolution::RequestData(
                     "field.");
       return 0;
     }
-    if (tex->GetNumberOfComponents() != 1)
+    if (tex->GetNumberOfComponents() < 1 || tex->GetNumberOfComponents() > core::LICMaxTextures)
     {
-      vtkErrorMacro("The texture array '" << (tex->GetName() ? tex->GetName() : "") << "' has "
-                                          << tex->GetNumberOfComponents()
-                                          << " components; it must be a scalar.");
+      vtkErrorMacro("The texture array '"
+        << (tex->GetName() ? tex->GetName() : "") << "' has " << tex->GetNumberOfComponents()
+        << " components; it must have 1 to " << core::LICMaxTextures << ".");
       return 0;
     }
-    if (!plumbing::ExtractComponent(
-          tex, 0, window.Width, window.Height, licInput.TextureRow(0), licInput.TextureStride()))
+  }
+  const int components = tex ? tex->GetNumberOfComponents() : 1;
+
+  // The arrays go straight into the layout the LIC reads (no intermediate copies).
+  core::LICInput licInput(window.Width, window.Height, components);
+  plumbing::VectorReading found;
+  if (!plumbing::ExtractPlaneVectors(vectors, plane, input->GetSpacing(), window.Width,
+        window.Height, licInput.VectorRow(0), licInput.VectorStride(), p.NormalizeVectors, &found))
+  {
+    vtkErrorMacro("Cannot compute a LIC: the vector array does not cover the image.");
+    return 0;
+  }
+  this->WarnAboutSpeeds(found.Longest, found.BeyondFloat, std::max(window.Width, window.Height));
+  if (tex)
+  {
+    for (int k = 0; k < components; ++k)
     {
-      vtkErrorMacro("The texture array '" << (tex->GetName() ? tex->GetName() : "")
-                                          << "' does not cover the image.");
-      return 0;
+      if (!plumbing::ExtractComponent(tex, k, window.Width, window.Height,
+            licInput.TextureRow(0, k), licInput.TextureStride()))
+      {
+        vtkErrorMacro("The texture array '" << (tex->GetName() ? tex->GetName() : "")
+                                            << "' does not cover the image.");
+        return 0;
+      }
     }
   }
   else
@@ -327,24 +337,27 @@ int vtkLineIntegralConvolution::RequestData(
     region = core::LICRegion{ 0, window.Width, 0, window.Height }; // for global statistics
   }
   // The LIC goes straight into the output array unless the output is a crop of the
-  // (padded) input window.
+  // (padded) input window or has several components (the LIC writes one plane each).
   const char* name = this->OutputArrayName ? this->OutputArrayName : "LIC";
   const bool crop = !std::equal(inExt, inExt + 6, outExt);
   const vtkIdType pixels = static_cast<vtkIdType>(window.Width) * window.Height;
   vtkSmartPointer<vtkFloatArray> result;
-  std::vector<float> padded;
-  float* lic = nullptr;
-  if (crop)
+  std::vector<float> planes;
+  std::vector<float*> lic(components);
+  if (crop || components > 1)
   {
-    padded.assign(static_cast<size_t>(pixels), 0.f);
-    lic = padded.data();
+    planes.assign(static_cast<size_t>(pixels) * components, 0.f);
+    for (int k = 0; k < components; ++k)
+    {
+      lic[k] = planes.data() + k * pixels;
+    }
   }
   else
   {
     result = vtkSmartPointer<vtkFloatArray>::New();
     result->SetName(name);
     result->SetNumberOfTuples(pixels);
-    lic = result->GetPointer(0);
+    lic[0] = result->GetPointer(0);
   }
   this->UpdateProgress(0.0);
   const bool done = core::ComputeLineIntegralConvolution(window, licInput, p, region, lic,
@@ -365,13 +378,30 @@ int vtkLineIntegralConvolution::RequestData(
 
   if (this->ContrastEnhancement != NO_ENHANCEMENT)
   {
-    // Statistics of the whole image (RequestUpdateExtent asked for it), not the piece.
-    core::EnhanceContrast(
-      lic, pixels, static_cast<core::ContrastEnhancement>(this->ContrastEnhancement));
+    // Statistics of the whole image (RequestUpdateExtent asked for it), not the piece;
+    // each component on its own.
+    for (float* component : lic)
+    {
+      core::EnhanceContrast(
+        component, pixels, static_cast<core::ContrastEnhancement>(this->ContrastEnhancement));
+    }
   }
-  if (crop)
+  if (components > 1)
   {
-    result = plumbing::CropToFloatArray(name, lic, inExt, outExt);
+    // Interleaved as VTK keeps tuples, in place of the planes.
+    std::vector<float> tuples(planes.size());
+    for (vtkIdType i = 0; i < pixels; ++i)
+    {
+      for (int k = 0; k < components; ++k)
+      {
+        tuples[i * components + k] = lic[k][i];
+      }
+    }
+    result = plumbing::CropToFloatArray(name, tuples.data(), inExt, outExt, components);
+  }
+  else if (crop)
+  {
+    result = plumbing::CropToFloatArray(name, lic[0], inExt, outExt);
   }
   output->GetPointData()->AddArray(result);
   output->GetPointData()->SetActiveScalars(result->GetName());

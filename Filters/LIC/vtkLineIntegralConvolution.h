@@ -15,8 +15,10 @@
  * - port 0: the image with the vector array, chosen with SetInputArrayToProcess(0, ...)
  *   (point data, 2 or 3 components; for 3 the two in-plane ones are used; the image
  *   spacing is respected, the direction matrix is ignored). Default: the active vectors.
- * - port 1 (optional): the texture to convolve, a 1-component point array on the same
- *   whole extent, chosen with SetInputArrayToProcess(1, ...) (default: active scalars).
+ * - port 1 (optional): the texture to convolve, a point array of 1 to 4 components on
+ *   the same whole extent, chosen with SetInputArrayToProcess(1, ...) (default: active
+ *   scalars). Each component is convolved along the same streamlines, traced once (an
+ *   RGB texture gives an RGB LIC, for 1.5-1.8 times the cost of one component).
  *   Without it, seeded white noise in [0, 1) is made inside: the noise of a pixel is a
  *   function of its global index and Seed, so any piece gets the noise of the whole.
  *

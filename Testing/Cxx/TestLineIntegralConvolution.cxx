@@ -19,8 +19,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <utility>
+#include <vector>
 
 namespace t = accentpencil::testing;
 
@@ -322,6 +324,72 @@ TEST(LineIntegralConvolution, TextureInputIsConvolved)
   bad->SetInputData(1, small);
   bad->Update();
   EXPECT_NE(errors->Errors.find("same extent"), std::string::npos) << errors->Errors;
+}
+
+TEST(LineIntegralConvolution, ColourTextureGivesEachChannelItsOwnLIC)
+{
+  // A photograph's RGB bytes as the texture: the output has three components, each, bit
+  // for bit, the LIC of that channel alone (the channels share the streamlines).
+  vtkSmartPointer<vtkImageData> photo = t::ReadPhotograph("coffee.png");
+  ASSERT_NE(photo, nullptr);
+  int dims[3];
+  photo->GetDimensions(dims);
+  auto image = MakeField(dims[0], dims[1], 2, Swirl);
+  ASSERT_TRUE(std::equal(photo->GetExtent(), photo->GetExtent() + 6, image->GetExtent()));
+  vtkDataArray* rgb = photo->GetPointData()->GetScalars();
+  ASSERT_EQ(rgb->GetNumberOfComponents(), 3);
+  vtkNew<vtkLineIntegralConvolution> lic;
+  lic->SetInputData(1, photo);
+  vtkSmartPointer<vtkFloatArray> out = RunLIC(image, lic);
+  ASSERT_NE(out, nullptr);
+  ASSERT_EQ(out->GetNumberOfComponents(), 3);
+  ASSERT_EQ(out->GetNumberOfTuples(), rgb->GetNumberOfTuples());
+  std::vector<std::vector<float>> channels(3);
+  for (int c = 0; c < 3; ++c)
+  {
+    vtkNew<vtkImageData> channel;
+    channel->SetDimensions(dims);
+    vtkNew<vtkUnsignedCharArray> bytes;
+    bytes->SetName("Channel");
+    bytes->SetNumberOfTuples(rgb->GetNumberOfTuples());
+    for (vtkIdType i = 0; i < rgb->GetNumberOfTuples(); ++i)
+    {
+      bytes->SetValue(i, static_cast<unsigned char>(rgb->GetComponent(i, c)));
+    }
+    channel->GetPointData()->SetScalars(bytes);
+    vtkNew<vtkLineIntegralConvolution> alone;
+    alone->SetInputData(1, channel);
+    vtkSmartPointer<vtkFloatArray> one = RunLIC(image, alone);
+    ASSERT_NE(one, nullptr);
+    ASSERT_EQ(one->GetNumberOfComponents(), 1);
+    for (vtkIdType i = 0; i < one->GetNumberOfTuples(); ++i)
+    {
+      const float together = out->GetTypedComponent(i, c), separate = one->GetValue(i);
+      ASSERT_EQ(std::memcmp(&together, &separate, sizeof(float)), 0)
+        << "channel " << c << ", pixel " << i;
+    }
+    channels[c].assign(one->GetPointer(0), one->GetPointer(0) + one->GetNumberOfTuples());
+  }
+  // The channels differ (a coffee cup on a red-brown table), so the test could fail.
+  EXPECT_NE(channels[0], channels[2]);
+
+  // Five components are more than one LIC convolves together: a clear error, no output.
+  vtkNew<vtkImageData> wide;
+  wide->SetDimensions(dims);
+  vtkNew<vtkFloatArray> five;
+  five->SetName("Five");
+  five->SetNumberOfComponents(5);
+  five->SetNumberOfTuples(rgb->GetNumberOfTuples());
+  five->Fill(0.5f);
+  wide->GetPointData()->SetScalars(five);
+  vtkNew<vtkLineIntegralConvolution> bad;
+  auto errors = t::RecordErrors(bad);
+  bad->SetInputData(image);
+  bad->SetInputData(1, wide);
+  bad->Update();
+  EXPECT_NE(errors->Errors.find("5 components; it must have 1 to 4"), std::string::npos)
+    << errors->Errors;
+  EXPECT_EQ(bad->GetOutput()->GetPointData()->GetArray("LIC"), nullptr);
 }
 
 TEST(LineIntegralConvolution, BadInputGivesAClearErrorNotACrash)

@@ -212,7 +212,8 @@ bool ComputeLineIntegralConvolution(const LICWindow& window, const float* vector
 /**
  * Several textures (at most LICMaxTextures, W * H floats each) along the same
  * streamlines: output k is, bit for bit, what texture k alone would give, but each
- * streamline is traced once for all of them (two textures cost about 1.3 times one).
+ * streamline is traced once for all of them (at 962 x 642, two textures cost 1.3 times
+ * one per pixel and 1.7 times with streamline reuse; three 1.5 and 1.8 times).
  * For the layers of a colour pencil drawing, or the channels of a colour texture.
  */
 bool ComputeLineIntegralConvolution(const LICWindow& window, const float* vectors,
