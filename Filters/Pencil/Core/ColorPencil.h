@@ -133,9 +133,10 @@ void ApplyPressureDetail(cv::Mat& strokes, const cv::Mat& detail);
 /**
  * Step 7 in colour: each layer's strokes, its pressures dithered and convolved along the
  * field as the grey tone is (PencilStrokes on their pyramid, contrast 1, the seed mixed
- * with the layer's number), then given PressureDetail. `p.Depth` and `p.Seed` are used as
- * given. With `releasePressures` each layer's Amount goes once used. `progress` is told
- * the fraction of all the layers done; empty if it stopped the run or the LIC failed.
+ * with the layer's number; all layers in one LIC of several textures, so the streamlines
+ * are traced once), then given PressureDetail. `p.Depth` and `p.Seed` are used as given.
+ * With `releasePressures` each layer's Amount goes once used. `progress` is told the
+ * fraction of all the layers done; empty if it stopped the run or the LIC failed.
  */
 std::vector<cv::Mat> ColorPencilStrokes(PencilLayers& layers, const cv::Mat& field,
   const cv::Mat& drawMap, const StrokeParameters& p, bool releasePressures,
