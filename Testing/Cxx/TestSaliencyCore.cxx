@@ -339,6 +339,38 @@ TEST(SaliencyCore, APhotographTwiceAsLargeGetsTheSameMap)
   EXPECT_EQ(s.Saliency.size(), strip.size());
 }
 
+TEST(SaliencyCore, TheThreadCountChangesNoBit)
+{
+  // The pyramids, the Gabor levels and the centre-surround pairs run side by side; the
+  // pairs' maps are summed in a fixed order, so any thread count gives the same map.
+  cv::Mat bytes = cv::imread(
+    std::string(ACCENTPENCIL_SOURCE_DIR) + "/Data/Photographs/raccoon.jpg", cv::IMREAD_COLOR);
+  ASSERT_FALSE(bytes.empty());
+  cv::Mat photo;
+  bytes.convertTo(photo, CV_32FC3, 1.0 / 255);
+  const int before = cv::getNumThreads();
+  for (const SaliencyNormalization n :
+    { SaliencyNormalization::Global1998, SaliencyNormalization::Iterative2001 })
+  {
+    SaliencyParameters p;
+    p.Normalization = n;
+    std::vector<SaliencyResult> runs;
+    for (const int threads : { 1, 2, 5 })
+    {
+      cv::setNumThreads(threads);
+      runs.push_back(ComputeSaliency(photo, p, true));
+    }
+    cv::setNumThreads(before);
+    for (size_t k = 1; k < runs.size(); ++k)
+    {
+      EXPECT_EQ(cv::norm(runs[0].Saliency, runs[k].Saliency, cv::NORM_INF), 0.0);
+      EXPECT_EQ(cv::norm(runs[0].Color, runs[k].Color, cv::NORM_INF), 0.0);
+      EXPECT_EQ(cv::norm(runs[0].Orientation, runs[k].Orientation, cv::NORM_INF), 0.0);
+      EXPECT_EQ(runs[k].FeatureMaps, 42);
+    }
+  }
+}
+
 TEST(DrawMapCore, SigmaFollowsTheImageSizeAndTheRangeIsTheUnitInterval)
 {
   // A single salient point: the Draw Map's half-maximum radius scales with the image.

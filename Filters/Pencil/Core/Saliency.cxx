@@ -46,6 +46,64 @@ void AcrossScaleAdd(cv::Mat& sum, const cv::Mat& map, const cv::Size& size)
   }
 }
 
+/// I = (r + g + b) / 3 of an RGB image, in one pass (rows in parallel).
+cv::Mat Intensity(const cv::Mat& rgb)
+{
+  cv::Mat intensity(rgb.size(), CV_32F);
+  cv::parallel_for_(cv::Range(0, rgb.rows),
+    [&](const cv::Range& rows)
+    {
+      for (int j = rows.start; j < rows.end; ++j)
+      {
+        const float* c = rgb.ptr<float>(j);
+        float* I = intensity.ptr<float>(j);
+        for (int i = 0; i < rgb.cols; ++i)
+        {
+          I[i] = (c[3 * i] + c[3 * i + 1] + c[3 * i + 2]) / 3.f;
+        }
+      }
+    });
+  return intensity;
+}
+
+/// The four broadly tuned colour channels R, G, B, Y of an RGB image (see the file
+/// comment), in one pass with no temporary images (at the working size, a chain of
+/// whole-image operations spent most of its time faulting in fresh pages).
+std::array<cv::Mat, 4> ColorChannels(const cv::Mat& rgb, const cv::Mat& intensity)
+{
+  double maxI = 0.0;
+  cv::minMaxLoc(intensity, nullptr, &maxI);
+  const float dark = static_cast<float>(maxI / 10.0); // hue is meaningless in the dark
+  std::array<cv::Mat, 4> channels;
+  for (cv::Mat& channel : channels)
+  {
+    channel.create(rgb.size(), CV_32F);
+  }
+  cv::parallel_for_(cv::Range(0, rgb.rows),
+    [&](const cv::Range& rows)
+    {
+      for (int j = rows.start; j < rows.end; ++j)
+      {
+        const float* c = rgb.ptr<float>(j);
+        const float* I = intensity.ptr<float>(j);
+        float* R = channels[0].ptr<float>(j);
+        float* G = channels[1].ptr<float>(j);
+        float* B = channels[2].ptr<float>(j);
+        float* Y = channels[3].ptr<float>(j);
+        for (int i = 0; i < rgb.cols; ++i)
+        {
+          const float inv = I[i] > dark ? 1.f / std::max(I[i], 1e-12f) : 0.f;
+          const float r = c[3 * i] * inv, g = c[3 * i + 1] * inv, b = c[3 * i + 2] * inv;
+          R[i] = std::max(r - (g * 0.5f + b * 0.5f), 0.f);
+          G[i] = std::max(g - (r * 0.5f + b * 0.5f), 0.f);
+          B[i] = std::max(b - (r * 0.5f + g * 0.5f), 0.f);
+          Y[i] = std::max((r * 0.5f + g * 0.5f) - std::abs(r - g) * 0.5f - b, 0.f);
+        }
+      }
+    });
+  return channels;
+}
+
 cv::Mat ToFullResolution(const cv::Mat& map, const cv::Size& size)
 {
   cv::Mat full;
@@ -183,45 +241,31 @@ SaliencyResult ComputeSaliency(const cv::Mat& photo, const SaliencyParameters& p
   }
 
   // Intensity I = (r + g + b) / 3, and the broadly tuned colour channels.
-  cv::Mat intensity;
-  std::vector<cv::Mat> rgb;
+  const cv::Mat intensity = image.channels() == 3 ? Intensity(image) : image;
   result.UsedColor = image.channels() == 3 && p.ColorWeight > 0.0;
-  if (image.channels() == 3)
-  {
-    cv::split(image, rgb);
-    intensity = (rgb[0] + rgb[1] + rgb[2]) / 3.0;
-  }
-  else
-  {
-    intensity = image.clone();
-  }
-  std::vector<cv::Mat> R, G, B, Y;
-  const std::vector<cv::Mat> I = GaussianPyramid(intensity, std::max(1, p.PyramidLevels));
+  const std::array<cv::Mat, 4> colors =
+    result.UsedColor ? ColorChannels(image, intensity) : std::array<cv::Mat, 4>();
+  // The five pyramids side by side (pyrDown is one thread's work below ~1 Mpixel).
+  std::array<std::vector<cv::Mat>, 5> pyramids;
+  const int pyramidCount = result.UsedColor ? 5 : 1;
+  cv::parallel_for_(cv::Range(0, pyramidCount),
+    [&](const cv::Range& range)
+    {
+      for (int k = range.start; k < range.end; ++k)
+      {
+        // Same size, same levels: GaussianPyramid stops by size alone.
+        pyramids[k] =
+          GaussianPyramid(k == 0 ? intensity : colors[k - 1], std::max(1, p.PyramidLevels));
+      }
+    });
+  const std::vector<cv::Mat>& I = pyramids[0];
+  const std::vector<cv::Mat>&R = pyramids[1], &G = pyramids[2], &B = pyramids[3], &Y = pyramids[4];
   const int levels = static_cast<int>(I.size());
   result.LevelsUsed = levels;
   if (levels < p.PyramidLevels)
   {
     result.Warnings.push_back("the image is too small for " + std::to_string(p.PyramidLevels) +
       " pyramid levels; using " + std::to_string(levels));
-  }
-  if (result.UsedColor)
-  {
-    double maxI = 0.0;
-    cv::minMaxLoc(intensity, nullptr, &maxI);
-    cv::Mat valid = intensity > maxI / 10.0; // hue is meaningless in the dark
-    cv::Mat inv;
-    cv::divide(1.0, cv::max(intensity, 1e-12), inv);
-    inv.setTo(0, ~valid);
-    const cv::Mat r = rgb[0].mul(inv), g = rgb[1].mul(inv), b = rgb[2].mul(inv);
-    cv::Mat Rf = cv::max(r - (g + b) / 2, 0), Gf = cv::max(g - (r + b) / 2, 0);
-    cv::Mat Bf = cv::max(b - (r + g) / 2, 0);
-    cv::Mat absRG;
-    cv::absdiff(r, g, absRG);
-    cv::Mat Yf = cv::max((r + g) / 2 - absRG / 2 - b, 0);
-    R = GaussianPyramid(Rf, levels);
-    G = GaussianPyramid(Gf, levels);
-    B = GaussianPyramid(Bf, levels);
-    Y = GaussianPyramid(Yf, levels);
   }
 
   // The centre-surround pairs that fit.
@@ -250,17 +294,27 @@ SaliencyResult ComputeSaliency(const cv::Mat& photo, const SaliencyParameters& p
   const cv::Size outSize = I[scale].size();
 
   // Orientation: Gabor energy at the levels the pairs use.
-  std::vector<GaborEnergy> O(levels);
+  std::vector<int> orientationLevels;
   for (const auto& cs : pairs)
   {
     for (int level : { cs.first, cs.second })
     {
-      if (O[level][0].empty())
+      if (std::find(orientationLevels.begin(), orientationLevels.end(), level) ==
+        orientationLevels.end())
       {
-        O[level] = ComputeGaborEnergy(I[level], p.Gabor);
+        orientationLevels.push_back(level);
       }
     }
   }
+  std::vector<GaborEnergy> O(levels);
+  cv::parallel_for_(cv::Range(0, static_cast<int>(orientationLevels.size())),
+    [&](const cv::Range& range)
+    {
+      for (int k = range.start; k < range.end; ++k)
+      {
+        O[orientationLevels[k]] = ComputeGaborEnergy(I[orientationLevels[k]], p.Gabor);
+      }
+    });
 
   const bool iterative = p.Normalization == SaliencyNormalization::Iterative2001;
   const int iterations = std::max(1, p.NormalizationIterations);
@@ -281,24 +335,49 @@ SaliencyResult ComputeSaliency(const cv::Mat& photo, const SaliencyParameters& p
   };
   // The sums of normalized feature maps take the 1998 N(.) in both modes: it weighs the
   // channels against each other (see the file comment).
+  // Each pair's normalized feature maps, the pairs side by side; then summed in the
+  // pairs' order, so the sums do not depend on the thread count.
+  struct PairMaps
+  {
+    cv::Mat Intensity, Color;
+    std::array<cv::Mat, GaborOrientations> Orientation;
+  };
+  std::vector<PairMaps> featureMaps(pairs.size());
+  cv::parallel_for_(cv::Range(0, static_cast<int>(pairs.size())),
+    [&](const cv::Range& range)
+    {
+      for (int k = range.start; k < range.end; ++k)
+      {
+        const int c = pairs[k].first, s = pairs[k].second;
+        PairMaps& maps = featureMaps[k];
+        maps.Intensity = N(AcrossScaleDifference(I[c], I[s]));
+        if (result.UsedColor)
+        {
+          // The opponency maps' centre-surround differences (see the file comment).
+          const cv::Mat rg = AcrossScaleDifference(R[c] - G[c], R[s] - G[s]);
+          const cv::Mat by = AcrossScaleDifference(B[c] - Y[c], B[s] - Y[s]);
+          maps.Color = N(rg) + N(by);
+        }
+        for (int o = 0; o < GaborOrientations; ++o)
+        {
+          maps.Orientation[o] = N(AcrossScaleDifference(O[c][o], O[s][o]));
+        }
+      }
+    });
   cv::Mat Ibar, Cbar, Obar;
   std::array<cv::Mat, GaborOrientations> Otheta;
-  for (const auto& cs : pairs)
+  for (const PairMaps& maps : featureMaps)
   {
-    const int c = cs.first, s = cs.second;
-    AcrossScaleAdd(Ibar, N(AcrossScaleDifference(I[c], I[s])), outSize);
+    AcrossScaleAdd(Ibar, maps.Intensity, outSize);
     ++result.FeatureMaps;
     if (result.UsedColor)
     {
-      // The opponency maps' centre-surround differences (see the file comment).
-      const cv::Mat rg = AcrossScaleDifference(R[c] - G[c], R[s] - G[s]);
-      const cv::Mat by = AcrossScaleDifference(B[c] - Y[c], B[s] - Y[s]);
-      AcrossScaleAdd(Cbar, N(rg) + N(by), outSize);
+      AcrossScaleAdd(Cbar, maps.Color, outSize);
       result.FeatureMaps += 2;
     }
     for (int o = 0; o < GaborOrientations; ++o)
     {
-      AcrossScaleAdd(Otheta[o], N(AcrossScaleDifference(O[c][o], O[s][o])), outSize);
+      AcrossScaleAdd(Otheta[o], maps.Orientation[o], outSize);
       ++result.FeatureMaps;
     }
   }
