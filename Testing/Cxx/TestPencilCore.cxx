@@ -2,8 +2,10 @@
 // Properties of the pencil stages (Filters/Pencil/Core: the step files, Pyramid), without VTK.
 #include "Pencil.h"
 #include "Pyramid.h"
+#include "RowBands.h"
 
 #include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <cmath>
@@ -236,6 +238,46 @@ TEST(PencilCore, FewerEdgesWhereTheDrawMapIsLow)
   cv::minMaxLoc(edges, &lo, &hi);
   EXPECT_GE(lo, 0.0);
   EXPECT_LE(hi, 1.0 + 1e-6);
+}
+
+TEST(PencilCore, RowBandsGiveTheWholeImagesBits)
+{
+  // The banded blur and edges are the whole-image OpenCV calls, bit for bit, on sizes
+  // that fill their bands and sizes that do not (3 rows; 200 rows of 5 pixels).
+  cv::RNG rng(7);
+  const struct
+  {
+    cv::Size Size;
+    int Type;
+    double SigmaX, SigmaY;
+  } cases[] = { { { 962, 642 }, CV_32FC2, 3.0, 3.0 }, { { 130, 65 }, CV_32FC1, 1.2, 0.6 },
+    { { 777, 3 }, CV_32FC2, 3.0, 3.0 }, { { 5, 200 }, CV_32FC1, 1.2, 0.6 } };
+  for (const auto& c : cases)
+  {
+    cv::Mat image(c.Size, c.Type), whole, banded;
+    rng.fill(image, cv::RNG::UNIFORM, -1.0, 1.0);
+    cv::GaussianBlur(image, whole, cv::Size(), c.SigmaX, c.SigmaY, cv::BORDER_REFLECT101);
+    GaussianBlurInRowBands(image, banded, c.SigmaX, c.SigmaY);
+    EXPECT_EQ(cv::norm(whole, banded, cv::NORM_INF), 0.0) << c.Size;
+  }
+  // The edges of a photograph, against the whole-image chain they are made of.
+  cv::Mat bytes = cv::imread(
+    std::string(ACCENTPENCIL_SOURCE_DIR) + "/Data/Photographs/chelsea.png", cv::IMREAD_GRAYSCALE);
+  ASSERT_FALSE(bytes.empty());
+  cv::Mat grey;
+  bytes.convertTo(grey, CV_32F, 1.0 / 255);
+  const EdgeParameters p;
+  cv::Mat ath, edge, strength, expected;
+  cv::adaptiveThreshold(
+    bytes, ath, 255, cv::ADAPTIVE_THRESH_MEAN_C, cv::THRESH_BINARY, 5, p.Offset * 255.0);
+  ath.convertTo(edge, CV_32F, -1.0 / 255.0, 1.0);
+  cv::blur(edge, strength, cv::Size(5, 5), cv::Point(-1, -1), cv::BORDER_REFLECT101);
+  edge.setTo(0.f, strength < p.NoiseThreshold);
+  edge.convertTo(expected, CV_32F, -1.0, 1.0);
+  const cv::Mat edges = AdaptiveThresholdEdges(grey, p);
+  ASSERT_EQ(edges.size(), grey.size());
+  EXPECT_EQ(cv::norm(edges, expected, cv::NORM_INF), 0.0);
+  EXPECT_GT(cv::countNonZero(expected == 0.f), 1000) << "a photo with edges to compare";
 }
 
 TEST(PencilCore, CompositeMultipliesGraphiteAndPaper)

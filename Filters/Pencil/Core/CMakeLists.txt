@@ -10,6 +10,7 @@ add_library(AccentPencilCore STATIC
   OrientationField.cxx
   Strokes.cxx
   Pyramid.cxx
+  RowBands.cxx
   GaborEnergy.cxx
   Saliency.cxx
   Attention.cxx

@@ -3,6 +3,7 @@
 
 #include "Noise.h"
 #include "Pyramid.h"
+#include "RowBands.h"
 
 #include <opencv2/imgproc.hpp>
 
@@ -19,7 +20,7 @@ cv::Mat ProceduralPaper(const cv::Size& size, std::uint64_t seed)
   cv::Mat grain(size, CV_32F);
   FillWhiteNoise(grain.ptr<float>(), size.width, size.height, 0, 0, 0, HashMix64(seed ^ 0x9a9e5));
   cv::Mat fibre;
-  cv::GaussianBlur(grain, fibre, cv::Size(), 1.2, 0.6, cv::BORDER_REFLECT101);
+  GaussianBlurInRowBands(grain, fibre, 1.2, 0.6);
   cv::normalize(fibre, fibre, 0.0, 1.0, cv::NORM_MINMAX);
   cv::min(cv::max(fibre, 0.0), 1.0, fibre); // normalize can overshoot by a rounding
   return fibre;

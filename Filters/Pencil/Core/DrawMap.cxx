@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 #include <vector>
 
 namespace accentpencil
@@ -53,31 +54,56 @@ cv::Mat ComputeDrawMap(const cv::Mat& saliency, const DrawMapParameters& p)
   return dm;
 }
 
+std::vector<double> MapQuantiles(const cv::Mat& map, const std::vector<double>& shares)
+{
+  CV_Assert(map.type() == CV_32FC1);
+  constexpr int bins = 4096;
+  // One histogram for every share, counted in row bands side by side and merged (integer
+  // counts: the same whatever the split).
+  std::vector<long> histogram(bins, 0);
+  std::mutex merging;
+  cv::parallel_for_(cv::Range(0, map.rows),
+    [&](const cv::Range& rows)
+    {
+      std::vector<long> local(bins, 0);
+      for (int j = rows.start; j < rows.end; ++j)
+      {
+        const float* row = map.ptr<float>(j);
+        for (int i = 0; i < map.cols; ++i)
+        {
+          const float v = std::min(1.f, std::max(0.f, row[i]));
+          ++local[std::min(bins - 1, static_cast<int>(v * bins))];
+        }
+      }
+      std::lock_guard<std::mutex> guard(merging);
+      for (int b = 0; b < bins; ++b)
+      {
+        histogram[b] += local[b];
+      }
+    });
+  std::vector<double> quantiles;
+  for (const double share : shares)
+  {
+    const double target = std::min(1.0, std::max(0.0, share)) * map.total();
+    double below = 0.0, quantile = 1.0;
+    for (int b = 0; b < bins; ++b)
+    {
+      if (below + histogram[b] >= target && histogram[b] > 0)
+      {
+        // Interpolated inside the bin, as if its values were spread evenly.
+        quantile = (b + (target - below) / histogram[b]) / bins;
+        break;
+      }
+      below += histogram[b];
+    }
+    quantiles.push_back(quantile);
+  }
+  return quantiles;
+}
+
 double MapQuantile(const cv::Mat& map, double share)
 {
-  constexpr int bins = 4096;
-  std::vector<long> histogram(bins, 0);
-  for (int j = 0; j < map.rows; ++j)
-  {
-    const float* row = map.ptr<float>(j);
-    for (int i = 0; i < map.cols; ++i)
-    {
-      const float v = std::min(1.f, std::max(0.f, row[i]));
-      ++histogram[std::min(bins - 1, static_cast<int>(v * bins))];
-    }
-  }
-  const double target = std::min(1.0, std::max(0.0, share)) * map.total();
-  double below = 0.0;
-  for (int b = 0; b < bins; ++b)
-  {
-    if (below + histogram[b] >= target && histogram[b] > 0)
-    {
-      // Interpolated inside the bin, as if its values were spread evenly.
-      return (b + (target - below) / histogram[b]) / bins;
-    }
-    below += histogram[b];
-  }
-  return 1.0;
+  return MapQuantiles(map, { share })[0];
 }
 
 cv::Mat DetailLevel(const cv::Mat& drawMap, const DetailParameters& p)
@@ -86,8 +112,10 @@ cv::Mat DetailLevel(const cv::Mat& drawMap, const DetailParameters& p)
   {
     return drawMap.clone();
   }
-  const double focus = MapQuantile(drawMap, 1.0 - p.FullDetailShare);
-  const double omit = std::min(focus, MapQuantile(drawMap, p.OmittedShare));
+  const std::vector<double> quantiles =
+    MapQuantiles(drawMap, { 1.0 - p.FullDetailShare, p.OmittedShare });
+  const double focus = quantiles[0];
+  const double omit = std::min(focus, quantiles[1]);
   cv::Mat level(drawMap.size(), CV_32F);
   const double span = focus - omit;
   if (!(span > 1e-6))

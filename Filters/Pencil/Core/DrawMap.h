@@ -26,6 +26,7 @@
 #define accentpencil_core_DrawMap_h
 
 #include <opencv2/core.hpp>
+#include <vector>
 
 namespace accentpencil
 {
@@ -61,6 +62,9 @@ cv::Mat DetailLevel(const cv::Mat& drawMap, const DetailParameters& parameters);
 
 /// The value below which `share` of the map's values lie (a 4096-bin histogram of [0, 1]).
 double MapQuantile(const cv::Mat& map, double share);
+
+/// MapQuantile of each of `shares`, from one histogram.
+std::vector<double> MapQuantiles(const cv::Mat& map, const std::vector<double>& shares);
 
 /**
  * Gaussian blur for large sigma: blurred at a reduced size where sigma is 4 pixels

@@ -2,6 +2,7 @@
 #include "OrientationField.h"
 
 #include "Pyramid.h"
+#include "RowBands.h"
 
 #include <opencv2/imgproc.hpp>
 
@@ -106,7 +107,9 @@ cv::Mat DoubledGaborOrientationField(
   if (smoothing > 0.0)
   {
     // Coherence: average neighbouring orientations (doubled angles, so v and -v agree).
-    cv::GaussianBlur(doubled, doubled, cv::Size(), smoothing, smoothing, cv::BORDER_REFLECT101);
+    cv::Mat smoothed;
+    GaussianBlurInRowBands(doubled, smoothed, smoothing, smoothing);
+    return smoothed;
   }
   return doubled;
 }
