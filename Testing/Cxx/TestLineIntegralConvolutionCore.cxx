@@ -9,6 +9,7 @@
 #include <opencv2/core.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -556,6 +557,59 @@ TEST(LICCore, StreamlineReuseRegionEqualsTheWhole)
     }
   }
   EXPECT_EQ(part[0], -1.f) << "pixels outside the region must not be written";
+}
+
+TEST(LICCore, StreamlineReuseSkipsOnlyTheTilesItIsToldNeedNothing)
+{
+  // A checkerboard of 64-pixel tiles refused, in a window whose origin is off the tile
+  // grid: the refused tiles keep the output's values, every other pixel is the whole
+  // LIC's, bit for bit. The per-pixel LIC computes everything.
+  Field f = Circular(200);
+  const LICWindow window{ 200, 200, 37, -5 };
+  // Whether window pixel (x, y) lies in a needed tile (global tile indices, floored).
+  const auto floorDiv = [](int a, int b) { return a >= 0 ? a / b : -((-a + b - 1) / b); };
+  const auto inNeededTile = [&](int x, int y)
+  { return ((floorDiv(x + 37, 64) + floorDiv(y - 5, 64)) & 1) == 0; };
+  for (const LICAlgorithm algorithm : { LICAlgorithm::StreamlineReuse, LICAlgorithm::PerPixel })
+  {
+    LICParameters p;
+    p.Algorithm = algorithm;
+    std::vector<float> whole(200 * 200, -1.f), part(200 * 200, -1.f);
+    ASSERT_TRUE(ComputeLineIntegralConvolution(
+      window, f.V.data(), f.T.data(), p, LICRegion{ 0, 200, 0, 200 }, whole.data()));
+    LICRegion region{ 0, 200, 0, 200 };
+    std::atomic<int> asked{ 0 };
+    region.Needed = [&](int x0, int x1, int y0, int y1)
+    {
+      ++asked;
+      EXPECT_TRUE(x0 >= 0 && x1 <= 200 && y0 >= 0 && y1 <= 200 && x0 < x1 && y0 < y1);
+      return inNeededTile(x0, y0);
+    };
+    ASSERT_TRUE(
+      ComputeLineIntegralConvolution(window, f.V.data(), f.T.data(), p, region, part.data()));
+    int kept = 0;
+    for (int j = 0; j < 200; ++j)
+    {
+      for (int i = 0; i < 200; ++i)
+      {
+        const bool needed = algorithm == LICAlgorithm::PerPixel || inNeededTile(i, j);
+        if (needed)
+        {
+          ASSERT_EQ(part[j * 200 + i], whole[j * 200 + i]) << i << ", " << j;
+        }
+        else
+        {
+          ASSERT_EQ(part[j * 200 + i], -1.f) << i << ", " << j;
+          ++kept;
+        }
+      }
+    }
+    if (algorithm == LICAlgorithm::StreamlineReuse)
+    {
+      EXPECT_GT(kept, 10000) << "about half the tiles are refused";
+      EXPECT_GE(asked.load(), 16);
+    }
+  }
 }
 
 TEST(LICCore, NaNAndZeroVectorsNeverGiveNaN)

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Properties of the pencil stages (Filters/Pencil/Core: the step files, Pyramid), without VTK.
+#include "Drawing.h"
 #include "Pencil.h"
 #include "Pyramid.h"
 #include "RowBands.h"
@@ -278,6 +279,125 @@ TEST(PencilCore, RowBandsGiveTheWholeImagesBits)
   ASSERT_EQ(edges.size(), grey.size());
   EXPECT_EQ(cv::norm(edges, expected, cv::NORM_INF), 0.0);
   EXPECT_GT(cv::countNonZero(expected == 0.f), 1000) << "a photo with edges to compare";
+}
+
+namespace
+{
+/// A photograph's Draw Map and field, as the drawing makes them, at 962 x 642.
+DrawingResult DrawnPhoto(const char* name)
+{
+  cv::Mat bytes = cv::imread(
+    std::string(ACCENTPENCIL_SOURCE_DIR) + "/Data/Photographs/" + name, cv::IMREAD_COLOR);
+  cv::Mat photo;
+  cv::resize(bytes, bytes, cv::Size(962, 642), 0, 0, cv::INTER_AREA);
+  cv::cvtColor(bytes, photo, cv::COLOR_BGR2RGB);
+  photo.convertTo(photo, CV_32FC3, 1.0 / 255);
+  return DrawPencil(photo, cv::Mat(), DrawingParameters());
+}
+} // namespace
+
+TEST(PencilCore, LayerBlocksRecordTheBlendsOwnWeights)
+{
+  // Against the blend's rule pixel by pixel: the boxes are exact, and every layer pixel
+  // a used Draw Map pixel reads is reported used; on a photograph some are not.
+  const DrawingResult drawn = DrawnPhoto("kite.jpg");
+  const cv::Mat& dm = drawn.DrawMap;
+  ASSERT_EQ(dm.size(), cv::Size(962, 642));
+  const int N = 3;
+  const LayerBlocks blocks(dm, N);
+  std::vector<cv::Rect> boxes(N + 1);
+  std::vector<cv::Mat> read(N + 1);
+  for (int n = 0; n <= N; ++n)
+  {
+    read[n] = cv::Mat(LayerSize(dm.size(), N, n), CV_8U, cv::Scalar(0));
+  }
+  for (int j = 0; j < dm.rows; ++j)
+  {
+    for (int i = 0; i < dm.cols; ++i)
+    {
+      const float r = std::min(std::max(dm.at<float>(j, i), 0.f), 1.f) * N;
+      const int lo = std::min(static_cast<int>(r), N - 1);
+      const float a = r - lo;
+      for (const int n : { lo, lo + 1 })
+      {
+        if ((n == lo && a < 1.f) || (n == lo + 1 && a > 0.f))
+        {
+          boxes[n] |= cv::Rect(i, j, 1, 1);
+          // The bilinear taps cv::resize takes for this pixel in layer n.
+          const cv::Size size = read[n].size();
+          const double fx = (i + 0.5) * size.width / dm.cols - 0.5;
+          const double fy = (j + 0.5) * size.height / dm.rows - 0.5;
+          const int x = std::min(std::max(static_cast<int>(std::floor(fx)), 0), size.width - 1);
+          const int y = std::min(std::max(static_cast<int>(std::floor(fy)), 0), size.height - 1);
+          read[n](cv::Rect(x, y, 2, 2) & cv::Rect(cv::Point(), size)) = 1;
+        }
+      }
+    }
+  }
+  int unused = 0;
+  for (int n = 0; n <= N; ++n)
+  {
+    EXPECT_EQ(blocks.Boxes()[n], boxes[n]) << "layer " << n;
+    EXPECT_EQ(LayerUse(dm, N)[n], boxes[n]) << "layer " << n;
+    for (int y = 0; y < read[n].rows; ++y)
+    {
+      for (int x = 0; x < read[n].cols; ++x)
+      {
+        const bool uses = blocks.Uses(n, cv::Rect(x, y, 1, 1), read[n].size(), 0);
+        if (read[n].at<uchar>(y, x))
+        {
+          ASSERT_TRUE(uses) << "layer " << n << " pixel " << x << ", " << y;
+        }
+        unused += uses ? 0 : 1;
+      }
+    }
+  }
+  EXPECT_GT(unused, 962 * 642 / 4) << "a photo's layers are not used everywhere";
+}
+
+TEST(PencilCore, StrokesSkipOnlyTilesNoPixelReads)
+{
+  // The strokes leave out the LIC tiles of a layer that no pixel with weight in that
+  // layer reads; the picture is, bit for bit, the blend of every layer convolved whole.
+  for (const char* name : { "kite.jpg", "astronaut.png" })
+  {
+    const DrawingResult drawn = DrawnPhoto(name);
+    const std::vector<cv::Mat> pyramid =
+      MultiContrastPyramid(Grey(drawn.MultiResolution), MultiResolutionParameters());
+    const StrokeParameters p;
+    std::vector<cv::Mat> noise;
+    const cv::Mat strokes = PencilStrokes(pyramid, drawn.Field, drawn.DrawMap, p, &noise);
+    ASSERT_EQ(noise.size(), pyramid.size());
+    LICParameters lic;
+    lic.KernelHalfLength = p.KernelHalfLength;
+    lic.Algorithm = p.Algorithm;
+    std::vector<cv::Mat> layers;
+    for (const cv::Mat& level : noise)
+    {
+      layers.push_back(
+        ConvolveAlongField(level, ResampleOrientationField(drawn.Field, level.size()), lic));
+    }
+    const cv::Mat whole = BlendLayersByDrawMap(layers, drawn.DrawMap);
+    EXPECT_EQ(cv::norm(strokes, whole, cv::NORM_INF), 0.0) << name;
+    // And tiles were left out: within the full-size layer's box, some are not read.
+    const LayerBlocks blocks(drawn.DrawMap, p.Depth);
+    const cv::Rect box = blocks.Boxes()[p.Depth];
+    int refused = 0;
+    for (int y = box.y / LICReuseTileSize * LICReuseTileSize; y < box.br().y; y += LICReuseTileSize)
+    {
+      for (int x = box.x / LICReuseTileSize * LICReuseTileSize; x < box.br().x;
+           x += LICReuseTileSize)
+      {
+        refused += blocks.Uses(p.Depth,
+                     cv::Rect(x, y, LICReuseTileSize, LICReuseTileSize) &
+                       cv::Rect(cv::Point(), drawn.DrawMap.size()),
+                     drawn.DrawMap.size(), 2)
+          ? 0
+          : 1;
+      }
+    }
+    EXPECT_GT(refused, 5) << name;
+  }
 }
 
 TEST(PencilCore, CompositeMultipliesGraphiteAndPaper)

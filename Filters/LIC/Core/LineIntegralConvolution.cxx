@@ -471,7 +471,8 @@ struct LICPass
         tile.Y1 = std::min(gy + T, win.Height);
         tile.TW = tile.X1 - tile.X0;
         const int th = tile.Y1 - tile.Y0;
-        if (tile.TW <= 0 || th <= 0)
+        if (tile.TW <= 0 || th <= 0 ||
+          (region.Needed && !region.Needed(tile.X0, tile.X1, tile.Y0, tile.Y1)))
         {
           continue;
         }

@@ -139,10 +139,20 @@ struct LICWindow
   int OriginY = 0;
 };
 
+/// Told a StreamlineReuse tile's rectangle [x0, x1) x [y0, y1) (window coordinates,
+/// clipped to the window), false if none of its pixels is needed. Called from several
+/// threads at once.
+using LICTileFilter = std::function<bool(int x0, int x1, int y0, int y1)>;
+
 /// A rectangle [X0, X1) x [Y0, Y1) in window coordinates.
 struct LICRegion
 {
   int X0 = 0, X1 = 0, Y0 = 0, Y1 = 0;
+  /// Optional, for a caller that needs only part of the rectangle (the pencil layers,
+  /// used only where the Draw Map gives them weight). StreamlineReuse skips the tiles it
+  /// refuses, whose pixels keep the output's values; every other tile is computed as
+  /// without it (tiles are independent). The per-pixel LIC computes the whole rectangle.
+  LICTileFilter Needed;
 };
 
 /// Called with the fraction done (0..1) from the calling thread between blocks of

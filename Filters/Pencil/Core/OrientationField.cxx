@@ -167,7 +167,8 @@ cv::Mat ConvolveAlongField(const cv::Mat& texture, const cv::Mat& field, LICPara
 }
 
 std::vector<cv::Mat> ConvolveAlongField(std::vector<cv::Mat> textures, const cv::Mat& field,
-  LICParameters p, cv::Rect region, const LICProgress& progress)
+  LICParameters p, cv::Rect region, const LICProgress& progress,
+  const std::function<bool(const cv::Rect& tile)>& needed)
 {
   const int count = static_cast<int>(textures.size());
   CV_Assert(count >= 1 && count <= LICMaxTextures && field.type() == CV_32FC2);
@@ -202,9 +203,14 @@ std::vector<cv::Mat> ConvolveAlongField(std::vector<cv::Mat> textures, const cv:
   p.VectorMode = LICVectorMode::Orientation; // a Gabor field has no sign
   const cv::Rect all(0, 0, field.cols, field.rows);
   region = region.width < 0 ? all : (region & all);
-  const bool done = ComputeLineIntegralConvolution(LICWindow{ field.cols, field.rows, 0, 0 }, input,
-    p, LICRegion{ region.x, region.x + region.width, region.y, region.y + region.height }, result,
-    progress);
+  LICRegion licRegion{ region.x, region.x + region.width, region.y, region.y + region.height };
+  if (needed)
+  {
+    licRegion.Needed = [&needed](int x0, int x1, int y0, int y1)
+    { return needed(cv::Rect(x0, y0, x1 - x0, y1 - y0)); };
+  }
+  const bool done = ComputeLineIntegralConvolution(
+    LICWindow{ field.cols, field.rows, 0, 0 }, input, p, licRegion, result, progress);
   return done ? out : std::vector<cv::Mat>();
 }
 

@@ -177,67 +177,126 @@ cv::Mat BlendLayersByDrawMap(const std::vector<cv::Mat>& layers, const cv::Mat& 
 
 std::vector<cv::Rect> LayerUse(const cv::Mat& drawMap, int depth)
 {
-  CV_Assert(drawMap.type() == CV_32FC1);
+  return LayerBlocks(drawMap, depth).Boxes();
+}
+
+LayerBlocks::LayerBlocks(const cv::Mat& drawMap, int depth)
+  : DrawMapSize(drawMap.size())
+{
+  CV_Assert(drawMap.type() == CV_32FC1 && depth < 31);
   const int N = std::max(depth, 0);
+  const int B = BlockSize;
+  const int blockRows = (drawMap.rows + B - 1) / B, blockCols = (drawMap.cols + B - 1) / B;
+  this->Bits = cv::Mat(blockRows, blockCols, CV_32S, cv::Scalar(0));
+  // Per band of block rows: the blocks' bits, and per layer the rows and the first and
+  // last column that use it (merged into the boxes under a lock; min and max do not
+  // depend on the order).
   struct Box
   {
     int X0 = INT_MAX, Y0 = INT_MAX, X1 = -1, Y1 = -1;
-    void Add(int x, int y)
-    {
-      X0 = std::min(X0, x);
-      X1 = std::max(X1, x);
-      Y0 = std::min(Y0, y);
-      Y1 = std::max(Y1, y);
-    }
-    void Add(const Box& b)
-    {
-      if (b.X1 >= 0)
-      {
-        Add(b.X0, b.Y0);
-        Add(b.X1, b.Y1);
-      }
-    }
   };
   std::vector<Box> boxes(N + 1);
   std::mutex merging;
-  cv::parallel_for_(cv::Range(0, drawMap.rows),
-    [&](const cv::Range& rows)
+  cv::parallel_for_(cv::Range(0, blockRows),
+    [&](const cv::Range& bands)
     {
       std::vector<Box> local(N + 1);
-      for (int j = rows.start; j < rows.end; ++j)
+      std::vector<int> first(N + 1), last(N + 1);
+      for (int j = bands.start * B; j < std::min(drawMap.rows, bands.end * B); ++j)
       {
+        std::fill(first.begin(), first.end(), -1);
         const float* dm = drawMap.ptr<float>(j);
+        int* blockBits = this->Bits.ptr<int>(j / B);
+        int rowBits = 0;
         for (int i = 0; i < drawMap.cols; ++i)
         {
           int lo = 0;
           float a = 0.f;
           BlendWeights(dm[i], N, lo, a); // the blend's own weights
-          if (a < 1.f)
+          const int bits = (a < 1.f ? 1 << lo : 0) | (a > 0.f ? 2 << lo : 0);
+          blockBits[i / B] |= bits;
+          if (bits != rowBits) // new layers start here (the map is smooth: rarely)
           {
-            local[lo].Add(i, j);
+            for (int n = 0; n <= N; ++n)
+            {
+              if ((bits >> n & 1) && first[n] < 0)
+              {
+                first[n] = i;
+              }
+            }
+            rowBits = bits;
           }
-          if (a > 0.f)
+          for (int b = bits; b; b &= b - 1)
           {
-            local[lo + 1].Add(i, j);
+            last[__builtin_ctz(b)] = i;
+          }
+        }
+        for (int n = 0; n <= N; ++n)
+        {
+          if (first[n] >= 0)
+          {
+            Box& box = local[n];
+            box.X0 = std::min(box.X0, first[n]);
+            box.X1 = std::max(box.X1, last[n]);
+            box.Y0 = std::min(box.Y0, j);
+            box.Y1 = std::max(box.Y1, j);
           }
         }
       }
       std::lock_guard<std::mutex> guard(merging);
       for (int n = 0; n <= N; ++n)
       {
-        boxes[n].Add(local[n]);
+        if (local[n].X1 >= 0)
+        {
+          boxes[n].X0 = std::min(boxes[n].X0, local[n].X0);
+          boxes[n].X1 = std::max(boxes[n].X1, local[n].X1);
+          boxes[n].Y0 = std::min(boxes[n].Y0, local[n].Y0);
+          boxes[n].Y1 = std::max(boxes[n].Y1, local[n].Y1);
+        }
       }
     });
-  std::vector<cv::Rect> used(N + 1);
+  this->Used.resize(N + 1);
   for (int n = 0; n <= N; ++n)
   {
     if (boxes[n].X1 >= 0)
     {
-      used[n] =
+      this->Used[n] =
         cv::Rect(cv::Point(boxes[n].X0, boxes[n].Y0), cv::Point(boxes[n].X1 + 1, boxes[n].Y1 + 1));
     }
   }
-  return used;
+}
+
+bool LayerBlocks::Uses(int n, const cv::Rect& rect, const cv::Size& layerSize, int margin) const
+{
+  if (n < 0 || n >= static_cast<int>(this->Used.size()) || this->Used[n].empty() || rect.empty())
+  {
+    return false;
+  }
+  // Draw Map pixel i reads layer pixels floor((i + 0.5) s - 0.5) and the next (s the
+  // layer's pixels per Draw Map pixel): those reading [x0, x1) lie within one layer
+  // pixel more each way, taken here as two.
+  const double sx = static_cast<double>(this->DrawMapSize.width) / layerSize.width;
+  const double sy = static_cast<double>(this->DrawMapSize.height) / layerSize.height;
+  const int reach = margin + 2;
+  const int x0 = std::max(0, static_cast<int>(std::floor((rect.x - reach) * sx)));
+  const int y0 = std::max(0, static_cast<int>(std::floor((rect.y - reach) * sy)));
+  const int x1 = std::min(
+    this->DrawMapSize.width, static_cast<int>(std::ceil((rect.x + rect.width + reach) * sx)));
+  const int y1 = std::min(
+    this->DrawMapSize.height, static_cast<int>(std::ceil((rect.y + rect.height + reach) * sy)));
+  const int B = BlockSize, bit = 1 << n;
+  for (int by = y0 / B; by <= (y1 - 1) / B && y0 < y1; ++by)
+  {
+    const int* row = this->Bits.ptr<int>(by);
+    for (int bx = x0 / B; bx <= (x1 - 1) / B && x0 < x1; ++bx)
+    {
+      if (row[bx] & bit)
+      {
+        return true;
+      }
+    }
+  }
+  return false;
 }
 
 cv::Rect LayerSupport(

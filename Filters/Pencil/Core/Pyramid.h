@@ -40,6 +40,32 @@ cv::Mat BlendLayersByDrawMap(const std::vector<cv::Mat>& layers, const cv::Mat& 
 std::vector<cv::Rect> LayerUse(const cv::Mat& drawMap, int depth);
 
 /**
+ * The finer record behind LayerUse: which layers each block of BlockSize x BlockSize
+ * Draw Map pixels gives a weight above 0, for a step that can skip the parts of a layer
+ * no pixel uses (the layers are used on half the picture or less, but their boxes
+ * often span most of it).
+ */
+class LayerBlocks
+{
+public:
+  static constexpr int BlockSize = 16;
+  LayerBlocks(const cv::Mat& drawMap, int depth);
+  /// LayerUse(drawMap, depth).
+  const std::vector<cv::Rect>& Boxes() const { return this->Used; }
+  /**
+   * False only if no Draw Map pixel that gives layer n a weight above 0 reads a pixel of
+   * `rect` or one within `margin` of it (in the pixels of layer n, of size `layerSize`;
+   * the blend reads each layer bilinearly). Thread-safe.
+   */
+  bool Uses(int n, const cv::Rect& rect, const cv::Size& layerSize, int margin) const;
+
+private:
+  cv::Size DrawMapSize;
+  cv::Mat Bits; ///< CV_32S, one element per block: bit n set if the block uses layer n
+  std::vector<cv::Rect> Used;
+};
+
+/**
  * A layer's box from LayerUse in the pixels of that layer (of size `layerSize`, for a
  * Draw Map of size `drawMapSize`), grown by `margin` layer pixels and clipped; empty if
  * the layer is not used. Computing a layer only there gives the same blend: its weight

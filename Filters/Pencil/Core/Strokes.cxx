@@ -89,12 +89,16 @@ std::vector<cv::Mat> StrokesOfTones(std::vector<std::vector<cv::Mat>>& pyramids,
     total += static_cast<double>(layer.total());
   }
   std::vector<std::vector<cv::Mat>> layers(tones, std::vector<cv::Mat>(depth + 1));
-  const std::vector<cv::Rect> used = LayerUse(drawMap, depth);
+  const LayerBlocks use(drawMap, depth);
   for (int n = 0; n <= depth; ++n)
   {
-    // Only where the blend uses layer n (the LIC of a region equals that region of the
-    // whole); the rest stays white and carries weight 0.
-    const cv::Rect support = LayerSupport(used[n], drawMap.size(), noise[0][n].size(), 2);
+    // Only where the blend uses layer n: within its box, and there only the LIC tiles
+    // some pixel reads (the LIC of a tile equals that tile of the whole); the rest stays
+    // white and carries weight 0.
+    const cv::Size layerSize = noise[0][n].size();
+    const cv::Rect support = LayerSupport(use.Boxes()[n], drawMap.size(), layerSize, 2);
+    const auto needed = [&use, n, layerSize](const cv::Rect& tile)
+    { return use.Uses(n, tile, layerSize, 2); };
     const double share = static_cast<double>(noise[0][n].total()) / total;
     LICProgress layerProgress;
     if (progress)
@@ -111,7 +115,7 @@ std::vector<cv::Mat> StrokesOfTones(std::vector<std::vector<cv::Mat>>& pyramids,
       }
     }
     std::vector<cv::Mat> convolved =
-      ConvolveAlongField(std::move(textures), layerFields[n], lic, support, layerProgress);
+      ConvolveAlongField(std::move(textures), layerFields[n], lic, support, layerProgress, needed);
     layerFields[n].release();
     if (convolved.empty())
     {
