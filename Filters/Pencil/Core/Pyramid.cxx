@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Pyramid.h"
 
+#include "TargetClones.h"
+
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -84,9 +86,13 @@ void BlendRows(const std::vector<cv::Mat>& layers, const cv::Mat& drawMap,
   std::vector<const float*> top(layers.size()), bottom(layers.size());
   std::vector<float> down(layers.size());
   std::vector<int> lastColumn(layers.size());
+  // A layer of the Draw Map's size is sampled at the pixel itself: its bilinear weights
+  // are 0, so the sample is the pixel's value, read at once (the same bits).
+  std::vector<char> sameSize(layers.size());
   for (size_t n = 0; n < layers.size(); ++n)
   {
     lastColumn[n] = layers[n].cols - 1;
+    sameSize[n] = layers[n].size() == drawMap.size();
   }
   for (int j = range.start; j < range.end; ++j)
   {
@@ -119,6 +125,15 @@ void BlendRows(const std::vector<cv::Mat>& layers, const cv::Mat& drawMap,
         const float weight = k == 0 ? 1.f - a : a;
         if (weight == 0.f || (k == 1 && hi == lo))
         {
+          continue;
+        }
+        if (sameSize[n])
+        {
+          const float* r0 = top[n] + i * C;
+          for (int c = 0; c < C; ++c)
+          {
+            oi[c] += weight * r0[c];
+          }
           continue;
         }
         const LinearTap x = columns[n][i];
@@ -180,10 +195,32 @@ std::vector<cv::Rect> LayerUse(const cv::Mat& drawMap, int depth)
   return LayerBlocks(drawMap, depth).Boxes();
 }
 
+namespace
+{
+/// Bit n of bits[i] set if Draw Map pixel i gives layer n a weight above 0: BlendWeights
+/// written out without references or branches, so that it vectorises (with
+/// -fno-trapping-math, see CMakeLists.txt; the comparisons give the same results).
+ACCENTPENCIL_AVX2_CLONE
+void LayerBitsRow(const float* dm, int width, int N, int* bits)
+{
+  const int top = N > 1 ? N - 1 : 0;
+  const float layers = static_cast<float>(N);
+  for (int i = 0; i < width; ++i)
+  {
+    const float v = dm[i];
+    const float r = (v < 0.f ? 0.f : (1.f < v ? 1.f : v)) * layers;
+    const int whole = static_cast<int>(r);
+    const int lo = top < whole ? top : whole;
+    const float a = r - static_cast<float>(lo);
+    bits[i] = ((a < 1.f ? 1 : 0) | (a > 0.f ? 2 : 0)) << lo;
+  }
+}
+} // namespace
+
 LayerBlocks::LayerBlocks(const cv::Mat& drawMap, int depth)
   : DrawMapSize(drawMap.size())
 {
-  CV_Assert(drawMap.type() == CV_32FC1 && depth < 31);
+  CV_Assert(drawMap.type() == CV_32FC1 && depth < 30);
   const int N = std::max(depth, 0);
   const int B = BlockSize;
   const int blockRows = (drawMap.rows + B - 1) / B, blockCols = (drawMap.cols + B - 1) / B;
@@ -201,46 +238,53 @@ LayerBlocks::LayerBlocks(const cv::Mat& drawMap, int depth)
     [&](const cv::Range& bands)
     {
       std::vector<Box> local(N + 1);
-      std::vector<int> first(N + 1), last(N + 1);
+      std::vector<int> bits(drawMap.cols), rowBlocks(blockCols);
       for (int j = bands.start * B; j < std::min(drawMap.rows, bands.end * B); ++j)
       {
-        std::fill(first.begin(), first.end(), -1);
-        const float* dm = drawMap.ptr<float>(j);
+        LayerBitsRow(drawMap.ptr<float>(j), drawMap.cols, N, bits.data());
         int* blockBits = this->Bits.ptr<int>(j / B);
         int rowBits = 0;
-        for (int i = 0; i < drawMap.cols; ++i)
+        for (int b = 0; b < blockCols; ++b)
         {
-          int lo = 0;
-          float a = 0.f;
-          BlendWeights(dm[i], N, lo, a); // the blend's own weights
-          const int bits = (a < 1.f ? 1 << lo : 0) | (a > 0.f ? 2 << lo : 0);
-          blockBits[i / B] |= bits;
-          if (bits != rowBits) // new layers start here (the map is smooth: rarely)
+          int any = 0;
+          for (int i = b * B; i < std::min(drawMap.cols, (b + 1) * B); ++i)
           {
-            for (int n = 0; n <= N; ++n)
-            {
-              if ((bits >> n & 1) && first[n] < 0)
-              {
-                first[n] = i;
-              }
-            }
-            rowBits = bits;
+            any |= bits[i];
           }
-          for (int b = bits; b; b &= b - 1)
-          {
-            last[__builtin_ctz(b)] = i;
-          }
+          rowBlocks[b] = any;
+          blockBits[b] |= any;
+          rowBits |= any;
         }
+        // A layer's first and last pixel in the row: in its first and last block.
         for (int n = 0; n <= N; ++n)
         {
-          if (first[n] >= 0)
+          if (!(rowBits >> n & 1))
           {
-            Box& box = local[n];
-            box.X0 = std::min(box.X0, first[n]);
-            box.X1 = std::max(box.X1, last[n]);
-            box.Y0 = std::min(box.Y0, j);
-            box.Y1 = std::max(box.Y1, j);
+            continue;
           }
+          int b0 = 0, b1 = blockCols - 1;
+          while (!(rowBlocks[b0] >> n & 1))
+          {
+            ++b0;
+          }
+          while (!(rowBlocks[b1] >> n & 1))
+          {
+            --b1;
+          }
+          int first = b0 * B, last = std::min(drawMap.cols, (b1 + 1) * B) - 1;
+          while (!(bits[first] >> n & 1))
+          {
+            ++first;
+          }
+          while (!(bits[last] >> n & 1))
+          {
+            --last;
+          }
+          Box& box = local[n];
+          box.X0 = std::min(box.X0, first);
+          box.X1 = std::max(box.X1, last);
+          box.Y0 = std::min(box.Y0, j);
+          box.Y1 = std::max(box.Y1, j);
         }
       }
       std::lock_guard<std::mutex> guard(merging);
