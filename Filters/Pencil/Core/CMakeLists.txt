@@ -23,6 +23,9 @@ target_link_libraries(AccentPencilCore PUBLIC AccentPencil::LICCore ${OpenCV_LIB
 target_compile_features(AccentPencilCore PUBLIC cxx_std_17)
 set_source_files_properties(Attention.cxx PROPERTIES COMPILE_DEFINITIONS
   "ACCENTPENCIL_OPENCV_DATA_DIR=\"${ACCENTPENCIL_OPENCV_DATA_DIR_DEFAULT}\"")
-# The blend's per-pixel loops vectorise only if float comparisons may not trap (no value
-# changes: traps are never enabled).
-set_source_files_properties(Pyramid.cxx PROPERTIES COMPILE_OPTIONS "-fno-trapping-math")
+# Per-pixel loops with float comparisons (clamps, thresholds, the blend's weights)
+# vectorise only if the comparisons may not trap. No value changes: traps are never
+# enabled, and nothing is reassociated or contracted.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(AccentPencilCore PRIVATE -fno-trapping-math)
+endif()

@@ -4,6 +4,7 @@
 #include "Noise.h"
 #include "OrientationField.h"
 #include "Pyramid.h"
+#include "TargetClones.h"
 
 #include <opencv2/imgproc.hpp>
 
@@ -15,6 +16,21 @@ namespace accentpencil
 {
 namespace core
 {
+
+namespace
+{
+/// One row of NoisePyramid's level n: four 64-bit hashes a pixel, which compilers
+/// vectorise only with AVX-512DQ's 64-bit multiply (hence the clone).
+ACCENTPENCIL_X86_64_V4_CLONE
+void NoiseRow(const float* pi, float* np, int width, float ratio, std::uint64_t seed, int j, int n)
+{
+  for (int i = 0; i < width; ++i)
+  {
+    const float T = WhiteNoise(seed, i, j, n);
+    np[i] = 1.f + ratio * (pi[i] - 1.f) < T ? 0.f : 1.f;
+  }
+}
+} // namespace
 
 std::vector<cv::Mat> NoisePyramid(const std::vector<cv::Mat>& pyramid, std::uint64_t seed)
 {
@@ -30,13 +46,7 @@ std::vector<cv::Mat> NoisePyramid(const std::vector<cv::Mat>& pyramid, std::uint
       {
         for (int j = rows.start; j < rows.end; ++j)
         {
-          const float* pi = PI.ptr<float>(j);
-          float* np = noise[n].ptr<float>(j);
-          for (int i = 0; i < PI.cols; ++i)
-          {
-            const float T = WhiteNoise(seed, i, j, n);
-            np[i] = 1.f + ratio * (pi[i] - 1.f) < T ? 0.f : 1.f;
-          }
+          NoiseRow(PI.ptr<float>(j), noise[n].ptr<float>(j), PI.cols, ratio, seed, j, n);
         }
       });
   }
