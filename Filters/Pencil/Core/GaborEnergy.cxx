@@ -106,9 +106,52 @@ using Unaligned8 = float __attribute__((vector_size(32), aligned(1), may_alias))
 #define ACCENTPENCIL_AT8(p) (*reinterpret_cast<Unaligned8*>(p))
 #define ACCENTPENCIL_AT8_CONST(p) (*reinterpret_cast<const Unaligned8*>(p))
 
+/// Outputs [i, i + 8 V) of FilterRow for as long as they fit, V vectors of eight at once;
+/// returns where it stopped. Every output's sum is taken in tap order, as in the scalar
+/// loop, so any V gives the same bits.
+template <int V, bool Odd>
+__attribute__((always_inline)) inline int FilterBlocks(float* __restrict even,
+  float* __restrict odd, const float* const* rows, const float* we, const float* wo, int taps,
+  int n, int i)
+{
+  for (; i + 8 * V <= n; i += 8 * V)
+  {
+    Float8 e[V], o[V];
+    for (int v = 0; v < V; ++v)
+    {
+      e[v] = ACCENTPENCIL_AT8_CONST(even + i + 8 * v);
+      o[v] = Odd ? ACCENTPENCIL_AT8_CONST(odd + i + 8 * v) : Float8{};
+    }
+    for (int t = 0; t < taps; ++t)
+    {
+      const float* row = rows[t] + i;
+      for (int v = 0; v < V; ++v)
+      {
+        const Float8 sample = ACCENTPENCIL_AT8_CONST(row + 8 * v);
+        e[v] += we[t] * sample;
+        if (Odd)
+        {
+          o[v] += wo[t] * sample;
+        }
+      }
+    }
+    for (int v = 0; v < V; ++v)
+    {
+      ACCENTPENCIL_AT8(even + i + 8 * v) = e[v];
+      if (Odd)
+      {
+        ACCENTPENCIL_AT8(odd + i + 8 * v) = o[v];
+      }
+    }
+  }
+  return i;
+}
+
 /// even[i] += sum over taps t of we[t] rows[t][i] (and odd[i] with wo, if given), the
-/// taps added in order. Sixteen outputs stay in registers while every tap is added, so
-/// a multiply-add costs one load, not two loads and a store.
+/// taps added in order. The outputs stay in registers while every tap is added, so a
+/// multiply-add costs one load, not two loads and a store; eight vectors of sums in
+/// flight (64 outputs, or 32 with the odd ones) hide the adds' latency, which two
+/// vectors left exposed.
 ACCENTPENCIL_AVX2_CLONE
 void FilterRow(float* __restrict even, float* __restrict odd, const float* const* rows,
   const float* we, const float* wo, int taps, int n)
@@ -116,38 +159,13 @@ void FilterRow(float* __restrict even, float* __restrict odd, const float* const
   int i = 0;
   if (odd)
   {
-    for (; i + 16 <= n; i += 16)
-    {
-      Float8 e0 = ACCENTPENCIL_AT8_CONST(even + i), e1 = ACCENTPENCIL_AT8_CONST(even + i + 8);
-      Float8 o0 = ACCENTPENCIL_AT8_CONST(odd + i), o1 = ACCENTPENCIL_AT8_CONST(odd + i + 8);
-      for (int t = 0; t < taps; ++t)
-      {
-        const Float8 s0 = ACCENTPENCIL_AT8_CONST(rows[t] + i),
-                     s1 = ACCENTPENCIL_AT8_CONST(rows[t] + i + 8);
-        e0 += we[t] * s0;
-        e1 += we[t] * s1;
-        o0 += wo[t] * s0;
-        o1 += wo[t] * s1;
-      }
-      ACCENTPENCIL_AT8(even + i) = e0;
-      ACCENTPENCIL_AT8(even + i + 8) = e1;
-      ACCENTPENCIL_AT8(odd + i) = o0;
-      ACCENTPENCIL_AT8(odd + i + 8) = o1;
-    }
+    i = FilterBlocks<4, true>(even, odd, rows, we, wo, taps, n, i);
+    i = FilterBlocks<1, true>(even, odd, rows, we, wo, taps, n, i);
   }
   else
   {
-    for (; i + 16 <= n; i += 16)
-    {
-      Float8 e0 = ACCENTPENCIL_AT8_CONST(even + i), e1 = ACCENTPENCIL_AT8_CONST(even + i + 8);
-      for (int t = 0; t < taps; ++t)
-      {
-        e0 += we[t] * ACCENTPENCIL_AT8_CONST(rows[t] + i);
-        e1 += we[t] * ACCENTPENCIL_AT8_CONST(rows[t] + i + 8);
-      }
-      ACCENTPENCIL_AT8(even + i) = e0;
-      ACCENTPENCIL_AT8(even + i + 8) = e1;
-    }
+    i = FilterBlocks<8, false>(even, odd, rows, we, wo, taps, n, i);
+    i = FilterBlocks<1, false>(even, odd, rows, we, wo, taps, n, i);
   }
   for (; i < n; ++i)
   {
