@@ -56,7 +56,7 @@ cv::Mat ComputeDrawMap(const cv::Mat& saliency, const DrawMapParameters& p)
 
 std::vector<double> MapQuantiles(const cv::Mat& map, const std::vector<double>& shares)
 {
-  CV_Assert(map.type() == CV_32FC1);
+  CV_Assert(map.empty() || map.type() == CV_32FC1);
   constexpr int bins = 4096;
   // One histogram for every share, counted in row bands side by side and merged (integer
   // counts: the same whatever the split).

@@ -245,7 +245,8 @@ SaliencyResult ComputeSaliency(const cv::Mat& photo, const SaliencyParameters& p
   result.UsedColor = image.channels() == 3 && p.ColorWeight > 0.0;
   const std::array<cv::Mat, 4> colors =
     result.UsedColor ? ColorChannels(image, intensity) : std::array<cv::Mat, 4>();
-  // The five pyramids side by side (pyrDown is one thread's work below ~1 Mpixel).
+  // The five pyramids side by side, one task each (OpenCV runs nested parallel loops on
+  // one thread).
   std::array<std::vector<cv::Mat>, 5> pyramids;
   const int pyramidCount = result.UsedColor ? 5 : 1;
   cv::parallel_for_(cv::Range(0, pyramidCount),
