@@ -61,11 +61,14 @@ std::vector<LinearTap> LinearTaps(int src, int dst)
 }
 
 /// The blend's rule for one Draw Map value: layers lo (weight 1 - a) and lo + 1 (a).
+/// Written with plain values and conditional expressions (no std::min or std::max,
+/// which return references), so that loops calling it vectorise (LayerBitsRow).
 inline void BlendWeights(float dm, int N, int& lo, float& a)
 {
-  const float r = std::min(std::max(dm, 0.f), 1.f) * N;
-  lo = std::min(static_cast<int>(r), std::max(N - 1, 0));
-  a = r - lo;
+  const float r = (dm < 0.f ? 0.f : (1.f < dm ? 1.f : dm)) * static_cast<float>(N);
+  const int whole = static_cast<int>(r), top = N > 1 ? N - 1 : 0;
+  lo = top < whole ? top : whole;
+  a = r - static_cast<float>(lo);
 }
 
 } // namespace
@@ -197,21 +200,16 @@ std::vector<cv::Rect> LayerUse(const cv::Mat& drawMap, int depth)
 
 namespace
 {
-/// Bit n of bits[i] set if Draw Map pixel i gives layer n a weight above 0: BlendWeights
-/// written out without references or branches, so that it vectorises (with
-/// -fno-trapping-math, see CMakeLists.txt; the comparisons give the same results).
+/// Bit n of bits[i] set if Draw Map pixel i gives layer n a weight above 0, by the
+/// blend's own weights; vectorised (with -fno-trapping-math, see CMakeLists.txt).
 ACCENTPENCIL_AVX2_CLONE
 void LayerBitsRow(const float* dm, int width, int N, int* bits)
 {
-  const int top = N > 1 ? N - 1 : 0;
-  const float layers = static_cast<float>(N);
   for (int i = 0; i < width; ++i)
   {
-    const float v = dm[i];
-    const float r = (v < 0.f ? 0.f : (1.f < v ? 1.f : v)) * layers;
-    const int whole = static_cast<int>(r);
-    const int lo = top < whole ? top : whole;
-    const float a = r - static_cast<float>(lo);
+    int lo = 0;
+    float a = 0.f;
+    BlendWeights(dm[i], N, lo, a);
     bits[i] = ((a < 1.f ? 1 : 0) | (a > 0.f ? 2 : 0)) << lo;
   }
 }
