@@ -7,8 +7,8 @@
  * field defined on a 2D vtkImageData (in the XY, XZ or YZ plane) and adds the result
  * as a float point-data array (default name "LIC") to a copy of the input's arrays.
  * It needs no OpenGL context (unlike vtkImageDataLIC2D) and runs on all cores; on
- * x86-64 CPUs with AVX-512 or AVX2 it traces 32 half-streamlines at a time with vector
- * gathers (picked at run time, see GetTracerName(); other CPUs run a portable tracer
+ * x86-64 CPUs with AVX-512 or AVX2 it traces 32 half-streamlines at a time in vector
+ * registers (picked at run time, see GetTracerName(); other CPUs run a portable tracer
  * that gives the same bits).
  *
  * Inputs:

@@ -294,27 +294,35 @@ struct LICPass
             }
           }
           tracer.Trace(f);
-          for (int l = 0; l < n; ++l)
+          // The lanes started together, so sample k of every lane is in one ring row
+          // (LICTraceBatch::ForEachSample): the pixels are summed side by side, a row at a
+          // time, each in ForEachSample's order (forward half, then backward).
+          const int first = tracer.Batch.First[0];
+          const int* steps = tracer.Batch.Steps;
+          for (int p = 0; p < planes; ++p)
           {
-            for (int p = 0; p < planes; ++p)
+            float* s = sum[p];
+            float* ws = wsum[p];
+            const float* tex = tracer.Batch.Tex + p * ringPlane;
+            for (const int half : { 0, Half })
             {
-              // Summed in registers (in memory, each addition waited for the last store).
-              float s = sum[p][l], ws = wsum[p][l];
-              const float* tex = tracer.Batch.Tex + p * ringPlane;
-              for (const int lane : { l, l + Half })
+              for (int k = 1, row = first; k <= L; ++k, row = row + 1 == L ? 0 : row + 1)
               {
-                tracer.Batch.ForEachSample(lane,
-                  [&](int k, int r)
-                  {
-                    const float t = tex[r];
-                    if (f.TextureFinite || std::isfinite(t))
-                    {
-                      s += w[k] * t;
-                      ws += w[k];
-                    }
-                  });
+                const float* samples = tex + row * Lanes + half;
+                const float wk = w[k];
+                for (int l = 0; l < Half; ++l)
+                {
+                  const float t = samples[l];
+                  const bool use = k <= steps[half + l] && (f.TextureFinite || std::isfinite(t));
+                  s[l] = use ? s[l] + wk * t : s[l];
+                  ws[l] = use ? ws[l] + wk : ws[l];
+                }
               }
-              out[p][static_cast<std::int64_t>(j) * f.W + i0 + l] = ws > 0.f ? s / ws : 0.f;
+            }
+            for (int l = 0; l < n; ++l)
+            {
+              out[p][static_cast<std::int64_t>(j) * f.W + i0 + l] =
+                ws[l] > 0.f ? s[l] / ws[l] : 0.f;
             }
           }
         }
@@ -1077,7 +1085,7 @@ struct TracerChoice
 /// The tracer LICTracer::Fastest stands for: ACCENTPENCIL_LIC_TRACER (portable, avx2,
 /// avx512) if set and available, else the fastest of those available in a calibration of
 /// a few milliseconds. Which wins depends on the micro-architecture more than on the
-/// instruction set (AVX-512 gathers are fast on some CPUs, slow on others), and all give
+/// instruction set (wide vectors pay off on some CPUs and not on others), and all give
 /// the same bits, so the choice never changes a picture.
 TracerChoice ChooseTracer()
 {

@@ -71,8 +71,8 @@ enum class LICTracer
 {
   Fastest = 0,  ///< the fastest this CPU and build have: AVX-512, else AVX2, else Portable
   Portable = 1, ///< plain C++, lanes stepped in turn; any CPU, any boundary
-  AVX2 = 2,     ///< 4 x 8 lanes with AVX2 gathers, stepped phase by phase
-  AVX512 = 3    ///< 2 x 16 lanes with AVX-512F/DQ gathers and masks, phase by phase
+  AVX2 = 2,     ///< 4 x 8 lanes with AVX2, stepped phase by phase
+  AVX512 = 3    ///< 2 x 16 lanes with AVX-512F/DQ and masks, phase by phase
 };
 
 enum class LICAlgorithm

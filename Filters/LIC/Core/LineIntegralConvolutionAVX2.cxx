@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The AVX2 batch tracer of LineIntegralConvolution: the 32 half-streamlines of a batch as
-// four groups of eight lanes, every lookup a gather of float pairs (a vector, two texels
-// of a row). As in the AVX-512 tracer, each phase of a step runs for all four groups
+// four groups of eight lanes. A lookup loads each lane's cell rows (four floats of a
+// vector row, two texels of a texture row) and transposes them in registers: no gathers,
+// which cost several cycles per element on many CPUs. As in the AVX-512 tracer, each phase of a step runs for all four groups
 // before the next, so that their chains of dependent lookups are in flight together
 // (measurements: Documentation/Performance.md).
 // Only this file is compiled with -mavx2 (and, like the portable tracer, with
@@ -100,7 +101,7 @@ inline __m256i WrapIndex(__m256i i, __m256 n, __m256 inverse)
 }
 
 /// FieldStepper::Locate for the lanes in `valid`; the other lanes get the window's
-/// first cell, so that every gather stays inside the buffers.
+/// first cell, so that every load stays inside the buffers.
 template <LICBoundary Bound>
 inline Cell8 Locate(const Window8& w, __m256 x, __m256 y, __m256 valid)
 {
@@ -133,39 +134,45 @@ inline __m256 Lerp(__m256 a, __m256 b, __m256 t)
   return _mm256_add_ps(a, _mm256_mul_ps(t, _mm256_sub_ps(b, a)));
 }
 
-/// The indices of a cell split for pair gathers: lanes (0, 1, 4, 5) and (2, 3, 6, 7), so
-/// that one shuffle of the two gathered halves puts the lanes back in order.
-struct PairIndex
+/// Four floats per lane, `quad(l)` for lane l, transposed: `out[k]` holds float k of
+/// every lane. Loads and in-register shuffles, no gather: on many x86-64 CPUs a gather
+/// costs several cycles per element.
+template <typename Quad>
+inline void TransposeQuads(const Quad& quad, __m256 (&out)[4])
 {
-  explicit PairIndex(__m256i id)
+  __m256 r[4];
+  for (int q = 0; q < 4; ++q)
   {
-    const __m256i p = _mm256_permutevar8x32_epi32(id, _mm256_setr_epi32(0, 1, 4, 5, 2, 3, 6, 7));
-    A = _mm256_castsi256_si128(p);
-    B = _mm256_extracti128_si256(p, 1);
+    // 128-bit half k of r[q] is lane 4k + q.
+    r[q] = _mm256_insertf128_ps(_mm256_castps128_ps256(quad(q)), quad(q + 4), 1);
   }
-  __m128i A, B;
-};
-
-/// Two neighbouring floats per lane, (base[s * id], base[s * id + 1]) with s = Scale / 4,
-/// as one 64-bit gather per four lanes: half the loads of two float gathers.
-template <int Scale>
-inline void GatherPair(const float* base, const PairIndex& ix, __m256& first, __m256& second)
-{
-  const double* p = reinterpret_cast<const double*>(base);
-  const __m256 a = _mm256_castpd_ps(_mm256_i32gather_pd(p, ix.A, Scale));
-  const __m256 b = _mm256_castpd_ps(_mm256_i32gather_pd(p, ix.B, Scale));
-  first = _mm256_shuffle_ps(a, b, _MM_SHUFFLE(2, 0, 2, 0));
-  second = _mm256_shuffle_ps(a, b, _MM_SHUFFLE(3, 1, 3, 1));
+  const __m256d t0 = _mm256_castps_pd(_mm256_unpacklo_ps(r[0], r[1]));
+  const __m256d t1 = _mm256_castps_pd(_mm256_unpackhi_ps(r[0], r[1]));
+  const __m256d t2 = _mm256_castps_pd(_mm256_unpacklo_ps(r[2], r[3]));
+  const __m256d t3 = _mm256_castps_pd(_mm256_unpackhi_ps(r[2], r[3]));
+  out[0] = _mm256_castpd_ps(_mm256_unpacklo_pd(t0, t2));
+  out[1] = _mm256_castpd_ps(_mm256_unpackhi_pd(t0, t2));
+  out[2] = _mm256_castpd_ps(_mm256_unpacklo_pd(t1, t3));
+  out[3] = _mm256_castpd_ps(_mm256_unpackhi_pd(t1, t3));
 }
 
 /// FieldStepper::Texture.
 inline __m256 Texture(const Window8& w, const Cell8& c, int k)
 {
   const float* T = w.T + k * w.PlaneStride;
-  const PairIndex ix(c.Id);
-  __m256 t00, t10, t01, t11;
-  GatherPair<4>(T, ix, t00, t10);
-  GatherPair<4>(T + w.Stride, ix, t01, t11);
+  alignas(32) int id[8];
+  _mm256_store_si256(reinterpret_cast<__m256i*>(id), c.Id);
+  // Per lane (t00 t10 t01 t11): two texels of each of the cell's rows.
+  __m256 t[4];
+  TransposeQuads(
+    [&](int l)
+    {
+      const float* p = T + id[l];
+      return _mm_loadh_pi(_mm_castpd_ps(_mm_load_sd(reinterpret_cast<const double*>(p))),
+        reinterpret_cast<const __m64*>(p + w.Stride));
+    },
+    t);
+  const __m256 t00 = t[0], t10 = t[1], t01 = t[2], t11 = t[3];
   __m256 a = Lerp(t00, t10, c.Fx), b = Lerp(t01, t11, c.Fx);
   if (w.TextureFinite)
   {
@@ -184,15 +191,14 @@ template <LICVectorMode Mode>
 inline __m256 Direction(
   const Window8& w, const Cell8& c, __m256 sign, __m256 rx, __m256 ry, __m256& dx, __m256& dy)
 {
-  // Interleaved (vx, vy): a corner is one 64-bit pair, at 8 bytes per cell index.
-  const PairIndex ix(c.Id);
-  const float* r0 = w.V;
-  const float* r1 = w.V + w.RowFloats;
-  __m256 x00, y00, x10, y10, x01, y01, x11, y11;
-  GatherPair<8>(r0, ix, x00, y00);
-  GatherPair<8>(r0 + 2, ix, x10, y10);
-  GatherPair<8>(r1, ix, x01, y01);
-  GatherPair<8>(r1 + 2, ix, x11, y11);
+  // Interleaved (vx, vy): each row of the cell is four floats, (x0 y0 x1 y1).
+  alignas(32) int id[8];
+  _mm256_store_si256(reinterpret_cast<__m256i*>(id), c.Id);
+  __m256 r0[4], r1[4];
+  TransposeQuads([&](int l) { return _mm_loadu_ps(w.V + 2 * id[l]); }, r0);
+  TransposeQuads([&](int l) { return _mm_loadu_ps(w.V + 2 * id[l] + w.RowFloats); }, r1);
+  __m256 x00 = r0[0], y00 = r0[1], x10 = r0[2], y10 = r0[3];
+  __m256 x01 = r1[0], y01 = r1[1], x11 = r1[2], y11 = r1[3];
   if (Mode == LICVectorMode::Orientation)
   {
     const __m256 signBit = _mm256_set1_ps(-0.f);

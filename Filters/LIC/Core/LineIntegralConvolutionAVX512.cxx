@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The AVX-512 batch tracer of LineIntegralConvolution: the 32 half-streamlines of a batch
 // in two groups of 16-float vectors. A step is a chain of dependent lookups (position,
-// gathers, interpolation, square root and division, midpoint, gathers again), and one
+// loads, interpolation, square root and division, midpoint, loads again), and one
 // group's step nearly fills the out-of-order window, so each phase of a step (the first
 // direction, each further lookup, the move and the samples) runs for both groups before
 // the next: the two chains are then in flight together. Masks stand in for blends; floor
-// and conversion are one rounding-mode conversion.
+// and conversion are one rounding-mode conversion. A lookup loads each lane's cell rows and
+// transposes them in registers (TransposeQuads) rather than gathering: a gather costs
+// several cycles per element on many x86-64 CPUs (an 8-element one about 37 on Skylake).
 // Only this file is compiled with -mavx512f -mavx512dq (and, like the portable tracer,
 // with -ffp-contract=off), and the library picks it at run time. Each float operation is
 // the one TraceLICBatchPortable does, in the same order (no FMA; IEEE sqrt and division),
@@ -140,28 +142,48 @@ inline __m512 Lerp(__m512 a, __m512 b, __m512 t)
   return _mm512_add_ps(a, _mm512_mul_ps(t, _mm512_sub_ps(b, a)));
 }
 
-/// Two neighbouring floats per lane, (base[s * id], base[s * id + 1]) with s = Scale / 4,
-/// as one 64-bit gather per eight lanes, split into the first and second of each pair.
-template <int Scale>
-inline void GatherPair(const float* base, __m512i id, __m512& first, __m512& second)
+/// Four floats per lane, `quad(l)` for lane l, transposed: `out[k]` holds float k of
+/// every lane. Loads and in-register shuffles, no gather: on many x86-64 CPUs a gather
+/// costs several cycles per element.
+template <typename Quad>
+inline void TransposeQuads(const Quad& quad, __m512 (&out)[4])
 {
-  const double* p = reinterpret_cast<const double*>(base);
-  const __m512 a = _mm512_castpd_ps(_mm512_i32gather_pd(_mm512_castsi512_si256(id), p, Scale));
-  const __m512 b =
-    _mm512_castpd_ps(_mm512_i32gather_pd(_mm512_extracti64x4_epi64(id, 1), p, Scale));
-  const __m512i even = _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30);
-  const __m512i odd = _mm512_setr_epi32(1, 3, 5, 7, 9, 11, 13, 15, 17, 19, 21, 23, 25, 27, 29, 31);
-  first = _mm512_permutex2var_ps(a, even, b);
-  second = _mm512_permutex2var_ps(a, odd, b);
+  __m512 r[4];
+  for (int q = 0; q < 4; ++q)
+  {
+    // 128-bit block k of r[q] is lane 4k + q.
+    __m512 z = _mm512_castps128_ps512(quad(q));
+    z = _mm512_insertf32x4(z, quad(q + 4), 1);
+    z = _mm512_insertf32x4(z, quad(q + 8), 2);
+    r[q] = _mm512_insertf32x4(z, quad(q + 12), 3);
+  }
+  const __m512d t0 = _mm512_castps_pd(_mm512_unpacklo_ps(r[0], r[1]));
+  const __m512d t1 = _mm512_castps_pd(_mm512_unpackhi_ps(r[0], r[1]));
+  const __m512d t2 = _mm512_castps_pd(_mm512_unpacklo_ps(r[2], r[3]));
+  const __m512d t3 = _mm512_castps_pd(_mm512_unpackhi_ps(r[2], r[3]));
+  out[0] = _mm512_castpd_ps(_mm512_unpacklo_pd(t0, t2));
+  out[1] = _mm512_castpd_ps(_mm512_unpackhi_pd(t0, t2));
+  out[2] = _mm512_castpd_ps(_mm512_unpacklo_pd(t1, t3));
+  out[3] = _mm512_castpd_ps(_mm512_unpackhi_pd(t1, t3));
 }
 
 /// FieldStepper::Texture.
 inline __m512 Texture(const Window16& w, const Cell16& c, int k)
 {
   const float* T = w.T + k * w.PlaneStride;
-  __m512 t00, t10, t01, t11;
-  GatherPair<4>(T, c.Id, t00, t10);
-  GatherPair<4>(T + w.Stride, c.Id, t01, t11);
+  alignas(64) int id[16];
+  _mm512_store_si512(id, c.Id);
+  // Per lane (t00 t10 t01 t11): two texels of each of the cell's rows.
+  __m512 t[4];
+  TransposeQuads(
+    [&](int l)
+    {
+      const float* p = T + id[l];
+      return _mm_loadh_pi(_mm_castpd_ps(_mm_load_sd(reinterpret_cast<const double*>(p))),
+        reinterpret_cast<const __m64*>(p + w.Stride));
+    },
+    t);
+  const __m512 t00 = t[0], t10 = t[1], t01 = t[2], t11 = t[3];
   __m512 a = Lerp(t00, t10, c.Fx), b = Lerp(t01, t11, c.Fx);
   if (w.TextureFinite)
   {
@@ -180,14 +202,14 @@ template <LICVectorMode Mode>
 inline __mmask16 Direction(
   const Window16& w, const Cell16& c, __m512 sign, __m512 rx, __m512 ry, __m512& dx, __m512& dy)
 {
-  // Interleaved (vx, vy): a corner is one 64-bit pair, at 8 bytes per cell index.
-  const float* r0 = w.V;
-  const float* r1 = w.V + w.RowFloats;
-  __m512 x00, y00, x10, y10, x01, y01, x11, y11;
-  GatherPair<8>(r0, c.Id, x00, y00);
-  GatherPair<8>(r0 + 2, c.Id, x10, y10);
-  GatherPair<8>(r1, c.Id, x01, y01);
-  GatherPair<8>(r1 + 2, c.Id, x11, y11);
+  // Interleaved (vx, vy): each row of the cell is four floats, (x0 y0 x1 y1).
+  alignas(64) int id[16];
+  _mm512_store_si512(id, c.Id);
+  __m512 r0[4], r1[4];
+  TransposeQuads([&](int l) { return _mm_loadu_ps(w.V + 2 * id[l]); }, r0);
+  TransposeQuads([&](int l) { return _mm_loadu_ps(w.V + 2 * id[l] + w.RowFloats); }, r1);
+  __m512 x00 = r0[0], y00 = r0[1], x10 = r0[2], y10 = r0[3];
+  __m512 x01 = r1[0], y01 = r1[1], x11 = r1[2], y11 = r1[3];
   if (Mode == LICVectorMode::Orientation)
   {
     const __m512 signBit = _mm512_set1_ps(-0.f);

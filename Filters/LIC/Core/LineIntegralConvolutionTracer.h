@@ -5,7 +5,7 @@
  *
  * Not installed. A streamline is a chain of dependent lookups, so one at a time the CPU
  * mostly waits; the LIC passes therefore hand the tracer batches of independent
- * half-streamlines (LICTraceBatch), traced with AVX-512 or AVX2 gathers where the CPU
+ * half-streamlines (LICTraceBatch), traced with AVX-512 or AVX2 vectors where the CPU
  * has them (TraceLICBatchAVX512, TraceLICBatchAVX2 in LineIntegralConvolutionAVX512.cxx,
  * LineIntegralConvolutionAVX2.cxx) and lane by lane in turn otherwise
  * (TraceLICBatchPortable), with the same float operations in the same order, so all
