@@ -181,6 +181,69 @@ inline int SelectIndex(bool condition, int a, int b)
   return b ^ ((a ^ b) & mask);
 }
 
+/// Adds to s[l] and ws[l], for each of N lanes l whose samples start at ring column
+/// `ring + l`, its samples k = 1..steps[l] weighted by w[k] and those weights (finite
+/// samples only, unless `finite` says all are), in the order of k. The lanes must have
+/// started in one ring row, `first`, so that sample k of every lane is in ring row
+/// (first + k - 1) % maxSteps (LICTraceBatch::ForEachSample): the lanes are summed side by
+/// side, a row at a time, with the float operations of one lane summed alone.
+template <int N>
+void AddRingSamples(const float* ring, int rowStride, int first, int maxSteps, const float* w,
+  const int* steps, bool finite, float* s, float* ws)
+{
+#if defined(__SSE2__)
+  static_assert(N % 4 == 0, "groups of four lanes");
+  __m128 sv[N / 4], wsv[N / 4];
+  for (int q = 0; q < N / 4; ++q)
+  {
+    sv[q] = _mm_loadu_ps(s + 4 * q);
+    wsv[q] = _mm_loadu_ps(ws + 4 * q);
+  }
+  const __m128i absMask = _mm_set1_epi32(0x7FFFFFFF), infinity = _mm_set1_epi32(0x7F800000);
+  for (int k = 1, row = first; k <= maxSteps; ++k, row = row + 1 == maxSteps ? 0 : row + 1)
+  {
+    const float* samples = ring + static_cast<std::int64_t>(row) * rowStride;
+    const __m128 wk = _mm_set1_ps(w[k]);
+    const __m128i before = _mm_set1_epi32(k - 1);
+    for (int q = 0; q < N / 4; ++q)
+    {
+      const __m128 t = _mm_loadu_ps(samples + 4 * q);
+      __m128i use =
+        _mm_cmpgt_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(steps + 4 * q)), before);
+      if (!finite)
+      {
+        // Finite: the magnitude's bits are below infinity's.
+        use = _mm_and_si128(
+          use, _mm_cmplt_epi32(_mm_and_si128(_mm_castps_si128(t), absMask), infinity));
+      }
+      const __m128 m = _mm_castsi128_ps(use);
+      sv[q] =
+        _mm_or_ps(_mm_and_ps(m, _mm_add_ps(sv[q], _mm_mul_ps(wk, t))), _mm_andnot_ps(m, sv[q]));
+      wsv[q] = _mm_or_ps(_mm_and_ps(m, _mm_add_ps(wsv[q], wk)), _mm_andnot_ps(m, wsv[q]));
+    }
+  }
+  for (int q = 0; q < N / 4; ++q)
+  {
+    _mm_storeu_ps(s + 4 * q, sv[q]);
+    _mm_storeu_ps(ws + 4 * q, wsv[q]);
+  }
+#else
+  for (int k = 1, row = first; k <= maxSteps; ++k, row = row + 1 == maxSteps ? 0 : row + 1)
+  {
+    const float* samples = ring + static_cast<std::int64_t>(row) * rowStride;
+    for (int l = 0; l < N; ++l)
+    {
+      const float t = samples[l];
+      if (k <= steps[l] && (finite || std::isfinite(t)))
+      {
+        s[l] += w[k] * t;
+        ws[l] += w[k];
+      }
+    }
+  }
+#endif
+}
+
 /// The caller's side of a LICTraceBatch: its ring buffers, and the tracer it runs.
 template <LICVectorMode Mode, LICBoundary Bound, LICIntegrator Integrator>
 struct BatchTracer
@@ -294,30 +357,18 @@ struct LICPass
             }
           }
           tracer.Trace(f);
-          // The lanes started together, so sample k of every lane is in one ring row
-          // (LICTraceBatch::ForEachSample): the pixels are summed side by side, a row at a
-          // time, each in ForEachSample's order (forward half, then backward).
+          // The lanes started together (see AddRingSamples); each pixel sums its forward
+          // half, then its backward one.
           const int first = tracer.Batch.First[0];
-          const int* steps = tracer.Batch.Steps;
           for (int p = 0; p < planes; ++p)
           {
+            const float* tex = tracer.Batch.Tex + p * ringPlane;
             float* s = sum[p];
             float* ws = wsum[p];
-            const float* tex = tracer.Batch.Tex + p * ringPlane;
             for (const int half : { 0, Half })
             {
-              for (int k = 1, row = first; k <= L; ++k, row = row + 1 == L ? 0 : row + 1)
-              {
-                const float* samples = tex + row * Lanes + half;
-                const float wk = w[k];
-                for (int l = 0; l < Half; ++l)
-                {
-                  const float t = samples[l];
-                  const bool use = k <= steps[half + l] && (f.TextureFinite || std::isfinite(t));
-                  s[l] = use ? s[l] + wk * t : s[l];
-                  ws[l] = use ? ws[l] + wk : ws[l];
-                }
-              }
+              AddRingSamples<Half>(tex + half, Lanes, first, L, w.data(), tracer.Batch.Steps + half,
+                f.TextureFinite, s, ws);
             }
             for (int l = 0; l < n; ++l)
             {
