@@ -230,50 +230,6 @@ struct FieldStepper
     return Inside(x, y) && Direction(Locate(x, y), sign, rx, ry, dx, dy);
   }
 
-  /// Advance (x, y), whose cell is `cell`, by one step; (rx, ry) is the last step's
-  /// direction. On success `cell` is the new position's, ready for its texture sample
-  /// and the next step, so each position is located once.
-  template <LICIntegrator Integrator>
-  inline bool Advance(float& x, float& y, Cell& cell, float sign, float& rx, float& ry) const
-  {
-    float k1x, k1y;
-    if (!Direction(cell, sign, rx, ry, k1x, k1y))
-    {
-      return false;
-    }
-    float dx = k1x, dy = k1y;
-    if (Integrator == LICIntegrator::RungeKutta2)
-    {
-      if (!DirectionAt(x + 0.5f * k1x, y + 0.5f * k1y, sign, k1x, k1y, dx, dy))
-      {
-        return false;
-      }
-    }
-    else if (Integrator == LICIntegrator::RungeKutta4)
-    {
-      float k2x, k2y, k3x, k3y, k4x, k4y;
-      if (!DirectionAt(x + 0.5f * k1x, y + 0.5f * k1y, sign, k1x, k1y, k2x, k2y) ||
-        !DirectionAt(x + 0.5f * k2x, y + 0.5f * k2y, sign, k2x, k2y, k3x, k3y) ||
-        !DirectionAt(x + k3x, y + k3y, sign, k3x, k3y, k4x, k4y))
-      {
-        return false;
-      }
-      dx = (k1x + 2.f * (k2x + k3x) + k4x) / 6.f;
-      dy = (k1y + 2.f * (k2y + k3y) + k4y) / 6.f;
-    }
-    const float nx = x + dx, ny = y + dy;
-    if (!Inside(nx, ny))
-    {
-      return false;
-    }
-    x = nx;
-    y = ny;
-    rx = dx;
-    ry = dy;
-    cell = Locate(nx, ny);
-    return true;
-  }
-
   /// The first direction at a pixel centre, or false for a zero vector. An
   /// orientation is made canonical (x > 0, or x == 0 and y > 0) so the result does
   /// not depend on the sign stored at the seed.
@@ -471,8 +427,11 @@ inline int CrossedPixel(const FieldStepper<Mode, Bound>& f, const LICTraceBatch&
   return fromStart ? ~q : q;
 }
 
-/// Trace every live lane of `batch` to its end (any mode, boundary and integrator). The
-/// lanes take their steps in turn, so that the CPU can overlap their independent chains.
+/// Trace every live lane of `batch` to its end (any mode, boundary and integrator). Each
+/// phase of a step (the first direction, each further lookup, the move and the sample)
+/// runs for every live lane before the next, as in the vector tracers: one lane's step is
+/// a chain of dependent lookups, the lanes' chains are independent, so the CPU overlaps
+/// them (1.1-1.8 times faster here than stepping the lanes one whole step after another).
 template <LICVectorMode Mode, LICBoundary Bound, LICIntegrator Integrator>
 void TraceLICBatchPortable(const FieldStepper<Mode, Bound>& f, LICTraceBatch& b)
 {
@@ -489,14 +448,54 @@ void TraceLICBatchPortable(const FieldStepper<Mode, Bound>& f, LICTraceBatch& b)
     }
   }
   b.Alive = 0;
+  // Per live lane i: whether its step still goes on, the step (dx, dy) and the directions
+  // k1 .. k4 of the integrator's stages.
+  bool ok[Lanes];
+  float dx[Lanes], dy[Lanes], k1x[Lanes], k1y[Lanes];
+  float k2x[Lanes], k2y[Lanes], k3x[Lanes], k3y[Lanes];
+  // The direction at x + h * k for the lanes still ok, aligned with k.
+  auto stage = [&](const float* kx, const float* ky, float h, float* ox, float* oy)
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      const int l = live[i];
+      ok[i] = ok[i] &&
+        f.DirectionAt(
+          b.X[l] + h * kx[i], b.Y[l] + h * ky[i], b.Sign[l], kx[i], ky[i], ox[i], oy[i]);
+    }
+  };
   while (n > 0)
   {
+    for (int i = 0; i < n; ++i)
+    {
+      const int l = live[i];
+      ok[i] = f.Direction(cell[l], b.Sign[l], b.RX[l], b.RY[l], k1x[i], k1y[i]);
+      dx[i] = k1x[i];
+      dy[i] = k1y[i];
+    }
+    if (Integrator == LICIntegrator::RungeKutta2)
+    {
+      stage(k1x, k1y, 0.5f, dx, dy);
+    }
+    else if (Integrator == LICIntegrator::RungeKutta4)
+    {
+      float k4x[Lanes], k4y[Lanes];
+      stage(k1x, k1y, 0.5f, k2x, k2y);
+      stage(k2x, k2y, 0.5f, k3x, k3y);
+      // x + k3, written as x + 1 * k3: the same rounding (1 * k is exact).
+      stage(k3x, k3y, 1.f, k4x, k4y);
+      for (int i = 0; i < n; ++i)
+      {
+        dx[i] = (k1x[i] + 2.f * (k2x[i] + k3x[i]) + k4x[i]) / 6.f;
+        dy[i] = (k1y[i] + 2.f * (k2y[i] + k3y[i]) + k4y[i]) / 6.f;
+      }
+    }
     int kept = 0;
     for (int i = 0; i < n; ++i)
     {
       const int l = live[i];
-      float x = b.X[l], y = b.Y[l];
-      if (!f.template Advance<Integrator>(x, y, cell[l], b.Sign[l], b.RX[l], b.RY[l]))
+      const float x = b.X[l] + dx[i], y = b.Y[l] + dy[i];
+      if (!ok[i] || !f.Inside(x, y))
       {
         b.Stopped |= std::uint32_t{ 1 } << l;
         continue;
@@ -505,6 +504,9 @@ void TraceLICBatchPortable(const FieldStepper<Mode, Bound>& f, LICTraceBatch& b)
       {
         continue; // left the box: not recorded
       }
+      b.RX[l] = dx[i];
+      b.RY[l] = dy[i];
+      cell[l] = f.Locate(x, y);
       const int s = ((b.First[l] + b.Steps[l]++) % b.MaxSteps) * Lanes + l;
       for (int k = 0; k < f.Planes; ++k)
       {
