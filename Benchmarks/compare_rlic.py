@@ -26,9 +26,9 @@ on two threads and on one, Euler reuse on two, and the exact per-pixel LIC with 
 with Euler on two), so each ratio compares runs a fraction of a second apart. It prints the median ratio, how many pairs reach 4x, the ratio of the
 best runs, and ours two threads / one thread: near 2 when the host gives this process
 both cores, near 1 when another guest is using one. `--csv FILE` appends every pair's
-times to FILE (one row per pair, with the time of the run and the code that ran: the
-last commit that changed the library's sources, which build/ is assumed to be built
-from), so that runs spread over hours can be pooled: `--summarize FILE...` prints, over
+times to FILE (one row per pair, with the time of the run, the tracer
+(ACCENTPENCIL_LIC_TRACER forces one) and the code that ran: the last commit that
+changed the library's sources, which build/ is assumed to be built from), so that runs spread over hours can be pooled: `--summarize FILE...` prints, over
 all their pairs, the median ratio rlic / ours per configuration with a bootstrap 95 %
 interval (resampling runs), the throughput ratio (rlic's total time over ours), the share
 of pairs at 4x or more, and the range of the runs' medians; then the same for RK2 on two
@@ -136,7 +136,7 @@ def pairs(count, width, height, kernel, csv_path=None):
           + (f", their RK2 2 th ratio median {statistics.median(both):4.2f}x" if both else ""))
     if csv_path:
         fields = ["run", "size", "kernel", "pair", "rlic_ms"] + [
-            name.replace(" ", "_") + "_ms" for name in NAMES] + ["code"]
+            name.replace(" ", "_") + "_ms" for name in NAMES] + ["code", "tracer"]
         if os.path.exists(csv_path):  # go on in the file's own columns
             with open(csv_path, newline="") as f:
                 fields = next(csv.reader(f))
@@ -149,6 +149,7 @@ def pairs(count, width, height, kernel, csv_path=None):
             for i in range(count):
                 out.writerow({"run": stamp, "size": f"{width}x{height}", "kernel": kernel,
                               "pair": i, "rlic_ms": f"{times['rlic'][i]:.3f}", "code": code,
+                              "tracer": vtkLineIntegralConvolution.GetTracerName(),
                               **{name.replace(" ", "_") + "_ms": f"{times[name][i]:.3f}"
                                  for name in NAMES}})
 
@@ -217,15 +218,17 @@ def summarize(paths):
         one = {run: [float(row["RK2_1_th_ms"]) for row in pairs_of[run]] for run in runs}
         best = min(min(times) for times in one.values())
         slow = {run for run in runs if np.median(one[run]) >= 2 * best}
-        print(f"  RK2 2 th by code and host state (slow: the run's median RK2 1 th took "
-              f">= 2x the best, {best:.1f} ms):")
-        code_of = {run: pairs_of[run][0].get("code") or "unknown" for run in runs}
+        print(f"  RK2 2 th by code (and tracer, where recorded) and host state (slow: the "
+              f"run's median RK2 1 th took >= 2x the best, {best:.1f} ms):")
+        code_of = {run: (pairs_of[run][0].get("code") or "unknown")
+                   + (" " + pairs_of[run][0]["tracer"] if pairs_of[run][0].get("tracer") else "")
+                   for run in runs}
         for code in dict.fromkeys(code_of[run] for run in runs):  # in order of first run
             mine = [run for run in runs if code_of[run] == code]
             for state, group in (("all", mine), ("slow host", [r for r in mine if r in slow]),
                                  ("other", [r for r in mine if r not in slow])):
                 line = pooled(pairs_of, group, "RK2_2_th_ms", rng) if group else "no run"
-                print(f"    {code:12s} {state:9s} {len(group):3d} runs: {line}")
+                print(f"    {code:20s} {state:9s} {len(group):3d} runs: {line}")
 
 
 def row(what, width, height, kernel, timing, ratio=None):

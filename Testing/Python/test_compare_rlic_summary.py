@@ -3,7 +3,7 @@
 The speed verdict in the README rests on these pooled figures, so they are checked on
 made-up pairs whose answers are known: per-pair ratios rlic / ours, their median, the
 throughput ratio (total time over total time), the runs at 4x, one summary per image size
-and kernel, and the split of RK2 on two threads by code and host state. Needs neither
+and kernel, and the split of RK2 on two threads by code (and tracer) and host state. Needs neither
 rlic nor the built package.
 """
 import csv
@@ -102,6 +102,14 @@ class SummaryTest(unittest.TestCase):
         self.assertAlmostEqual(figures(text, "RK2 2 th")[0], 4.0, places=2)
         self.assertEqual(figures(summarize([row[:-1] for row in rows]), "unknown all")[5],
                          (2, 3))
+
+    def test_tracer_splits_a_code(self):
+        # One code, run A with the AVX2 tracer at 2x, run B with AVX-512 at 5x: two groups.
+        rows = [["A", "962x642", 21, i, 100, 50, 50, 25, "abc", "AVX2"] for i in range(3)]
+        rows += [["B", "962x642", 21, i, 100, 20, 50, 25, "abc", "AVX-512"] for i in range(3)]
+        text = summarize(rows, HEADER + ["code", "tracer"])
+        self.assertAlmostEqual(figures(text, "abc AVX2 all")[0], 2.0, places=2)
+        self.assertAlmostEqual(figures(text, "abc AVX-512 all")[0], 5.0, places=2)
 
 
 if __name__ == "__main__":
