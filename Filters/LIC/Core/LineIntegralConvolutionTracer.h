@@ -449,10 +449,11 @@ void TraceLICBatchPortable(const FieldStepper<Mode, Bound>& f, LICTraceBatch& b)
   }
   b.Alive = 0;
   // Per live lane i: whether its step still goes on, the step (dx, dy) and the directions
-  // k1 .. k4 of the integrator's stages.
-  bool ok[Lanes];
-  float dx[Lanes], dy[Lanes], k1x[Lanes], k1y[Lanes];
-  float k2x[Lanes], k2y[Lanes], k3x[Lanes], k3y[Lanes];
+  // k1 .. k4 of the integrator's stages (a failed lookup leaves its output as it was).
+  bool ok[Lanes] = {};
+  float dx[Lanes] = {}, dy[Lanes] = {}, k1x[Lanes] = {}, k1y[Lanes] = {};
+  float k2x[Lanes] = {}, k2y[Lanes] = {}, k3x[Lanes] = {}, k3y[Lanes] = {};
+  float k4x[Lanes] = {}, k4y[Lanes] = {};
   // The direction at x + h * k for the lanes still ok, aligned with k.
   auto stage = [&](const float* kx, const float* ky, float h, float* ox, float* oy)
   {
@@ -479,7 +480,6 @@ void TraceLICBatchPortable(const FieldStepper<Mode, Bound>& f, LICTraceBatch& b)
     }
     else if (Integrator == LICIntegrator::RungeKutta4)
     {
-      float k4x[Lanes], k4y[Lanes];
       stage(k1x, k1y, 0.5f, k2x, k2y);
       stage(k2x, k2y, 0.5f, k3x, k3y);
       // x + k3, written as x + 1 * k3: the same rounding (1 * k is exact).
