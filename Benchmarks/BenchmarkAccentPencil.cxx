@@ -94,6 +94,31 @@ Timing MedianMilliseconds(int repeat, const F& run)
   return Timing{ times[times.size() / 2], times.front() };
 }
 
+/// Milliseconds of `a` and of `b` run in turn, `pairs` times, and per pair the ratio
+/// a / b: the median and range of those ratios. The host's speed drifts by tens of percent
+/// within minutes, so runs a fraction of a second apart compare better than medians of
+/// runs taken minutes apart.
+template <typename A, typename B>
+void PairedRatio(int pairs, const A& a, const B& b, double& median, double& low, double& high)
+{
+  auto milliseconds = [](const auto& run)
+  {
+    const auto t0 = std::chrono::steady_clock::now();
+    run();
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  };
+  std::vector<double> ratios;
+  for (int r = 0; r < pairs; ++r)
+  {
+    const double ta = milliseconds(a);
+    ratios.push_back(ta / milliseconds(b));
+  }
+  std::sort(ratios.begin(), ratios.end());
+  median = ratios[ratios.size() / 2];
+  low = ratios.front();
+  high = ratios.back();
+}
+
 void Row(const char* stage, int w, int h, const std::string& setting, int threads, const Timing& t)
 {
   std::printf("%-34s %5dx%-5d %-34s %2d  %9.1f ms  %8.2f Mpixel/s  (best %.1f ms)\n", stage, w, h,
@@ -275,6 +300,18 @@ void BenchmarkDrawing(int width, int height, int repeat, int threads, int licAlg
               "grey drawing %.2f\n",
     "", width, height, alone.Median / sketch.Median, whole.Median / sketch.Median,
     whole.Median / total.Median, colored.Median / alone.Median);
+  double median = 0, low = 0, high = 0;
+  PairedRatio(
+    repeat,
+    [&]
+    {
+      drawing->Modified();
+      drawing->Update();
+    },
+    [&] { cv::pencilSketch(bgr, grey, colour); }, median, low, high);
+  std::printf("%-34s %5dx%-5d paired (the two in turn, %d pairs): drawing alone / pencilSketch "
+              "median %.2f (%.2f-%.2f)\n",
+    "", width, height, repeat, median, low, high);
   std::printf(
     "%-34s %5dx%-5d peak resident memory so far: %.0f MB\n", "", width, height, PeakMegabytes());
 }
