@@ -7,7 +7,8 @@
 // the next: the two chains are then in flight together. Masks stand in for blends; floor
 // and conversion are one rounding-mode conversion. A lookup loads each lane's cell rows and
 // transposes them in registers (TransposeQuads) rather than gathering: a gather costs
-// several cycles per element on many x86-64 CPUs (an 8-element one about 37 on Skylake).
+// several cycles per element on many x86-64 CPUs (an 8-element one about 37 cycles on
+// the Skylake host this was measured on).
 // Only this file is compiled with -mavx512f -mavx512dq (and, like the portable tracer,
 // with -ffp-contract=off), and the library picks it at run time. Each float operation is
 // the one TraceLICBatchPortable does, in the same order (no FMA; IEEE sqrt and division),
