@@ -2,15 +2,14 @@
 // The AVX2 batch tracer of LineIntegralConvolution: the 32 half-streamlines of a batch as
 // four groups of eight lanes. A lookup loads each lane's cell rows (four floats of a
 // vector row, two texels of a texture row) and transposes them in registers: no gathers,
-// which cost several cycles per element on many CPUs. As in the AVX-512 tracer, each phase of a step runs for all four groups
-// before the next, so that their chains of dependent lookups are in flight together
-// (measurements: Documentation/Performance.md).
-// Only this file is compiled with -mavx2 (and, like the portable tracer, with
-// -ffp-contract=off), and the library picks it at run time, so it still runs on any
-// x86-64. Each float operation is the one TraceLICBatchPortable does, in the same order
-// (no FMA; IEEE sqrt and division), so the two tracers give the same bits: tested.
-// Nothing inline from the shared header is called here: an -mavx2 copy of it could be
-// the one the linker keeps for the portable code.
+// which cost several cycles per element on many CPUs. As in the AVX-512 tracer, each phase of a
+// step runs for all four groups before the next, so that their chains of dependent lookups are in
+// flight together (measurements: Documentation/Performance.md). Only this file is compiled with
+// -mavx2 (and, like the portable tracer, with -ffp-contract=off), and the library picks it at run
+// time, so it still runs on any x86-64. Each float operation is the one TraceLICBatchPortable does,
+// in the same order (no FMA; IEEE sqrt and division), so the two tracers give the same bits:
+// tested. Nothing inline from the shared header is called here: an -mavx2 copy of it could be the
+// one the linker keeps for the portable code.
 #include "LineIntegralConvolutionTracer.h"
 
 #include <immintrin.h>
@@ -162,13 +161,14 @@ inline __m256 Texture(const Window8& w, const Cell8& c, int k)
   const float* T = w.T + k * w.PlaneStride;
   alignas(32) int id[8];
   _mm256_store_si256(reinterpret_cast<__m256i*>(id), c.Id);
-  // Per lane (t00 t10 t01 t11): two texels of each of the cell's rows.
+  // Per lane (t00 t10 t01 t11): two texels of each of the cell's rows. A pair starts at
+  // any float, so it is read as 64 unaligned bits (_mm_load_sd would read a double).
   __m256 t[4];
   TransposeQuads(
     [&](int l)
     {
       const float* p = T + id[l];
-      return _mm_loadh_pi(_mm_castpd_ps(_mm_load_sd(reinterpret_cast<const double*>(p))),
+      return _mm_loadh_pi(_mm_castsi128_ps(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(p))),
         reinterpret_cast<const __m64*>(p + w.Stride));
     },
     t);

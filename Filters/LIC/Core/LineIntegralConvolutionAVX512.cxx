@@ -174,13 +174,14 @@ inline __m512 Texture(const Window16& w, const Cell16& c, int k)
   const float* T = w.T + k * w.PlaneStride;
   alignas(64) int id[16];
   _mm512_store_si512(id, c.Id);
-  // Per lane (t00 t10 t01 t11): two texels of each of the cell's rows.
+  // Per lane (t00 t10 t01 t11): two texels of each of the cell's rows. A pair starts at
+  // any float, so it is read as 64 unaligned bits (_mm_load_sd would read a double).
   __m512 t[4];
   TransposeQuads(
     [&](int l)
     {
       const float* p = T + id[l];
-      return _mm_loadh_pi(_mm_castpd_ps(_mm_load_sd(reinterpret_cast<const double*>(p))),
+      return _mm_loadh_pi(_mm_castsi128_ps(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(p))),
         reinterpret_cast<const __m64*>(p + w.Stride));
     },
     t);
