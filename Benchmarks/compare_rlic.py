@@ -28,7 +28,8 @@ best runs, and ours two threads / one thread: near 2 when the host gives this pr
 both cores, near 1 when another guest is using one. `--csv FILE` appends every pair's
 times to FILE (one row per pair, with the time of the run, the tracer
 (ACCENTPENCIL_LIC_TRACER forces one) and the code that ran: the last commit that
-changed the library's sources, which build/ is assumed to be built from), so that runs spread over hours can be pooled: `--summarize FILE...` prints, over
+changed the library's sources, which build/ is assumed to be built from), so that runs
+spread over hours can be pooled: `--summarize FILE...` prints, over
 all their pairs, the median ratio rlic / ours per configuration with a bootstrap 95 %
 interval (resampling runs), the throughput ratio (rlic's total time over ours), the share
 of pairs at 4x or more, and the range of the runs' medians; then the same for RK2 on two

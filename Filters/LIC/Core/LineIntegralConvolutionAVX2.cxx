@@ -1,15 +1,17 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The AVX2 batch tracer of LineIntegralConvolution: the 32 half-streamlines of a batch as
 // four groups of eight lanes. A lookup loads each lane's cell rows (four floats of a
-// vector row, two texels of a texture row) and transposes them in registers: no gathers,
-// which cost several cycles per element on many CPUs. As in the AVX-512 tracer, each phase of a
-// step runs for all four groups before the next, so that their chains of dependent lookups are in
-// flight together (measurements: Documentation/Performance.md). Only this file is compiled with
-// -mavx2 (and, like the portable tracer, with -ffp-contract=off), and the library picks it at run
-// time, so it still runs on any x86-64. Each float operation is the one TraceLICBatchPortable does,
-// in the same order (no FMA; IEEE sqrt and division), so the two tracers give the same bits:
-// tested. Nothing inline from the shared header is called here: an -mavx2 copy of it could be the
-// one the linker keeps for the portable code.
+// vector row, two texels of a texture row) and transposes them in registers: no
+// gathers, which cost several cycles per element on many CPUs. As in the AVX-512
+// tracer, each phase of a step runs for all four groups before the next, so that their
+// chains of dependent lookups are in flight together (measurements:
+// Documentation/Performance.md).
+// Only this file is compiled with -mavx2 (and, like the portable tracer, with
+// -ffp-contract=off), and the library picks it at run time, so it still runs on any
+// x86-64. Each float operation is the one TraceLICBatchPortable does, in the same order
+// (no FMA; IEEE sqrt and division), so the two tracers give the same bits: tested.
+// Nothing inline from the shared header is called here: an -mavx2 copy of it could be
+// the one the linker keeps for the portable code.
 #include "LineIntegralConvolutionTracer.h"
 
 #include <immintrin.h>
