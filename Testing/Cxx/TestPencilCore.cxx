@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Properties of the pencil stages (Filters/Pencil/Core: the step files, Pyramid), without VTK.
 #include "Drawing.h"
+#include "Noise.h"
 #include "Pencil.h"
 #include "Pyramid.h"
 #include "RowBands.h"
@@ -177,6 +178,51 @@ TEST(PencilCore, NoiseDensityFollowsTheDitheringRule)
   const std::vector<cv::Mat> again = NoisePyramid(pyramid, 7), other = NoisePyramid(pyramid, 8);
   EXPECT_EQ(cv::norm(noise[3], again[3], cv::NORM_L1), 0.0);
   EXPECT_GT(cv::norm(noise[3], other[3], cv::NORM_L1), 1000.0);
+}
+
+TEST(PencilCore, NoiseThresholdRoundsAsPlainFloatArithmetic)
+{
+  // The dithering threshold 1 + ratio (PI - 1) < T must round each operation, on every
+  // CPU: a clone built with FMA that fused it (AVX-512 hosts) would dot other pixels
+  // than the rest. Each pixel's tone is picked so that the fused and the unfused result
+  // fall on either side of its T.
+  const int N = 3, size = 64;
+  const std::uint64_t seed = 11;
+  std::vector<cv::Mat> pyramid, expected;
+  int split = 0;
+  for (int n = 0; n <= N; ++n)
+  {
+    const float ratio = static_cast<float>(n) / N;
+    cv::Mat PI(size, size, CV_32F, cv::Scalar(1.0)), dots(size, size, CV_32F);
+    for (int j = 0; j < size; ++j)
+      for (int i = 0; i < size; ++i)
+      {
+        const float T = WhiteNoise(seed, i, j, n);
+        float pi = ratio > 0.f ? 1.f + (T - 1.f) / ratio : 0.5f;
+        for (int step = 0; step < 64 && ratio > 0.f; ++step)
+        {
+          const float candidate = std::nextafter(pi, step % 2 ? 2.f : -1.f);
+          const volatile float product = ratio * (candidate - 1.f);
+          const bool plain = 1.f + product < T;
+          const bool fused = std::fma(ratio, candidate - 1.f, 1.f) < T;
+          pi = plain != fused ? candidate : pi;
+          if (plain != fused)
+            break;
+        }
+        PI.at<float>(j, i) = std::min(1.f, std::max(0.f, pi));
+        const volatile float product = ratio * (PI.at<float>(j, i) - 1.f);
+        dots.at<float>(j, i) = 1.f + product < T ? 0.f : 1.f;
+        split += (1.f + product < T) != (std::fma(ratio, PI.at<float>(j, i) - 1.f, 1.f) < T);
+      }
+    pyramid.push_back(PI);
+    expected.push_back(dots);
+  }
+  ASSERT_GT(split, 100) << "the test needs pixels where fusing changes the dot";
+  const std::vector<cv::Mat> noise = NoisePyramid(pyramid, seed);
+  for (int n = 0; n <= N; ++n)
+  {
+    EXPECT_EQ(cv::countNonZero(noise[n] != expected[n]), 0) << "layer " << n;
+  }
 }
 
 TEST(PencilCore, TonesDrawnTogetherAreEachTheStrokesDrawnAlone)

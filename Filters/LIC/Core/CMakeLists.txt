@@ -17,6 +17,8 @@ target_compile_features(AccentPencilLICCore PUBLIC cxx_std_17)
 # sqrt either (its argument is never negative): no call and test around each square root.
 include(CheckCXXCompilerFlag)
 set(accentpencil_fp_options "-ffp-contract=off;-fno-math-errno")
+# The same for the rest of the core: its x86-64-v4 clones (TargetClones.h) have FMA.
+target_compile_options(AccentPencilLICCore PRIVATE "$<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>")
 set_source_files_properties(LineIntegralConvolution.cxx PROPERTIES COMPILE_OPTIONS
   "$<$<CXX_COMPILER_ID:GNU,Clang>:${accentpencil_fp_options}>")
 if (CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")

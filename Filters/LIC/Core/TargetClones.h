@@ -8,8 +8,11 @@
  * - ACCENTPENCIL_X86_64_V4_CLONE: for loops that compilers vectorise well only with
  *   AVX-512 (64-bit multiplies, masked if-conversion).
  * - ACCENTPENCIL_AVX2_CLONE: for plain float loops, eight lanes instead of four. AVX2
- *   without FMA, so that no multiply-add is contracted.
- * The clones do the same arithmetic, so they give the same bits.
+ *   without FMA.
+ * The clones do the same arithmetic, so they give the same bits: both cores are built
+ * with -ffp-contract=off, because the x86-64-v4 clone has FMA and would otherwise fuse
+ * multiply-adds that the default clone rounds twice
+ * (PencilCore.NoiseThresholdRoundsAsPlainFloatArithmetic).
  */
 #ifndef accentpencil_core_TargetClones_h
 #define accentpencil_core_TargetClones_h

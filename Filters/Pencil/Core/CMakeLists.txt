@@ -25,7 +25,9 @@ set_source_files_properties(Attention.cxx PROPERTIES COMPILE_DEFINITIONS
   "ACCENTPENCIL_OPENCV_DATA_DIR=\"${ACCENTPENCIL_OPENCV_DATA_DIR_DEFAULT}\"")
 # Per-pixel loops with float comparisons (clamps, thresholds, the blend's weights)
 # vectorise only if the comparisons may not trap. No value changes: traps are never
-# enabled, and nothing is reassociated or contracted.
+# enabled, and nothing is reassociated. Nothing is contracted either: the x86-64-v4
+# clones (TargetClones.h) have FMA, and a multiply-add fused in one clone only would
+# give AVX-512 hosts other bits than the rest (the stroke noise's threshold did).
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  target_compile_options(AccentPencilCore PRIVATE -fno-trapping-math)
+  target_compile_options(AccentPencilCore PRIVATE -fno-trapping-math -ffp-contract=off)
 endif()
