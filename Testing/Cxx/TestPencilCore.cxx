@@ -111,11 +111,11 @@ TEST(PencilCore, MultiResolutionImageIsLayerNAtDrawMapOneAndLayerZeroAtZero)
 TEST(PencilCore, BlendSamplesEachLayerAsCvResizeWould)
 {
   // The blend interpolates the layers in place; it must equal up-sampling each one with
-  // cv::resize (bilinear) and mixing them, for odd sizes and two channels too.
+  // cv::resize (bilinear) and mixing them, for odd sizes and two and three channels too.
   cv::RNG rng(7);
   for (const cv::Size size : { cv::Size(97, 61), cv::Size(64, 48) })
   {
-    for (int channels : { 1, 2 })
+    for (int channels : { 1, 2, 3 })
     {
       std::vector<cv::Mat> layers;
       for (int n = 0; n <= 3; ++n)

@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
+#include <array>
 #include <climits>
 #include <cmath>
 #include <mutex>
@@ -75,86 +76,176 @@ inline void BlendWeights(float dm, int N, int& lo, float& a)
 
 namespace
 {
-/// Rows [range) of BlendLayersByDrawMap; `Channels` 0 means `channels` (the common
-/// counts are compiled apart, so that their inner loops have no loop over channels).
-template <int Channels>
-void BlendRows(const std::vector<cv::Mat>& layers, const cv::Mat& drawMap,
-  const std::vector<std::vector<LinearTap>>& columns,
-  const std::vector<std::vector<LinearTap>>& rows, int channels, const cv::Range& range,
-  cv::Mat& out)
+// The blend a row at a time, in loops that vectorise (with -fno-trapping-math, see
+// CMakeLists.txt): the Draw Map's weights, then one layer after another, lowest
+// first, added where its weight is not 0. Each pixel thus takes the same operations in
+// the same order as the rule of one pixel (0 + (1 - a) lower + a upper, a zero weight
+// skipped), so the bits are that rule's.
+
+/// The blend's rule (BlendWeights) for a row of the Draw Map; the lowest and the highest
+/// lower layer of the row.
+ACCENTPENCIL_AVX2_CLONE
+void BlendWeightsRow(
+  const float* dm, int width, int N, int* lo, float* a, int& lowest, int& highest)
 {
-  const int C = Channels > 0 ? Channels : channels;
-  const int N = static_cast<int>(layers.size()) - 1;
-  // Per layer, the two source rows of the output row and their weight.
-  std::vector<const float*> top(layers.size()), bottom(layers.size());
-  std::vector<float> down(layers.size());
-  std::vector<int> lastColumn(layers.size());
-  // A layer of the Draw Map's size is sampled at the pixel itself: its bilinear weights
-  // are 0, so the sample is the pixel's value, read at once (the same bits).
-  std::vector<char> sameSize(layers.size());
-  for (size_t n = 0; n < layers.size(); ++n)
+  int least = N, most = 0;
+  for (int i = 0; i < width; ++i)
   {
-    lastColumn[n] = layers[n].cols - 1;
-    sameSize[n] = layers[n].size() == drawMap.size();
+    BlendWeights(dm[i], N, lo[i], a[i]);
+    least = lo[i] < least ? lo[i] : least;
+    most = lo[i] > most ? lo[i] : most;
   }
+  lowest = least;
+  highest = most;
+}
+
+/// Layer n's weight at each pixel of the row, once per channel: 1 - a as the lower
+/// layer, a as the upper.
+ACCENTPENCIL_AVX2_CLONE
+void LayerWeightsRow(const int* lo, const float* a, int width, int n, int channels, float* w)
+{
+  if (channels == 1)
+  {
+    for (int i = 0; i < width; ++i)
+    {
+      w[i] = lo[i] == n ? 1.f - a[i] : (lo[i] + 1 == n ? a[i] : 0.f);
+    }
+    return;
+  }
+  if (channels == 2)
+  {
+    for (int i = 0; i < width; ++i)
+    {
+      const float wi = lo[i] == n ? 1.f - a[i] : (lo[i] + 1 == n ? a[i] : 0.f);
+      w[2 * i] = wi;
+      w[2 * i + 1] = wi;
+    }
+    return;
+  }
+  for (int i = 0; i < width; ++i)
+  {
+    const float wi = lo[i] == n ? 1.f - a[i] : (lo[i] + 1 == n ? a[i] : 0.f);
+    for (int c = 0; c < channels; ++c)
+    {
+      w[i * channels + c] = wi;
+    }
+  }
+}
+
+/// A layer's row up-sampled along x as cv::resize does: h = r[x0] (1 - wx) + r[x1] wx,
+/// x0 and x1 in floats (column times channels).
+void HorizontalRow(
+  const float* r, const int* x0, const int* x1, const float* wx, int width, int channels, float* h)
+{
+  if (channels == 1)
+  {
+    for (int i = 0; i < width; ++i)
+    {
+      h[i] = r[x0[i]] * (1.f - wx[i]) + r[x1[i]] * wx[i];
+    }
+    return;
+  }
+  if (channels == 2)
+  {
+    for (int i = 0; i < width; ++i)
+    {
+      h[2 * i] = r[x0[i]] * (1.f - wx[i]) + r[x1[i]] * wx[i];
+      h[2 * i + 1] = r[x0[i] + 1] * (1.f - wx[i]) + r[x1[i] + 1] * wx[i];
+    }
+    return;
+  }
+  for (int i = 0; i < width; ++i)
+  {
+    for (int c = 0; c < channels; ++c)
+    {
+      h[i * channels + c] = r[x0[i] + c] * (1.f - wx[i]) + r[x1[i] + c] * wx[i];
+    }
+  }
+}
+
+/// o += w s where w is not 0, s = top (1 - wy) + bottom wy, or s = top for a layer of
+/// the Draw Map's size (bottom null); `count` floats, w one per float.
+ACCENTPENCIL_AVX2_CLONE
+void AddLayerRow(
+  float* o, const float* w, const float* top, const float* bottom, float wy, int count)
+{
+  if (!bottom)
+  {
+    for (int k = 0; k < count; ++k)
+    {
+      o[k] = w[k] == 0.f ? o[k] : o[k] + w[k] * top[k];
+    }
+    return;
+  }
+  for (int k = 0; k < count; ++k)
+  {
+    o[k] = w[k] == 0.f ? o[k] : o[k] + w[k] * (top[k] * (1.f - wy) + bottom[k] * wy);
+  }
+}
+
+/// Where a layer smaller than the Draw Map is read along x: per output column the two
+/// source columns (times the channel count) and the right one's weight.
+struct ColumnTaps
+{
+  std::vector<int> X0, X1;
+  std::vector<float> Weight;
+};
+
+/// Rows [range) of BlendLayersByDrawMap.
+void BlendRows(const std::vector<cv::Mat>& layers, const cv::Mat& drawMap,
+  const std::vector<ColumnTaps>& columns, const std::vector<std::vector<LinearTap>>& rows,
+  const cv::Range& range, cv::Mat& out)
+{
+  const int C = layers[0].channels(), W = drawMap.cols;
+  const int N = static_cast<int>(layers.size()) - 1;
+  std::vector<int> lo(W);
+  std::vector<float> a(W), w(static_cast<size_t>(W) * C);
+  // Per layer smaller than the Draw Map, its last two source rows up-sampled along x:
+  // a layer 2^k times smaller serves about 2^k output rows with each.
+  struct Upsampled
+  {
+    int Row = -1;
+    std::vector<float> Values;
+  };
+  std::vector<std::array<Upsampled, 2>> cache(layers.size());
+  auto upsampled = [&](int n, int row, int keep) -> const float*
+  {
+    std::array<Upsampled, 2>& slots = cache[n];
+    for (Upsampled& slot : slots)
+    {
+      if (slot.Row == row)
+      {
+        return slot.Values.data();
+      }
+    }
+    Upsampled& slot = slots[0].Row == keep ? slots[1] : slots[0];
+    slot.Row = row;
+    slot.Values.resize(static_cast<size_t>(W) * C);
+    const ColumnTaps& x = columns[n];
+    HorizontalRow(layers[n].ptr<float>(row), x.X0.data(), x.X1.data(), x.Weight.data(), W, C,
+      slot.Values.data());
+    return slot.Values.data();
+  };
   for (int j = range.start; j < range.end; ++j)
   {
-    for (size_t n = 0; n < layers.size(); ++n)
-    {
-      const LinearTap y = rows[n][j];
-      top[n] = layers[n].ptr<float>(y.Index);
-      bottom[n] = layers[n].ptr<float>(std::min(y.Index + 1, layers[n].rows - 1));
-      down[n] = y.Weight;
-    }
-    const float* dm = drawMap.ptr<float>(j);
+    int lowest = 0, highest = 0;
+    BlendWeightsRow(drawMap.ptr<float>(j), W, N, lo.data(), a.data(), lowest, highest);
     float* o = out.ptr<float>(j);
-    for (int i = 0; i < drawMap.cols; ++i)
+    std::fill(o, o + static_cast<size_t>(W) * C, 0.f);
+    for (int n = lowest; n <= std::min(highest + 1, N); ++n)
     {
-      int lo = 0;
-      float a = 0.f;
-      BlendWeights(dm[i], N, lo, a);
-      const int hi = std::min(lo + 1, N);
-      // Summed in registers when the channel count is known (the output may alias
-      // nothing, but the compiler cannot tell).
-      float local[Channels > 0 ? Channels : 1];
-      float* oi = Channels > 0 ? local : o + i * C;
-      for (int c = 0; c < C; ++c)
+      LayerWeightsRow(lo.data(), a.data(), W, n, C, w.data());
+      if (layers[n].size() == drawMap.size())
       {
-        oi[c] = 0.f;
+        // Sampled at the pixel itself (bilinear weights 0): the pixel's value.
+        AddLayerRow(o, w.data(), layers[n].ptr<float>(j), nullptr, 0.f, W * C);
+        continue;
       }
-      for (int k = 0; k < 2; ++k)
-      {
-        const int n = k == 0 ? lo : hi;
-        const float weight = k == 0 ? 1.f - a : a;
-        if (weight == 0.f || (k == 1 && hi == lo))
-        {
-          continue;
-        }
-        if (sameSize[n])
-        {
-          const float* r0 = top[n] + i * C;
-          for (int c = 0; c < C; ++c)
-          {
-            oi[c] += weight * r0[c];
-          }
-          continue;
-        }
-        const LinearTap x = columns[n][i];
-        const int x0 = x.Index * C, x1 = std::min(x.Index + 1, lastColumn[n]) * C;
-        const float* r0 = top[n];
-        const float* r1 = bottom[n];
-        const float wy = down[n];
-        for (int c = 0; c < C; ++c)
-        {
-          const float t = r0[x0 + c] * (1.f - x.Weight) + r0[x1 + c] * x.Weight;
-          const float b = r1[x0 + c] * (1.f - x.Weight) + r1[x1 + c] * x.Weight;
-          oi[c] += weight * (t * (1.f - wy) + b * wy);
-        }
-      }
-      if (Channels > 0)
-      {
-        std::copy(local, local + C, o + i * C);
-      }
+      const LinearTap y = rows[n][j];
+      const int below = std::min(y.Index + 1, layers[n].rows - 1);
+      const float* top = upsampled(n, y.Index, below);
+      const float* bottom = upsampled(n, below, y.Index);
+      AddLayerRow(o, w.data(), top, bottom, y.Weight, W * C);
     }
   }
 }
@@ -164,32 +255,29 @@ cv::Mat BlendLayersByDrawMap(const std::vector<cv::Mat>& layers, const cv::Mat& 
 {
   CV_Assert(!layers.empty() && drawMap.type() == CV_32FC1);
   const int channels = layers[0].channels();
-  // Each layer is up-sampled bilinearly as cv::resize would, but only at the pixels that
+  // Each layer is up-sampled bilinearly as cv::resize would, but only in the rows that
   // use it: no full-size copy of a layer is made (at 16 Mpixel that was up to 384 MB).
-  std::vector<std::vector<LinearTap>> columns(layers.size()), rows(layers.size());
+  std::vector<ColumnTaps> columns(layers.size());
+  std::vector<std::vector<LinearTap>> rows(layers.size());
   for (size_t n = 0; n < layers.size(); ++n)
   {
     CV_Assert(layers[n].depth() == CV_32F && layers[n].channels() == channels);
-    columns[n] = LinearTaps(layers[n].cols, drawMap.cols);
     rows[n] = LinearTaps(layers[n].rows, drawMap.rows);
+    const int last = layers[n].cols - 1;
+    for (const LinearTap& x : LinearTaps(layers[n].cols, drawMap.cols))
+    {
+      columns[n].X0.push_back(x.Index * channels);
+      columns[n].X1.push_back(std::min(x.Index + 1, last) * channels);
+      columns[n].Weight.push_back(x.Weight);
+    }
   }
   cv::Mat out(drawMap.size(), CV_32FC(channels));
-  cv::parallel_for_(cv::Range(0, drawMap.rows),
-    [&](const cv::Range& range)
-    {
-      switch (channels)
-      {
-        case 1:
-          BlendRows<1>(layers, drawMap, columns, rows, channels, range, out);
-          break;
-        case 2:
-          BlendRows<2>(layers, drawMap, columns, rows, channels, range, out);
-          break;
-        default:
-          BlendRows<0>(layers, drawMap, columns, rows, channels, range, out);
-          break;
-      }
-    });
+  // Bands of 16 rows or more, not single rows, so that each band's up-sampled rows serve
+  // the rows after it (the rows' bits do not depend on the split).
+  cv::parallel_for_(
+    cv::Range(0, drawMap.rows),
+    [&](const cv::Range& range) { BlendRows(layers, drawMap, columns, rows, range, out); },
+    std::max(1, drawMap.rows / 16));
   return out;
 }
 
