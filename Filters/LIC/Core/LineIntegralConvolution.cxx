@@ -495,6 +495,11 @@ struct LICPass
     const int blocks = std::min(16, std::max(1, ntiles / (workers * Slots * 4)));
     std::atomic<int> nextTile{ 0 };
     int end = 0;
+    // Tiles each worker starts with: all its slots, but in a block of fewer tiles than
+    // the workers' slots only its share, so that a small image (a coarse layer of the
+    // drawing: 12 tiles) is not all taken by the first worker to wake. Each tile's seeds
+    // are served in their own order whoever traces them, so this changes no bit.
+    int startSlots = Slots;
     // 1 / n for every count of samples a box can hold (0 for 0: see ServeSamples).
     std::vector<double> inverse(2 * static_cast<size_t>(maxSamples) + 2, 0.0);
     for (size_t n = 1; n < inverse.size(); ++n)
@@ -654,7 +659,7 @@ struct LICPass
           return true;
         }
       };
-      for (int slot = 0; slot < Slots; ++slot)
+      for (int slot = 0; slot < startSlots; ++slot)
       {
         nextSeed(slot);
       }
@@ -721,6 +726,7 @@ struct LICPass
       {
         nextTile = begin;
         end = blockEnd;
+        startSlots = std::min(Slots, std::max(1, (blockEnd - begin + workers - 1) / workers));
         cv::parallel_for_(
           cv::Range(0, workers),
           [&](const cv::Range& r)
