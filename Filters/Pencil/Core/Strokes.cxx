@@ -77,21 +77,30 @@ std::vector<cv::Mat> StrokesOfTones(std::vector<std::vector<cv::Mat>>& pyramids,
   lic.Algorithm = p.Algorithm;
   // Every smaller layer's field first, from one doubled-angle copy that then goes (at
   // 16 Mpixel 128 MB, not held through the convolutions).
+  // The layers side by side: OpenCV runs each resize on one thread at these sizes.
   std::vector<cv::Mat> layerFields(depth + 1, field);
+  std::vector<int> smaller;
+  for (int n = 0; n <= depth; ++n)
   {
-    cv::Mat doubled;
-    for (int n = 0; n <= depth; ++n)
+    if (noise[0][n].size() != field.size())
     {
-      const cv::Size size = noise[0][n].size();
-      if (size != field.size())
-      {
-        if (doubled.empty())
-        {
-          doubled = ToDoubledAngle(field);
-        }
-        layerFields[n] = ResampleDoubledField(doubled, size);
-      }
+      smaller.push_back(n);
     }
+  }
+  if (!smaller.empty())
+  {
+    const cv::Mat doubled = ToDoubledAngle(field);
+    cv::parallel_for_(
+      cv::Range(0, static_cast<int>(smaller.size())),
+      [&](const cv::Range& range)
+      {
+        for (int k = range.start; k < range.end; ++k)
+        {
+          const int n = smaller[k];
+          layerFields[n] = ResampleDoubledField(doubled, noise[0][n].size());
+        }
+      },
+      static_cast<double>(smaller.size()));
   }
   double total = 0.0, done = 0.0; // pixels, for the progress
   for (const cv::Mat& layer : noise[0])
