@@ -76,11 +76,13 @@ DrawingResult DrawPencil(cv::Mat photo, const cv::Mat& paperTile,
     }
     result.Layers = DecomposeIntoPencils(rgb, result.DrawMap, result.Box, p.Color);
   }
-  cv::Mat grey = Grey(photo); // once, for the field and the pyramid
+  // The grey image and its Gaussian pyramid once, for the field and the multi-contrast
+  // pyramid.
   const cv::Size size = photo.size();
+  std::vector<cv::Mat> levels = GaussianPyramid(Grey(photo), std::max(0, p.Depth) + 1);
   photo.release(); // the caller's copy, if it moved it in, goes now
   result.Field = AccentedOrientationField(
-    grey, result.DrawMap, p.Depth, p.Gabor, published ? 0.0 : p.FieldSmoothing);
+    levels, result.DrawMap, p.Depth, p.Gabor, published ? 0.0 : p.FieldSmoothing);
   if (!report(fieldStep, 1.0) || !report(multiResolutionStep, 0.0))
     return result;
   MultiResolutionParameters contrast = p.Contrast;
@@ -89,8 +91,8 @@ DrawingResult DrawPencil(cv::Mat photo, const cv::Mat& paperTile,
   {
     contrast.ContrastTop = contrast.ContrastBottom = 1.0;
   }
-  std::vector<cv::Mat> pyramid = MultiContrastPyramid(grey, contrast); // once
-  grey.release(); // the pyramid holds all that is needed of it
+  std::vector<cv::Mat> pyramid = MultiContrastPyramid(levels, contrast); // once
+  levels.clear(); // the pyramid holds all that is needed of them
   result.MultiResolution = MultiResolutionImage(pyramid, result.DrawMap);
   if (!report(multiResolutionStep, 1.0))
     return result;

@@ -16,9 +16,15 @@ namespace core
 
 std::vector<cv::Mat> MultiContrastPyramid(const cv::Mat& grey, const MultiResolutionParameters& p)
 {
+  return MultiContrastPyramid(GaussianPyramid(grey, std::max(0, p.Depth) + 1), p);
+}
+
+std::vector<cv::Mat> MultiContrastPyramid(
+  const std::vector<cv::Mat>& levels, const MultiResolutionParameters& p)
+{
+  CV_Assert(!levels.empty());
   const int N = std::max(0, p.Depth);
-  const std::vector<cv::Mat> levels = GaussianPyramid(grey, N + 1);
-  const double mean = cv::mean(grey)[0];
+  const double mean = cv::mean(levels[0])[0];
   std::vector<cv::Mat> layers(N + 1);
   for (int n = 0; n <= N; ++n)
   {

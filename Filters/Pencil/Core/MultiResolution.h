@@ -39,6 +39,11 @@ struct MultiResolutionParameters
  */
 std::vector<cv::Mat> MultiContrastPyramid(const cv::Mat& grey, const MultiResolutionParameters& p);
 
+/// The same from the grey image's Gaussian pyramid (GaussianPyramid(grey, Depth + 1),
+/// level 0 the image itself), for a caller that needs those levels too.
+std::vector<cv::Mat> MultiContrastPyramid(
+  const std::vector<cv::Mat>& levels, const MultiResolutionParameters& p);
+
 /// MI: the multi-contrast pyramid blended by the Draw Map (MI = PI(N) where DM = 1,
 /// PI(0) up-sampled where DM = 0).
 cv::Mat MultiResolutionImage(const std::vector<cv::Mat>& pyramid, const cv::Mat& drawMap);

@@ -137,7 +137,14 @@ cv::Mat ResampleOrientationField(const cv::Mat& field, const cv::Size& size)
 cv::Mat AccentedOrientationField(const cv::Mat& grey, const cv::Mat& drawMap, int depth,
   const GaborParameters& gabor, double smoothing)
 {
-  const std::vector<cv::Mat> levels = GaussianPyramid(grey, depth + 1);
+  return AccentedOrientationField(
+    GaussianPyramid(grey, depth + 1), drawMap, depth, gabor, smoothing);
+}
+
+cv::Mat AccentedOrientationField(const std::vector<cv::Mat>& levels, const cv::Mat& drawMap,
+  int depth, const GaborParameters& gabor, double smoothing)
+{
+  CV_Assert(!levels.empty());
   std::vector<cv::Mat> layers(depth + 1);
   const std::vector<cv::Rect> used = LayerUse(drawMap, depth);
   for (int n = 0; n <= depth; ++n)

@@ -51,6 +51,10 @@ cv::Mat GaborOrientationField(
 cv::Mat AccentedOrientationField(const cv::Mat& grey, const cv::Mat& drawMap, int depth,
   const GaborParameters& gabor, double smoothing = 0.0);
 
+/// The same from the grey image's Gaussian pyramid (GaussianPyramid(grey, depth + 1)).
+cv::Mat AccentedOrientationField(const std::vector<cv::Mat>& levels, const cv::Mat& drawMap,
+  int depth, const GaborParameters& gabor, double smoothing = 0.0);
+
 /// (vx, vy) -> (vx^2 - vy^2, 2 vx vy) / |v|: twice the angle, the length |v|; v and -v map
 /// to the same point, so sign-free fields can be averaged and resampled.
 cv::Mat ToDoubledAngle(const cv::Mat& field);
