@@ -27,7 +27,9 @@ set_source_files_properties(Attention.cxx PROPERTIES COMPILE_DEFINITIONS
 # vectorise only if the comparisons may not trap. No value changes: traps are never
 # enabled, and nothing is reassociated. Nothing is contracted either: the x86-64-v4
 # clones (TargetClones.h) have FMA, and a multiply-add fused in one clone only would
-# give AVX-512 hosts other bits than the rest (the stroke noise's threshold did).
+# give AVX-512 hosts other bits than the rest (the stroke noise's threshold did). No
+# errno from the math functions either (as in the LIC core): a square root that may set
+# errno is a call and a test, and keeps its loop (the field's angle conversions) scalar.
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  target_compile_options(AccentPencilCore PRIVATE -fno-trapping-math -ffp-contract=off)
+  target_compile_options(AccentPencilCore PRIVATE -fno-trapping-math -ffp-contract=off -fno-math-errno)
 endif()
