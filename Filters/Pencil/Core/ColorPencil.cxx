@@ -854,9 +854,8 @@ void ApplyPressureDetail(cv::Mat& strokes, const cv::Mat& detail)
     });
 }
 
-std::vector<cv::Mat> ColorPencilStrokes(PencilLayers& layers, const cv::Mat& field,
-  const cv::Mat& drawMap, const StrokeParameters& p, bool releasePressures,
-  const LICProgress& progress)
+std::vector<cv::Mat> ColorPencilStrokes(PencilLayers& layers, cv::Mat field, const cv::Mat& drawMap,
+  const StrokeParameters& p, bool releasePressures, const LICProgress& progress)
 {
   const int count = static_cast<int>(layers.Amount.size());
   MultiResolutionParameters flat; // the pressures as they are: the colours stay true
@@ -878,7 +877,7 @@ std::vector<cv::Mat> ColorPencilStrokes(PencilLayers& layers, const cv::Mat& fie
   // All layers along the same streamlines, traced once.
   static_assert(MaxPencilsPerPixel <= LICMaxTextures, "one LIC takes every layer");
   std::vector<cv::Mat> strokes =
-    PencilStrokes(std::move(pressures), seeds, field, drawMap, p, progress);
+    PencilStrokes(std::move(pressures), seeds, std::move(field), drawMap, p, progress);
   for (size_t k = 0; k < strokes.size(); ++k)
   {
     ApplyPressureDetail(strokes[k], details[k]);

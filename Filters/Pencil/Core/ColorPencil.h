@@ -135,12 +135,12 @@ void ApplyPressureDetail(cv::Mat& strokes, const cv::Mat& detail);
  * field as the grey tone is (PencilStrokes on their pyramid, contrast 1, the seed mixed
  * with the layer's number; all layers in one LIC of several textures, so the streamlines
  * are traced once), then given PressureDetail. `p.Depth` and `p.Seed` are used as given.
- * With `releasePressures` each layer's Amount goes once used. `progress` is told the
- * fraction of all the layers done; empty if it stopped the run or the LIC failed.
+ * With `releasePressures` each layer's Amount goes once used. The field is taken as
+ * PencilStrokes takes it. `progress` is told the fraction of all the layers done; empty
+ * if it stopped the run or the LIC failed.
  */
-std::vector<cv::Mat> ColorPencilStrokes(PencilLayers& layers, const cv::Mat& field,
-  const cv::Mat& drawMap, const StrokeParameters& p, bool releasePressures,
-  const LICProgress& progress = LICProgress());
+std::vector<cv::Mat> ColorPencilStrokes(PencilLayers& layers, cv::Mat field, const cv::Mat& drawMap,
+  const StrokeParameters& p, bool releasePressures, const LICProgress& progress = LICProgress());
 
 /**
  * The colour drawing (CV_32FC3 sRGB in [0, 1]): paper x the pencil layers (the coverage

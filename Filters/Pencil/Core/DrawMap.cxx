@@ -50,7 +50,8 @@ cv::Mat ComputeDrawMap(const cv::Mat& saliency, const DrawMapParameters& p)
     return cv::Mat(saliency.size(), CV_32F, cv::Scalar(1.0));
   }
   dm.convertTo(dm, CV_32F, 1.0 / (hi - lo), -lo / (hi - lo));
-  cv::min(cv::max(dm, 0.0), 1.0, dm); // rounding must not leave [0, 1]
+  cv::max(dm, 0.0, dm); // rounding must not leave [0, 1] (in place: no temporary)
+  cv::min(dm, 1.0, dm);
   return dm;
 }
 

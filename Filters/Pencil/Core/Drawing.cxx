@@ -45,17 +45,22 @@ DrawingResult DrawPencil(cv::Mat photo, const cv::Mat& paperTile,
   result.Attention = ComputeAttention(photo, attention);
   if (!report(attentionStep, 1.0) || !report(drawMapStep, 0.0))
     return result;
+  if (!p.KeepIntermediates)
+  {
+    // The Draw Map is all that is needed of the maps (the detections and warnings stay):
+    // the others go before it is made, so that its temporaries can take their memory.
+    AttentionResult& a = result.Attention;
+    for (cv::Mat* map : { &a.Faces, &a.CenterPrior, &a.Itti.Saliency, &a.Itti.Intensity,
+           &a.Itti.Color, &a.Itti.Orientation })
+    {
+      map->release();
+    }
+  }
   result.DrawMap =
     FocusedDrawMap(result.Attention.Attention, p.Focus, p.DrawMap, p.Detail, p.Uniform);
   if (!p.KeepIntermediates)
   {
-    // The Draw Map is all that is needed of the maps (the detections and warnings stay).
-    AttentionResult& a = result.Attention;
-    for (cv::Mat* map : { &a.Attention, &a.Faces, &a.CenterPrior, &a.Itti.Saliency,
-           &a.Itti.Intensity, &a.Itti.Color, &a.Itti.Orientation })
-    {
-      map->release();
-    }
+    result.Attention.Attention.release();
   }
   if (!report(drawMapStep, 1.0) || !report(fieldStep, 0.0))
     return result;
@@ -97,25 +102,33 @@ DrawingResult DrawPencil(cv::Mat photo, const cv::Mat& paperTile,
   if (!report(multiResolutionStep, 1.0))
     return result;
 
-  result.Edges = PencilEdges(result.MultiResolution, result.Field, p.Edges, within(edgesStep));
+  cv::Mat multiResolution = result.MultiResolution;
+  if (!p.KeepIntermediates)
+  {
+    result.MultiResolution.release(); // the edges take the last reference
+  }
+  result.Edges = PencilEdges(std::move(multiResolution), result.Field, p.Edges, within(edgesStep));
   if (result.Edges.empty())
   {
     result.Error = result.Stopped ? "" : "the edges' LIC rejected its arguments";
     return result;
-  }
-  if (!p.KeepIntermediates)
-  {
-    result.MultiResolution.release();
   }
   if (!report(edgesStep, 1.0))
     return result;
   StrokeParameters strokes = p.Strokes;
   strokes.Depth = p.Depth;
   strokes.Seed = p.Seed;
+  // The strokes are the field's last use: without the intermediates they take it, and it
+  // goes once their last LIC has its own copy (at 16 Mpixel 128 MB, not held through it).
+  cv::Mat field = result.Field;
+  if (!p.KeepIntermediates)
+  {
+    result.Field.release();
+  }
   if (!color)
   {
-    result.Strokes =
-      PencilStrokes(pyramid, result.Field, result.DrawMap, strokes, nullptr, within(strokesStep));
+    result.Strokes = PencilStrokes(
+      pyramid, std::move(field), result.DrawMap, strokes, nullptr, within(strokesStep));
     if (result.Strokes.empty())
     {
       result.Error = result.Stopped ? "" : "the strokes' LIC rejected its arguments";
@@ -126,8 +139,8 @@ DrawingResult DrawPencil(cv::Mat photo, const cv::Mat& paperTile,
   if (color)
   {
     // Each pencil layer's strokes, as the grey tone's (ColorPencilStrokes).
-    result.LayerStrokes = ColorPencilStrokes(result.Layers, result.Field, result.DrawMap, strokes,
-      !p.KeepIntermediates, within(strokesStep));
+    result.LayerStrokes = ColorPencilStrokes(result.Layers, std::move(field), result.DrawMap,
+      strokes, !p.KeepIntermediates, within(strokesStep));
     if (result.LayerStrokes.empty())
     {
       result.Error = result.Stopped ? "" : "the strokes' LIC rejected its arguments";

@@ -17,8 +17,8 @@
  *     (vtkPencilComposite).
  * In colour (Color.Mode = ColorPencils, ColorPencil.h) step 7 runs once per pencil
  * layer of DecomposeIntoPencils, on its pressures, and step 8 is ColorPencilComposite.
- * The grey image and its Gaussian pyramid are made once, for steps 3 and 5. Images are in the caller's row order
- * (the VTK adapters pass row 0 = the bottom of the picture; see FaceParameters).
+ * The grey image and its Gaussian pyramid are made once, for steps 3 and 5. Images are in the
+ * caller's row order (the VTK adapters pass row 0 = the bottom of the picture; see FaceParameters).
  */
 #ifndef accentpencil_core_Drawing_h
 #define accentpencil_core_Drawing_h

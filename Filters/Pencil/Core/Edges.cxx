@@ -36,14 +36,18 @@ cv::Mat AdaptiveThresholdEdges(const cv::Mat& multiResolution, const EdgeParamet
     });
 }
 
-cv::Mat PencilEdges(const cv::Mat& multiResolution, const cv::Mat& field, const EdgeParameters& p,
+cv::Mat PencilEdges(cv::Mat multiResolution, const cv::Mat& field, const EdgeParameters& p,
   const LICProgress& progress)
 {
   LICParameters lic;
   lic.KernelHalfLength = p.KernelHalfLength;
   lic.Algorithm = p.Algorithm;
-  return ConvolveAlongField(
-    AdaptiveThresholdEdges(multiResolution, p), field, lic, cv::Rect(0, 0, -1, -1), progress);
+  cv::Mat edges = AdaptiveThresholdEdges(multiResolution, p);
+  multiResolution.release(); // the last reference if the caller moved it in
+  // The multi-texture form takes the edge image too: it goes once the LIC has its copy.
+  std::vector<cv::Mat> out = ConvolveAlongField(
+    std::vector<cv::Mat>{ std::move(edges) }, field, lic, cv::Rect(0, 0, -1, -1), progress);
+  return out.empty() ? cv::Mat() : out[0];
 }
 
 } // namespace core

@@ -35,8 +35,9 @@ struct EdgeParameters
 cv::Mat AdaptiveThresholdEdges(const cv::Mat& multiResolution, const EdgeParameters& p);
 
 /// The pencil edges: ATH convolved along the (orientation) field: grey lines on white.
+/// The multi-resolution image is taken by value: moved in, it goes before the LIC.
 /// `progress` as for the LIC; an aborted run returns an empty Mat.
-cv::Mat PencilEdges(const cv::Mat& multiResolution, const cv::Mat& field, const EdgeParameters& p,
+cv::Mat PencilEdges(cv::Mat multiResolution, const cv::Mat& field, const EdgeParameters& p,
   const LICProgress& progress = LICProgress());
 
 } // namespace core

@@ -46,30 +46,61 @@ cv::Mat ToDoubledAngle(const cv::Mat& field)
   return out;
 }
 
-/// The inverse: the half angle from cos(2a) = c / r by the half-angle formulas (no
-/// trigonometric calls; the sign of sin(2a) picks the quadrant), the length r. Written
-/// without branches so that it vectorises.
-cv::Mat FromDoubledAngle(const cv::Mat& doubled)
+namespace
 {
-  cv::Mat out(doubled.size(), CV_32FC2);
+/// The inverse of DoubleAngle: the half angle from cos(2a) = c / r by the half-angle
+/// formulas (no trigonometric calls; the sign of sin(2a) picks the quadrant), the
+/// length r. Without branches, so that the loops calling it vectorise.
+inline void HalfAngle(float c, float s, float& x, float& y)
+{
+  const float r = std::sqrt(c * c + s * s);
+  const float cr = r > 0.f ? c / r : 1.f; // a zero vector stays zero (r = 0)
+  x = r * std::sqrt(std::max(0.f, 0.5f * (1.f + cr)));
+  y = r * std::copysign(std::sqrt(std::max(0.f, 0.5f * (1.f - cr))), s);
+}
+
+/// HalfAngle of every point of `doubled`, into `out`, or in place if `out` is null (a
+/// field the caller owns is converted where it is: no second full-size field is made).
+void HalveAngles(cv::Mat& doubled, cv::Mat* out)
+{
   cv::parallel_for_(cv::Range(0, doubled.rows),
     [&](const cv::Range& rows)
     {
       for (int j = rows.start; j < rows.end; ++j)
       {
-        const float* in = doubled.ptr<float>(j);
-        float* o = out.ptr<float>(j);
+        float* d = doubled.ptr<float>(j);
+        if (out)
+        {
+          float* o = out->ptr<float>(j);
+          for (int i = 0; i < doubled.cols; ++i)
+          {
+            HalfAngle(d[2 * i], d[2 * i + 1], o[2 * i], o[2 * i + 1]);
+          }
+          continue;
+        }
         for (int i = 0; i < doubled.cols; ++i)
         {
-          const float c = in[2 * i], s = in[2 * i + 1], r = std::sqrt(c * c + s * s);
-          const float cr = r > 0.f ? c / r : 1.f; // a zero vector stays zero (r = 0)
-          const float cosA = std::sqrt(std::max(0.f, 0.5f * (1.f + cr)));
-          const float sinA = std::copysign(std::sqrt(std::max(0.f, 0.5f * (1.f - cr))), s);
-          o[2 * i] = r * cosA;
-          o[2 * i + 1] = r * sinA;
+          float x = 0.f, y = 0.f;
+          HalfAngle(d[2 * i], d[2 * i + 1], x, y);
+          d[2 * i] = x;
+          d[2 * i + 1] = y;
         }
       }
     });
+}
+
+/// FromDoubledAngle of a field nobody else holds, in place.
+cv::Mat FromOwnDoubledAngle(cv::Mat doubled)
+{
+  HalveAngles(doubled, nullptr);
+  return doubled;
+}
+} // namespace
+
+cv::Mat FromDoubledAngle(const cv::Mat& doubled)
+{
+  cv::Mat out(doubled.size(), CV_32FC2), in = doubled;
+  HalveAngles(in, &out);
   return out;
 }
 
@@ -78,11 +109,13 @@ namespace
 
 /// The Gabor orientation field in the doubled-angle representation, smoothed if asked:
 /// the form in which layers are blended, so that no layer is converted back and forth.
-cv::Mat DoubledGaborOrientationField(
-  const cv::Mat& grey, const GaborParameters& gabor, double smoothing)
+/// Written into `out`, which may be a view of the grey image's size (a layer's box).
+void DoubledGaborOrientationField(
+  const cv::Mat& grey, const GaborParameters& gabor, double smoothing, cv::Mat& out)
 {
   const float c = static_cast<float>(std::sqrt(0.5));
-  cv::Mat doubled(grey.size(), CV_32FC2);
+  out.create(grey.size(), CV_32FC2);
+  cv::Mat doubled = smoothing > 0.0 ? cv::Mat(grey.size(), CV_32FC2) : out;
   ForEachGaborEnergyTile(grey, gabor,
     [&](const cv::Rect& tile, const GaborEnergy& G)
     {
@@ -107,18 +140,17 @@ cv::Mat DoubledGaborOrientationField(
   if (smoothing > 0.0)
   {
     // Coherence: average neighbouring orientations (doubled angles, so v and -v agree).
-    cv::Mat smoothed;
-    GaussianBlurInRowBands(doubled, smoothed, smoothing, smoothing);
-    return smoothed;
+    GaussianBlurInRowBands(doubled, out, smoothing, smoothing);
   }
-  return doubled;
 }
 
 } // namespace
 
 cv::Mat GaborOrientationField(const cv::Mat& grey, const GaborParameters& gabor, double smoothing)
 {
-  return FromDoubledAngle(DoubledGaborOrientationField(grey, gabor, smoothing));
+  cv::Mat doubled;
+  DoubledGaborOrientationField(grey, gabor, smoothing, doubled);
+  return FromOwnDoubledAngle(doubled);
 }
 
 cv::Mat ResampleDoubledField(const cv::Mat& doubled, const cv::Size& size)
@@ -126,7 +158,7 @@ cv::Mat ResampleDoubledField(const cv::Mat& doubled, const cv::Size& size)
   cv::Mat resized;
   cv::resize(doubled, resized, size, 0, 0,
     size.area() < doubled.size().area() ? cv::INTER_AREA : cv::INTER_LINEAR);
-  return FromDoubledAngle(resized);
+  return FromOwnDoubledAngle(resized);
 }
 
 cv::Mat ResampleOrientationField(const cv::Mat& field, const cv::Size& size)
@@ -159,10 +191,11 @@ cv::Mat AccentedOrientationField(const std::vector<cv::Mat>& levels, const cv::M
     layers[n] = cv::Mat(level.size(), CV_32FC2, cv::Scalar(0, 0));
     if (!support.empty())
     {
-      DoubledGaborOrientationField(level(support), gabor, smoothing).copyTo(layers[n](support));
+      cv::Mat box = layers[n](support); // written in place
+      DoubledGaborOrientationField(level(support), gabor, smoothing, box);
     }
   }
-  return FromDoubledAngle(BlendLayersByDrawMap(layers, drawMap));
+  return FromOwnDoubledAngle(BlendLayersByDrawMap(layers, drawMap));
 }
 
 cv::Mat ConvolveAlongField(const cv::Mat& texture, const cv::Mat& field, LICParameters p,
@@ -173,7 +206,7 @@ cv::Mat ConvolveAlongField(const cv::Mat& texture, const cv::Mat& field, LICPara
   return out.empty() ? cv::Mat() : out[0];
 }
 
-std::vector<cv::Mat> ConvolveAlongField(std::vector<cv::Mat> textures, const cv::Mat& field,
+std::vector<cv::Mat> ConvolveAlongField(std::vector<cv::Mat> textures, cv::Mat field,
   LICParameters p, cv::Rect region, const LICProgress& progress,
   const std::function<bool(const cv::Rect& tile)>& needed)
 {
@@ -200,15 +233,17 @@ std::vector<cv::Mat> ConvolveAlongField(std::vector<cv::Mat> textures, const cv:
       }
     });
   textures.clear();
+  const cv::Size size = field.size();
+  field.release(); // the last reference if the caller moved it in
   std::vector<cv::Mat> out;
   std::vector<float*> result;
   for (int k = 0; k < count; ++k)
   {
-    out.emplace_back(field.size(), CV_32F, cv::Scalar(1.0));
+    out.emplace_back(size, CV_32F, cv::Scalar(1.0));
     result.push_back(out.back().ptr<float>());
   }
   p.VectorMode = LICVectorMode::Orientation; // a Gabor field has no sign
-  const cv::Rect all(0, 0, field.cols, field.rows);
+  const cv::Rect all(0, 0, size.width, size.height);
   region = region.width < 0 ? all : (region & all);
   LICRegion licRegion{ region.x, region.x + region.width, region.y, region.y + region.height };
   if (needed)
@@ -217,7 +252,7 @@ std::vector<cv::Mat> ConvolveAlongField(std::vector<cv::Mat> textures, const cv:
     { return needed(cv::Rect(x0, y0, x1 - x0, y1 - y0)); };
   }
   const bool done = ComputeLineIntegralConvolution(
-    LICWindow{ field.cols, field.rows, 0, 0 }, input, p, licRegion, result, progress);
+    LICWindow{ size.width, size.height, 0, 0 }, input, p, licRegion, result, progress);
   return done ? out : std::vector<cv::Mat>();
 }
 

@@ -78,10 +78,11 @@ cv::Mat ConvolveAlongField(const cv::Mat& texture, const cv::Mat& field, LICPara
 
 /// The same for several textures (at most LICMaxTextures) along the same streamlines,
 /// traced once: element k is, bit for bit, ConvolveAlongField(textures[k], ...). Taken
-/// by value: moved in, each texture goes once the LIC has its copy. `needed`, if given,
-/// is told each streamline-reuse tile of the region (a rectangle of the field's pixels)
-/// and may refuse it: that tile is then left at 1 (LICRegion::Needed).
-std::vector<cv::Mat> ConvolveAlongField(std::vector<cv::Mat> textures, const cv::Mat& field,
+/// by value: moved in, each texture goes once the LIC has its copy, and so does the
+/// field (the LIC keeps its own). `needed`, if given, is told each streamline-reuse tile
+/// of the region (a rectangle of the field's pixels) and may refuse it: that tile is
+/// then left at 1 (LICRegion::Needed).
+std::vector<cv::Mat> ConvolveAlongField(std::vector<cv::Mat> textures, cv::Mat field,
   LICParameters p, cv::Rect region = cv::Rect(0, 0, -1, -1),
   const LICProgress& progress = LICProgress(),
   const std::function<bool(const cv::Rect& tile)>& needed = {});

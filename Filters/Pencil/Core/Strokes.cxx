@@ -57,7 +57,7 @@ namespace
 {
 /// PencilStrokes of every tone in `pyramids`; noiseOut (if any) gets their noise pyramids.
 std::vector<cv::Mat> StrokesOfTones(std::vector<std::vector<cv::Mat>>& pyramids,
-  const std::vector<std::uint64_t>& seeds, const cv::Mat& field, const cv::Mat& drawMap,
+  const std::vector<std::uint64_t>& seeds, cv::Mat field, const cv::Mat& drawMap,
   const StrokeParameters& p, std::vector<std::vector<cv::Mat>>* noiseOut,
   const LICProgress& progress)
 {
@@ -102,6 +102,7 @@ std::vector<cv::Mat> StrokesOfTones(std::vector<std::vector<cv::Mat>>& pyramids,
       },
       static_cast<double>(smaller.size()));
   }
+  field.release();                // layerFields holds all that is needed of it
   double total = 0.0, done = 0.0; // pixels, for the progress
   for (const cv::Mat& layer : noise[0])
   {
@@ -133,9 +134,8 @@ std::vector<cv::Mat> StrokesOfTones(std::vector<std::vector<cv::Mat>>& pyramids,
         noise[t][n].release(); // `textures` holds it through the LIC
       }
     }
-    std::vector<cv::Mat> convolved =
-      ConvolveAlongField(std::move(textures), layerFields[n], lic, support, layerProgress, needed);
-    layerFields[n].release();
+    std::vector<cv::Mat> convolved = ConvolveAlongField(
+      std::move(textures), std::move(layerFields[n]), lic, support, layerProgress, needed);
     if (convolved.empty())
     {
       return std::vector<cv::Mat>(); // aborted
@@ -159,13 +159,12 @@ std::vector<cv::Mat> StrokesOfTones(std::vector<std::vector<cv::Mat>>& pyramids,
 }
 } // namespace
 
-cv::Mat PencilStrokes(const std::vector<cv::Mat>& pyramid, const cv::Mat& field,
-  const cv::Mat& drawMap, const StrokeParameters& p, std::vector<cv::Mat>* noiseOut,
-  const LICProgress& progress)
+cv::Mat PencilStrokes(const std::vector<cv::Mat>& pyramid, cv::Mat field, const cv::Mat& drawMap,
+  const StrokeParameters& p, std::vector<cv::Mat>* noiseOut, const LICProgress& progress)
 {
   std::vector<std::vector<cv::Mat>> tone{ pyramid }, noise;
-  std::vector<cv::Mat> strokes =
-    StrokesOfTones(tone, { p.Seed }, field, drawMap, p, noiseOut ? &noise : nullptr, progress);
+  std::vector<cv::Mat> strokes = StrokesOfTones(
+    tone, { p.Seed }, std::move(field), drawMap, p, noiseOut ? &noise : nullptr, progress);
   if (strokes.empty())
   {
     return cv::Mat();
@@ -178,10 +177,10 @@ cv::Mat PencilStrokes(const std::vector<cv::Mat>& pyramid, const cv::Mat& field,
 }
 
 std::vector<cv::Mat> PencilStrokes(std::vector<std::vector<cv::Mat>> pyramids,
-  const std::vector<std::uint64_t>& seeds, const cv::Mat& field, const cv::Mat& drawMap,
+  const std::vector<std::uint64_t>& seeds, cv::Mat field, const cv::Mat& drawMap,
   const StrokeParameters& p, const LICProgress& progress)
 {
-  return StrokesOfTones(pyramids, seeds, field, drawMap, p, nullptr, progress);
+  return StrokesOfTones(pyramids, seeds, std::move(field), drawMap, p, nullptr, progress);
 }
 
 } // namespace core

@@ -44,11 +44,12 @@ std::vector<cv::Mat> NoisePyramid(const std::vector<cv::Mat>& pyramid, std::uint
 /**
  * The strokes: each noise layer convolved along the field resampled to that layer, the
  * layers up-sampled and blended by the Draw Map (the multi-resolution LIC). Also
- * returns the noise pyramid when asked. `progress` is told the fraction of the layers'
+ * returns the noise pyramid when asked. The field is taken by value: moved in, it goes
+ * once the last layer's LIC has its copy. `progress` is told the fraction of the layers'
  * pixels done; when it returns false the run stops and an empty Mat is returned.
  */
-cv::Mat PencilStrokes(const std::vector<cv::Mat>& pyramid, const cv::Mat& field,
-  const cv::Mat& drawMap, const StrokeParameters& p, std::vector<cv::Mat>* noise = nullptr,
+cv::Mat PencilStrokes(const std::vector<cv::Mat>& pyramid, cv::Mat field, const cv::Mat& drawMap,
+  const StrokeParameters& p, std::vector<cv::Mat>* noise = nullptr,
   const LICProgress& progress = LICProgress());
 
 /**
@@ -59,7 +60,7 @@ cv::Mat PencilStrokes(const std::vector<cv::Mat>& pyramid, const cv::Mat& field,
  * as soon as its noise is made.
  */
 std::vector<cv::Mat> PencilStrokes(std::vector<std::vector<cv::Mat>> pyramids,
-  const std::vector<std::uint64_t>& seeds, const cv::Mat& field, const cv::Mat& drawMap,
+  const std::vector<std::uint64_t>& seeds, cv::Mat field, const cv::Mat& drawMap,
   const StrokeParameters& p, const LICProgress& progress = LICProgress());
 
 } // namespace core
