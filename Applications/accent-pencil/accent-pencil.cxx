@@ -706,6 +706,29 @@ int main(int argc, char* argv[])
   {
     drawing->AddObserver(vtkCommand::ProgressEvent, progress);
   }
+  // The heap keeps what is freed (main), but the last steps, where the drawing peaks, ask
+  // for blocks that the holes left by the steps before do not fit: those holes' pages go
+  // back as the edges, the strokes and the composite begin, so that they are not counted
+  // on top of those steps' own (16 Mpixel: in colour 1.25 -> 1.12 GB, in grey 0.94 ->
+  // 0.89 GB, for about 0.6 s of page faults' system time).
+  std::string trimmedAt;
+  vtkNew<vtkCallbackCommand> trimBeforeLastSteps;
+  trimBeforeLastSteps->SetClientData(&trimmedAt);
+  trimBeforeLastSteps->SetCallback(
+    [](vtkObject* caller, unsigned long, void* clientData, void*)
+    {
+      std::string& last = *static_cast<std::string*>(clientData);
+      const char* stage = static_cast<vtkAlgorithm*>(caller)->GetProgressText();
+      for (const char* step : { "edges", "strokes", "composite" })
+      {
+        if (stage && std::strstr(stage, step) && last != step)
+        {
+          malloc_trim(0);
+          last = step;
+        }
+      }
+    });
+  drawing->AddObserver(vtkCommand::ProgressEvent, trimBeforeLastSteps);
   Messages said;
   auto observer = RecordMessages(drawing, said);
   drawing->Update();
