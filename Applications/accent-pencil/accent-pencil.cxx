@@ -709,7 +709,7 @@ int main(int argc, char* argv[])
   // The heap keeps what is freed (main), but the last steps, where the drawing peaks, ask
   // for blocks that the holes left by the steps before do not fit: those holes' pages go
   // back as the edges, the strokes and the composite begin, so that they are not counted
-  // on top of those steps' own (16 Mpixel: in colour 1.25 -> 1.12 GB, in grey 0.94 ->
+  // on top of those steps' own (16 Mpixel: in colour 1.28 -> 1.15 GB, in grey 0.96 ->
   // 0.89 GB, for about 0.6 s of page faults' system time).
   std::string trimmedAt;
   vtkNew<vtkCallbackCommand> trimBeforeLastSteps;
