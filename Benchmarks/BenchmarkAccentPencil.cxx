@@ -312,6 +312,26 @@ void BenchmarkDrawing(int width, int height, int repeat, int threads, int licAlg
   std::printf("%-34s %5dx%-5d paired (the two in turn, %d pairs): drawing alone / pencilSketch "
               "median %.2f (%.2f-%.2f)\n",
     "", width, height, repeat, median, low, high);
+  // The one filter against the seven stages, the same way: each pair runs the whole chain
+  // (its first stage modified, so every stage runs again) and the one filter with every
+  // intermediate kept, as the stages keep theirs.
+  drawing->KeepIntermediatesOn();
+  PairedRatio(
+    repeat,
+    [&]
+    {
+      drawing->Modified();
+      drawing->Update();
+    },
+    [&]
+    {
+      saliency->Modified();
+      composite->Update();
+    },
+    median, low, high);
+  std::printf("%-34s %5dx%-5d paired (the two in turn, %d pairs): one filter / the seven stages "
+              "median %.2f (%.2f-%.2f)\n",
+    "", width, height, repeat, median, low, high);
   std::printf(
     "%-34s %5dx%-5d peak resident memory so far: %.0f MB\n", "", width, height, PeakMegabytes());
 }
