@@ -75,9 +75,9 @@ std::vector<cv::Mat> StrokesOfTones(std::vector<std::vector<cv::Mat>>& pyramids,
   LICParameters lic;
   lic.KernelHalfLength = p.KernelHalfLength;
   lic.Algorithm = p.Algorithm;
-  // Every smaller layer's field first, from one doubled-angle copy that then goes (at
-  // 16 Mpixel 128 MB, not held through the convolutions).
-  // The layers side by side: OpenCV runs each resize on one thread at these sizes.
+  // Every smaller layer's field first, side by side (OpenCV runs each resize on one
+  // thread at these sizes), from one doubled-angle copy that then goes (at 16 Mpixel
+  // 128 MB, not held through the convolutions).
   std::vector<cv::Mat> layerFields(depth + 1, field);
   std::vector<int> smaller;
   for (int n = 0; n <= depth; ++n)
