@@ -496,14 +496,24 @@ void AddPencil(
   vtkNew<vtkUnsignedCharArray> rgb;
   rgb->SetName("PencilRGB");
   rgb->SetNumberOfComponents(3);
-  rgb->SetNumberOfTuples(grey->GetNumberOfTuples());
-  for (vtkIdType i = 0; i < grey->GetNumberOfTuples(); ++i)
-  {
-    const auto v = static_cast<unsigned char>(grey->GetValue(i) * 255.0 + 0.5);
-    rgb->SetTypedComponent(i, 0, v);
-    rgb->SetTypedComponent(i, 1, v);
-    rgb->SetTypedComponent(i, 2, v);
-  }
+  const vtkIdType n = grey->GetNumberOfTuples();
+  rgb->SetNumberOfTuples(n);
+  const float* g = grey->GetPointer(0);
+  unsigned char* out = rgb->GetPointer(0);
+  // Blocks of pixels side by side, on the raw arrays (a loop of typed accessors on one
+  // thread took about 4 ms at 962 x 642).
+  constexpr vtkIdType block = 16384;
+  cv::parallel_for_(cv::Range(0, static_cast<int>((n + block - 1) / block)),
+    [&](const cv::Range& r)
+    {
+      for (vtkIdType i = r.start * block; i < std::min(n, r.end * block); ++i)
+      {
+        const auto v = static_cast<unsigned char>(g[i] * 255.0 + 0.5);
+        out[3 * i] = v;
+        out[3 * i + 1] = v;
+        out[3 * i + 2] = v;
+      }
+    });
   output->GetPointData()->AddArray(rgb);
   output->GetPointData()->SetActiveScalars("PencilRGB");
 }
