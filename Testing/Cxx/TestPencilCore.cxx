@@ -11,6 +11,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <cmath>
+#include <limits>
 
 using namespace accentpencil::core;
 
@@ -160,6 +161,22 @@ TEST(PencilCore, BlendIsLinearBetweenAdjacentLayers)
   const cv::Mat out = BlendLayersByDrawMap(layers, dm);
   for (int i = 0; i < 16; ++i)
     EXPECT_NEAR(out.at<float>(5, i), 30.0 * i / 15.0, 1e-4) << i; // r = 3 DM, value 10 r
+}
+
+TEST(PencilCore, BlendTakesANaNDrawMapValueAsZero)
+{
+  // A Draw Map handed to the core by a C++ caller may hold NaN: the blend and the layer
+  // record must take it as 0 (the lowest layer), not index a layer out of range.
+  std::vector<cv::Mat> layers;
+  for (int n = 0; n <= 3; ++n)
+    layers.push_back(cv::Mat(LayerSize(cv::Size(32, 24), 3, n), CV_32F, cv::Scalar(n * 10.0)));
+  cv::Mat dm(24, 32, CV_32F, cv::Scalar(1.0));
+  dm.at<float>(5, 7) = std::numeric_limits<float>::quiet_NaN();
+  const cv::Mat out = BlendLayersByDrawMap(layers, dm);
+  EXPECT_FLOAT_EQ(out.at<float>(5, 7), 0.f);
+  EXPECT_FLOAT_EQ(out.at<float>(5, 8), 30.f);
+  const std::vector<cv::Rect> used = LayerUse(dm, 3);
+  EXPECT_TRUE(used[0].contains(cv::Point(7, 5)));
 }
 
 TEST(PencilCore, NoiseDensityFollowsTheDitheringRule)

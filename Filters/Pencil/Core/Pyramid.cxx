@@ -61,12 +61,13 @@ std::vector<LinearTap> LinearTaps(int src, int dst)
   return taps;
 }
 
-/// The blend's rule for one Draw Map value: layers lo (weight 1 - a) and lo + 1 (a).
-/// Written with plain values and conditional expressions (no std::min or std::max,
-/// which return references), so that loops calling it vectorise (LayerBitsRow).
+/// The blend's rule for one Draw Map value: layers lo (weight 1 - a) and lo + 1 (a); a
+/// NaN counts as 0 (the lowest layer, not an index out of range). Written with plain
+/// values and conditional expressions (no std::min or std::max, which return
+/// references), so that loops calling it vectorise (LayerBitsRow).
 inline void BlendWeights(float dm, int N, int& lo, float& a)
 {
-  const float r = (dm < 0.f ? 0.f : (1.f < dm ? 1.f : dm)) * static_cast<float>(N);
+  const float r = (dm > 0.f ? (1.f < dm ? 1.f : dm) : 0.f) * static_cast<float>(N);
   const int whole = static_cast<int>(r), top = N > 1 ? N - 1 : 0;
   lo = top < whole ? top : whole;
   a = r - static_cast<float>(lo);
