@@ -35,6 +35,17 @@ DrawingResult DrawPencil(cv::Mat photo, const cv::Mat& paperTile,
 
   const DrawingParameters& p = parameters;
   const bool published = p.Uniform;
+  // An intermediate at its last use: without KeepIntermediates the step takes the last
+  // reference, so that it goes as soon as the step is done with it.
+  auto lastUse = [&p](cv::Mat& kept)
+  {
+    cv::Mat taken = kept;
+    if (!p.KeepIntermediates)
+    {
+      kept.release();
+    }
+    return taken;
+  };
   if (!report(attentionStep, 0.0))
     return result;
   AttentionParameters attention = p.Attention;
@@ -102,12 +113,8 @@ DrawingResult DrawPencil(cv::Mat photo, const cv::Mat& paperTile,
   if (!report(multiResolutionStep, 1.0))
     return result;
 
-  cv::Mat multiResolution = result.MultiResolution;
-  if (!p.KeepIntermediates)
-  {
-    result.MultiResolution.release(); // the edges take the last reference
-  }
-  result.Edges = PencilEdges(std::move(multiResolution), result.Field, p.Edges, within(edgesStep));
+  result.Edges =
+    PencilEdges(lastUse(result.MultiResolution), result.Field, p.Edges, within(edgesStep));
   if (result.Edges.empty())
   {
     result.Error = result.Stopped ? "" : "the edges' LIC rejected its arguments";
@@ -118,13 +125,9 @@ DrawingResult DrawPencil(cv::Mat photo, const cv::Mat& paperTile,
   StrokeParameters strokes = p.Strokes;
   strokes.Depth = p.Depth;
   strokes.Seed = p.Seed;
-  // The strokes are the field's last use: without the intermediates they take it, and it
-  // goes once their last LIC has its own copy (at 16 Mpixel 128 MB, not held through it).
-  cv::Mat field = result.Field;
-  if (!p.KeepIntermediates)
-  {
-    result.Field.release();
-  }
+  // The strokes are the field's last use: it goes once their last LIC has its own copy
+  // (at 16 Mpixel 128 MB, not held through it).
+  cv::Mat field = lastUse(result.Field);
   if (!color)
   {
     result.Strokes = PencilStrokes(

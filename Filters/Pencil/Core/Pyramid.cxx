@@ -100,8 +100,14 @@ void BlendWeightsRow(
   highest = most;
 }
 
-/// Layer n's weight at each pixel of the row, once per channel: 1 - a as the lower
-/// layer, a as the upper.
+/// Layer n's weight at a pixel whose lower layer is lo: 1 - a as the lower layer, a as
+/// the upper, 0 otherwise.
+inline float LayerWeight(int lo, float a, int n)
+{
+  return lo == n ? 1.f - a : (lo + 1 == n ? a : 0.f);
+}
+
+/// LayerWeight at each pixel of the row, once per channel.
 ACCENTPENCIL_AVX2_CLONE
 void LayerWeightsRow(const int* lo, const float* a, int width, int n, int channels, float* w)
 {
@@ -109,7 +115,7 @@ void LayerWeightsRow(const int* lo, const float* a, int width, int n, int channe
   {
     for (int i = 0; i < width; ++i)
     {
-      w[i] = lo[i] == n ? 1.f - a[i] : (lo[i] + 1 == n ? a[i] : 0.f);
+      w[i] = LayerWeight(lo[i], a[i], n);
     }
     return;
   }
@@ -117,7 +123,7 @@ void LayerWeightsRow(const int* lo, const float* a, int width, int n, int channe
   {
     for (int i = 0; i < width; ++i)
     {
-      const float wi = lo[i] == n ? 1.f - a[i] : (lo[i] + 1 == n ? a[i] : 0.f);
+      const float wi = LayerWeight(lo[i], a[i], n);
       w[2 * i] = wi;
       w[2 * i + 1] = wi;
     }
@@ -125,7 +131,7 @@ void LayerWeightsRow(const int* lo, const float* a, int width, int n, int channe
   }
   for (int i = 0; i < width; ++i)
   {
-    const float wi = lo[i] == n ? 1.f - a[i] : (lo[i] + 1 == n ? a[i] : 0.f);
+    const float wi = LayerWeight(lo[i], a[i], n);
     for (int c = 0; c < channels; ++c)
     {
       w[i * channels + c] = wi;
