@@ -367,7 +367,7 @@ int main(int argc, char* argv[])
   // wins where (the calibration above runs the same LIC at 96 x 72).
   using accentpencil::core::LICTracer;
   const std::pair<LICTracer, const char*> tracers[] = { { LICTracer::Portable, "portable" },
-    { LICTracer::AVX2, "AVX2" }, { LICTracer::AVX512, "AVX-512" } };
+    { LICTracer::SSE41, "SSE4.1" }, { LICTracer::AVX2, "AVX2" }, { LICTracer::AVX512, "AVX-512" } };
   for (const auto& tracer : tracers)
   {
     const double ms = accentpencil::core::LICTracerTime(tracer.first, 962, 642, repeat);

@@ -710,6 +710,8 @@ const char* vtkLineIntegralConvolution::GetTracerName()
       return "AVX-512";
     case core::LICTracer::AVX2:
       return "AVX2";
+    case core::LICTracer::SSE41:
+      return "SSE4.1";
     default:
       return "portable";
   }

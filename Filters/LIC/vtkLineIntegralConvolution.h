@@ -7,7 +7,7 @@
  * field defined on a 2D vtkImageData (in the XY, XZ or YZ plane) and adds the result
  * as a float point-data array (default name "LIC") to a copy of the input's arrays.
  * It needs no OpenGL context (unlike vtkImageDataLIC2D) and runs on all cores; on
- * x86-64 CPUs with AVX-512 or AVX2 it traces 32 half-streamlines at a time in vector
+ * x86-64 CPUs it traces 32 half-streamlines at a time in AVX-512, AVX2 or SSE4.1 vector
  * registers (picked at run time, see GetTracerName(); other CPUs run a portable tracer
  * that gives the same bits).
  *
@@ -61,10 +61,11 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /**
-   * The streamline tracer this CPU and build run: "AVX-512", "AVX2" or "portable" (all
-   * give the same bits; for benchmarks and bug reports). It is the fastest of those the
-   * CPU has in a calibration of a few milliseconds, once per process, or the one the
-   * environment variable ACCENTPENCIL_LIC_TRACER names (portable, avx2, avx512);
+   * The streamline tracer this CPU and build run: "AVX-512", "AVX2", "SSE4.1" or
+   * "portable" (all give the same bits; for benchmarks and bug reports). It is the fastest
+   * of those the CPU has in a calibration of a few milliseconds, once per process, or the
+   * one the environment variable ACCENTPENCIL_LIC_TRACER names (portable, sse41, avx2,
+   * avx512);
    * GetTracerChoice() says which and the calibration's times.
    */
   static const char* GetTracerName();

@@ -320,7 +320,7 @@ TEST(LICCore, PackedPixelsComeBack)
 
 TEST(LICCore, VectorTracersGiveTheSameBitsAsThePortableOne)
 {
-  // The AVX2 and AVX-512 tracers (where the CPU has them) must round exactly like the
+  // The SSE4.1, AVX2 and AVX-512 tracers (where the CPU has them) must round exactly like the
   // portable one, in every mode, integrator, algorithm and boundary, with stops inside the
   // field (a NaN patch, a zero patch, a sink) and a window whose origin is not 0, on a
   // texture with and without NaN texels. Bands of flow along x and along y keep samples on rows
@@ -350,7 +350,7 @@ TEST(LICCore, VectorTracersGiveTheSameBitsAsThePortableOne)
     });
   // Each vector tracer this CPU has, against the portable one.
   std::vector<LICTracer> vectorTracers;
-  for (LICTracer t : { LICTracer::AVX2, LICTracer::AVX512 })
+  for (LICTracer t : { LICTracer::SSE41, LICTracer::AVX2, LICTracer::AVX512 })
   {
     if (LICHasTracer(t))
     {
@@ -425,7 +425,7 @@ TEST(LICCore, VectorTracersGiveTheSameBitsAsThePortableOne)
     }
   }
   EXPECT_EQ(compared, 96 * static_cast<int>(vectorTracers.size()));
-  const char* names[] = { "fastest", "portable", "AVX2", "AVX-512" };
+  const char* names[] = { "fastest", "portable", "AVX2", "AVX-512", "SSE4.1" };
   std::cout << "tracers on this CPU compared with the portable one:";
   for (LICTracer t : vectorTracers)
   {
@@ -433,20 +433,21 @@ TEST(LICCore, VectorTracersGiveTheSameBitsAsThePortableOne)
   }
   std::cout << "; fastest: " << names[static_cast<int>(LICFastestTracer())] << "\n";
 #if defined(__x86_64__) && defined(__GNUC__)
-  // An x86-64 build carries both vector tracers: a CPU that has the instructions must use
-  // one of them. Which one is a timing (a busy host may find AVX2 faster than AVX-512),
-  // so only a forced choice is checked exactly.
+  // An x86-64 build carries the three vector tracers: a CPU that has the instructions
+  // must use one of them. Which one is a timing (a busy host may find AVX2 faster than
+  // AVX-512), so only a forced choice is checked exactly.
   const bool avx512 =
     __builtin_cpu_supports("avx512f") != 0 && __builtin_cpu_supports("avx512dq") != 0;
+  EXPECT_EQ(LICHasTracer(LICTracer::SSE41), __builtin_cpu_supports("sse4.1") != 0);
   EXPECT_EQ(LICHasTracer(LICTracer::AVX2), __builtin_cpu_supports("avx2") != 0);
   EXPECT_EQ(LICHasTracer(LICTracer::AVX512), avx512);
   const char* forced = std::getenv("ACCENTPENCIL_LIC_TRACER");
-  if (!forced && (avx512 || LICHasTracer(LICTracer::AVX2)))
+  if (!forced && !vectorTracers.empty())
   {
     EXPECT_NE(LICFastestTracer(), LICTracer::Portable);
     EXPECT_TRUE(LICHasTracer(LICFastestTracer()));
   }
-  if (avx512 && LICHasTracer(LICTracer::AVX2) && !forced)
+  if (vectorTracers.size() > 1 && !forced)
   {
     EXPECT_EQ(std::string(LICTracerChoice()).rfind("calibrated (", 0), 0u) << LICTracerChoice();
   }
@@ -482,7 +483,8 @@ TEST(LICCore, EveryModeOnSmallWindowsWritesEveryPixelFinite)
           {
             for (int boundary : { 0, 1 })
             {
-              for (LICTracer tracer : { LICTracer::Portable, LICTracer::AVX2, LICTracer::AVX512 })
+              for (LICTracer tracer :
+                { LICTracer::Portable, LICTracer::SSE41, LICTracer::AVX2, LICTracer::AVX512 })
               {
                 LICParameters p;
                 p.Algorithm = static_cast<LICAlgorithm>(algorithm);
@@ -508,7 +510,7 @@ TEST(LICCore, EveryModeOnSmallWindowsWritesEveryPixelFinite)
       }
     }
   }
-  EXPECT_EQ(runs, 12 * 72);
+  EXPECT_EQ(runs, 12 * 96);
 }
 
 TEST(LICCore, StreamlineReuseApproximatesPerPixel)
@@ -877,7 +879,7 @@ TEST(LICCore, SeveralTexturesGiveEachTheBitsItGivesAlone)
     }
   }
   std::vector<LICTracer> tracers{ LICTracer::Portable };
-  for (LICTracer t : { LICTracer::AVX2, LICTracer::AVX512 })
+  for (LICTracer t : { LICTracer::SSE41, LICTracer::AVX2, LICTracer::AVX512 })
   {
     if (LICHasTracer(t))
     {

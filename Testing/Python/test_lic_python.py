@@ -81,7 +81,7 @@ class LineIntegralConvolutionFromPython(unittest.TestCase):
         self.assertEqual(lic.GetKernelHalfLength(), 0, "clamped")
         self.assertIn("KernelHalfLength", str(lic))
         # The tracer this CPU runs, a static method through the wrapping.
-        self.assertIn(vtkLineIntegralConvolution.GetTracerName(), ("AVX-512", "AVX2", "portable"))
+        self.assertIn(vtkLineIntegralConvolution.GetTracerName(), ("AVX-512", "AVX2", "SSE4.1", "portable"))
         self.assertIn("Tracer (this CPU)", str(lic))
 
     def test_the_tracer_is_calibrated_or_forced_by_the_environment(self):

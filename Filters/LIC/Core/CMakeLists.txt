@@ -11,7 +11,7 @@ target_include_directories(AccentPencilLICCore
 target_link_libraries(AccentPencilLICCore PUBLIC opencv_core opencv_imgproc)
 target_compile_features(AccentPencilLICCore PUBLIC cxx_std_17)
 
-# The LIC tracer's AVX2 and AVX-512 twins: only these files are built for those
+# The LIC tracer's SSE4.1, AVX2 and AVX-512 twins: only these files are built for those
 # instruction sets, and the library picks one at run time, so the build still runs on
 # any x86-64. All tracers must round the same: no FMA contraction in any. No errno from
 # sqrt either (its argument is never negative): no call and test around each square root.
@@ -22,8 +22,15 @@ target_compile_options(AccentPencilLICCore PRIVATE "$<$<CXX_COMPILER_ID:GNU,Clan
 set_source_files_properties(LineIntegralConvolution.cxx PROPERTIES COMPILE_OPTIONS
   "$<$<CXX_COMPILER_ID:GNU,Clang>:${accentpencil_fp_options}>")
 if (CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
+  check_cxx_compiler_flag(-msse4.1 ACCENTPENCIL_COMPILER_HAS_SSE41)
   check_cxx_compiler_flag(-mavx2 ACCENTPENCIL_COMPILER_HAS_AVX2)
   check_cxx_compiler_flag("-mavx512f -mavx512dq" ACCENTPENCIL_COMPILER_HAS_AVX512)
+  if (ACCENTPENCIL_COMPILER_HAS_SSE41)
+    target_sources(AccentPencilLICCore PRIVATE LineIntegralConvolutionSSE41.cxx)
+    set_source_files_properties(LineIntegralConvolutionSSE41.cxx PROPERTIES COMPILE_OPTIONS
+      "-msse4.1;${accentpencil_fp_options}")
+    target_compile_definitions(AccentPencilLICCore PRIVATE ACCENTPENCIL_HAVE_SSE41_TRACER)
+  endif ()
   if (ACCENTPENCIL_COMPILER_HAS_AVX2)
     target_sources(AccentPencilLICCore PRIVATE LineIntegralConvolutionAVX2.cxx)
     set_source_files_properties(LineIntegralConvolutionAVX2.cxx PROPERTIES COMPILE_OPTIONS

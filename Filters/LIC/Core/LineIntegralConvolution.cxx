@@ -16,6 +16,7 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace accentpencil
 {
@@ -300,6 +301,13 @@ struct BatchTracer
     if (Kind == LICTracer::AVX2)
     {
       TraceLICBatchAVX2<Mode, Bound, Integrator>(f, Batch);
+      return;
+    }
+#endif
+#if defined(ACCENTPENCIL_HAVE_SSE41_TRACER)
+    if (Kind == LICTracer::SSE41)
+    {
+      TraceLICBatchSSE41<Mode, Bound, Integrator>(f, Batch);
       return;
     }
 #endif
@@ -1081,6 +1089,12 @@ bool LICHasTracer(LICTracer tracer)
 #else
       return false;
 #endif
+    case LICTracer::SSE41:
+#if defined(ACCENTPENCIL_HAVE_SSE41_TRACER)
+      return __builtin_cpu_supports("sse4.1");
+#else
+      return false;
+#endif
     case LICTracer::AVX512:
 #if defined(ACCENTPENCIL_HAVE_AVX512_TRACER)
       // GCC and Clang also check that the OS saves the mask and 512-bit registers.
@@ -1139,18 +1153,20 @@ struct TracerChoice
   std::string Why;
 };
 
-/// The tracer LICTracer::Fastest stands for: ACCENTPENCIL_LIC_TRACER (portable, avx2,
-/// avx512) if set and available, else the fastest of those available in a calibration of
-/// a few milliseconds. Which wins depends on the micro-architecture more than on the
-/// instruction set (wide vectors pay off on some CPUs and not on others), and all give
-/// the same bits, so the choice never changes a picture.
+/// The tracer LICTracer::Fastest stands for: ACCENTPENCIL_LIC_TRACER (portable, sse41,
+/// avx2, avx512) if set and available, else the fastest of those available in a
+/// calibration of a few milliseconds. Which wins depends on the micro-architecture more
+/// than on the instruction set (wide vectors pay off on some CPUs and not on others), and
+/// all give the same bits, so the choice never changes a picture.
 TracerChoice ChooseTracer()
 {
-  const LICTracer all[] = { LICTracer::AVX512, LICTracer::AVX2, LICTracer::Portable };
-  const char* names[] = { "avx512", "avx2", "portable" };
+  const LICTracer all[] = { LICTracer::AVX512, LICTracer::AVX2, LICTracer::SSE41,
+    LICTracer::Portable };
+  const char* names[] = { "avx512", "avx2", "sse41", "portable" };
+  constexpr int kinds = 4;
   if (const char* forced = std::getenv("ACCENTPENCIL_LIC_TRACER"))
   {
-    for (int k = 0; k < 3; ++k)
+    for (int k = 0; k < kinds; ++k)
     {
       if (std::string(forced) == names[k] && LICHasTracer(all[k]))
       {
@@ -1158,25 +1174,30 @@ TracerChoice ChooseTracer()
       }
     }
   }
-  TracerChoice choice{ LICTracer::Portable, "the only one this CPU and build have" };
-  if (LICHasTracer(LICTracer::AVX2) != LICHasTracer(LICTracer::AVX512))
+  // The portable tracer is timed only when it is the sole one: on a CPU with a vector
+  // tracer it is several times slower (the benchmark prints them all), and the
+  // calibration is kept to a few milliseconds.
+  std::vector<int> candidates;
+  for (int k = 0; k + 1 < kinds; ++k)
   {
-    choice.Why = "the only vector tracer this CPU and build have";
-  }
-  double best = -1.0;
-  int candidates = 0;
-  std::string times;
-  // The portable tracer is timed only when it is the sole one: on a CPU with vector
-  // tracers it is 2-4x slower (the benchmark prints all three), and the calibration is
-  // kept to a few milliseconds.
-  const bool vectors = LICHasTracer(LICTracer::AVX2) || LICHasTracer(LICTracer::AVX512);
-  for (int k = 0; k < 3; ++k)
-  {
-    if (!LICHasTracer(all[k]) || (vectors && all[k] == LICTracer::Portable))
+    if (LICHasTracer(all[k]))
     {
-      continue;
+      candidates.push_back(k);
     }
-    ++candidates;
+  }
+  if (candidates.empty())
+  {
+    return { LICTracer::Portable, "the only one this CPU and build have" };
+  }
+  if (candidates.size() == 1)
+  {
+    return { all[candidates[0]], "the only vector tracer this CPU and build have" };
+  }
+  TracerChoice choice;
+  double best = -1.0;
+  std::string times;
+  for (int k : candidates)
+  {
     const double ms = LICTracerTime(all[k], 64, 48, 2);
     char line[64];
     std::snprintf(line, sizeof(line), "%s%s %.2f ms", times.empty() ? "" : ", ", names[k], ms);
@@ -1187,10 +1208,7 @@ TracerChoice ChooseTracer()
       choice.Tracer = all[k];
     }
   }
-  if (candidates > 1)
-  {
-    choice.Why = "calibrated (" + times + ")";
-  }
+  choice.Why = "calibrated (" + times + ")";
   return choice;
 }
 

@@ -69,10 +69,11 @@ enum class LICBoundary
 /// operation the same, in the same order); they differ only in speed.
 enum class LICTracer
 {
-  Fastest = 0,  ///< the fastest this CPU and build have: AVX-512, else AVX2, else Portable
+  Fastest = 0,  ///< the fastest this CPU and build have, by a calibration (LICFastestTracer)
   Portable = 1, ///< plain C++, lanes stepped in turn; any CPU, any boundary
   AVX2 = 2,     ///< 4 x 8 lanes with AVX2, stepped phase by phase
-  AVX512 = 3    ///< 2 x 16 lanes with AVX-512F/DQ and masks, phase by phase
+  AVX512 = 3,   ///< 2 x 16 lanes with AVX-512F/DQ and masks, phase by phase
+  SSE41 = 4     ///< 8 x 4 lanes with SSE4.1, phase by phase: x86-64 CPUs without AVX2
 };
 
 enum class LICAlgorithm
@@ -247,7 +248,7 @@ bool LICHasTracer(LICTracer tracer);
 
 /**
  * The tracer LICTracer::Fastest stands for: the one ACCENTPENCIL_LIC_TRACER names
- * (portable, avx2 or avx512) if this CPU and build have it, else the fastest of those
+ * (portable, sse41, avx2 or avx512) if this CPU and build have it, else the fastest of those
  * they have in a calibration run once per process (a few milliseconds). Which is fastest
  * depends on the micro-architecture, not only on the instruction set; all give the same
  * bits, so the choice changes the time, never the picture.

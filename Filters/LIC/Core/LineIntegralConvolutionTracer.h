@@ -5,9 +5,10 @@
  *
  * Not installed. A streamline is a chain of dependent lookups, so one at a time the CPU
  * mostly waits; the LIC passes therefore hand the tracer batches of independent
- * half-streamlines (LICTraceBatch), traced with AVX-512 or AVX2 vectors where the CPU
- * has them (TraceLICBatchAVX512, TraceLICBatchAVX2 in LineIntegralConvolutionAVX512.cxx,
- * LineIntegralConvolutionAVX2.cxx) and lane by lane in turn otherwise
+ * half-streamlines (LICTraceBatch), traced with AVX-512, AVX2 or SSE4.1 vectors where the
+ * CPU has them (TraceLICBatchAVX512, TraceLICBatchAVX2, TraceLICBatchSSE41 in
+ * LineIntegralConvolutionAVX512.cxx, LineIntegralConvolutionAVX2.cxx,
+ * LineIntegralConvolutionSSE41.cxx) and lane by lane in turn otherwise
  * (TraceLICBatchPortable), with the same float operations in the same order, so all
  * give the same bits.
  */
@@ -297,8 +298,9 @@ inline int CrossedOf(int packed)
  */
 struct LICTraceBatch
 {
-  /// Two groups of 16 AVX-512 lanes stepped together, or four groups of 8 AVX2 lanes: a
-  /// step is a chain of dependent lookups, so one group alone mostly waits.
+  /// Two groups of 16 AVX-512 lanes stepped together, four groups of 8 AVX2 lanes or eight
+  /// of 4 SSE4.1 lanes: a step is a chain of dependent lookups, so one group alone mostly
+  /// waits.
   static constexpr int Lanes = 32;
   int MaxSteps = 0;
   /// Return once this many lanes ended in the call (0: only when every lane has).
@@ -547,6 +549,8 @@ template <LICVectorMode Mode, LICBoundary Bound, LICIntegrator Integrator>
 void TraceLICBatchAVX2(const FieldStepper<Mode, Bound>& f, LICTraceBatch& b);
 template <LICVectorMode Mode, LICBoundary Bound, LICIntegrator Integrator>
 void TraceLICBatchAVX512(const FieldStepper<Mode, Bound>& f, LICTraceBatch& b);
+template <LICVectorMode Mode, LICBoundary Bound, LICIntegrator Integrator>
+void TraceLICBatchSSE41(const FieldStepper<Mode, Bound>& f, LICTraceBatch& b);
 
 } // namespace detail
 } // namespace core
