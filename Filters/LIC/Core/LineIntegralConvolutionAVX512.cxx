@@ -13,8 +13,8 @@
 // with -ffp-contract=off), and the library picks it at run time. Each float operation is
 // the one TraceLICBatchPortable does, in the same order (no FMA; IEEE sqrt and division),
 // so all tracers give the same bits: tested. Measurements: Documentation/Performance.md.
-// Nothing inline from the shared header is called here: an AVX-512 copy of it could be
-// the one the linker keeps for the portable code.
+// Nothing inline with external linkage from the shared header is called here: an AVX-512
+// copy of it could be the one the linker keeps for the portable code.
 #include "LineIntegralConvolutionTracer.h"
 
 #include <immintrin.h>
@@ -273,31 +273,11 @@ inline void Lookup(const Window16& w, const Group16& g, __m512 f, __m512 kx, __m
   ok &= Direction<Mode>(w, c, g.Sign, kx, ky, outx, outy);
 }
 
-/// Where a group records its samples: its columns of one ring row (LICTraceBatch).
-struct RingRow16
-{
-  float* Tex;
-  int* Pixel; ///< PackPixels(nearest, crossed)
-  float* Distance;
-  float* CrossedDistance;
-};
-
-inline RingRow16 Columns(const LICTraceBatch& b, int row, int first)
-{
-  const int at = row * LICTraceBatch::Lanes + first;
-  return { b.Tex + at, b.Pixel + at, b.Distance + at, b.CrossedDistance + at };
-}
-
 /// PackPixels, lane by lane.
 inline __m512i PackPixels(__m512i nearest, __m512i crossed)
 {
   return _mm512_or_si512(
     _mm512_slli_epi32(crossed, 16), _mm512_and_si512(nearest, _mm512_set1_epi32(0xFFFF)));
-}
-
-inline RingRow16 Group(const RingRow16& r, int i)
-{
-  return { r.Tex + 16 * i, r.Pixel + 16 * i, r.Distance + 16 * i, r.CrossedDistance + 16 * i };
 }
 
 /// The index in the lanes' blocks of a pixel at global (gi, gj), or the sink, and whether
@@ -360,7 +340,7 @@ inline __m512i Crossed(const Window16& w, const Group16& g, __m512 x0, __m512 y0
 /// (and with recordPixels the pixels) in the ring row `ring`.
 template <LICBoundary Bound>
 inline void Move(const Window16& w, Group16& g, __mmask16 ok, __m512 dx, __m512 dy,
-  bool recordPixels, const float* coverage, const RingRow16& ring)
+  bool recordPixels, const float* coverage, const RingColumns& ring)
 {
   const __m512 x0 = g.X, y0 = g.Y;
   const __m512 nx = _mm512_add_ps(g.X, dx), ny = _mm512_add_ps(g.Y, dy);
@@ -417,10 +397,10 @@ inline void Move(const Window16& w, Group16& g, __mmask16 ok, __m512 dx, __m512 
 }
 
 /// FieldStepper::Advance for the live lanes of G groups, each phase for all before the
-/// next (see the top of this file); group i records in Group(ring, i).
+/// next (see the top of this file); group i records in ring + 16 * i.
 template <LICVectorMode Mode, LICBoundary Bound, LICIntegrator Integrator, int G>
 inline void Advance(
-  const Window16& w, Group16* g, bool recordPixels, const float* coverage, const RingRow16& ring)
+  const Window16& w, Group16* g, bool recordPixels, const float* coverage, const RingColumns& ring)
 {
   __m512 k1x[G], k1y[G], dx[G], dy[G];
   __mmask16 ok[G];
@@ -470,7 +450,7 @@ inline void Advance(
   }
   for (int i = 0; i < G; ++i)
   {
-    Move<Bound>(w, g[i], ok[i], dx[i], dy[i], recordPixels, coverage, Group(ring, i));
+    Move<Bound>(w, g[i], ok[i], dx[i], dy[i], recordPixels, coverage, ring + 16 * i);
   }
 }
 
@@ -544,32 +524,19 @@ void TraceLICBatchAVX512(const FieldStepper<Mode, Bound>& f, LICTraceBatch& b)
     {
       const int k = g[0].Alive == 0 ? 1 : 0;
       Advance<Mode, Bound, Integrator, 1>(
-        w, g + k, b.RecordPixels, coverage, Columns(b, row, 16 * k));
+        w, g + k, b.RecordPixels, coverage, RingColumns::At(b, row, 16 * k));
     }
     else
     {
-      Advance<Mode, Bound, Integrator, 2>(w, g, b.RecordPixels, coverage, Columns(b, row, 0));
+      Advance<Mode, Bound, Integrator, 2>(
+        w, g, b.RecordPixels, coverage, RingColumns::At(b, row, 0));
     }
   }
   Store(g[0], b, 0);
   Store(g[1], b, 16);
 }
 
-#define ACCENTPENCIL_LIC_AVX512(mode, boundary, integrator)                                        \
-  template void                                                                                    \
-  TraceLICBatchAVX512<LICVectorMode::mode, LICBoundary::boundary, LICIntegrator::integrator>(      \
-    const FieldStepper<LICVectorMode::mode, LICBoundary::boundary>&, LICTraceBatch&);
-#define ACCENTPENCIL_LIC_AVX512_BOUNDARIES(mode, integrator)                                       \
-  ACCENTPENCIL_LIC_AVX512(mode, Stop, integrator)                                                  \
-  ACCENTPENCIL_LIC_AVX512(mode, Periodic, integrator)
-ACCENTPENCIL_LIC_AVX512_BOUNDARIES(Velocity, Euler)
-ACCENTPENCIL_LIC_AVX512_BOUNDARIES(Velocity, RungeKutta2)
-ACCENTPENCIL_LIC_AVX512_BOUNDARIES(Velocity, RungeKutta4)
-ACCENTPENCIL_LIC_AVX512_BOUNDARIES(Orientation, Euler)
-ACCENTPENCIL_LIC_AVX512_BOUNDARIES(Orientation, RungeKutta2)
-ACCENTPENCIL_LIC_AVX512_BOUNDARIES(Orientation, RungeKutta4)
-#undef ACCENTPENCIL_LIC_AVX512_BOUNDARIES
-#undef ACCENTPENCIL_LIC_AVX512
+ACCENTPENCIL_LIC_INSTANTIATE_TRACER(TraceLICBatchAVX512)
 
 } // namespace detail
 } // namespace core

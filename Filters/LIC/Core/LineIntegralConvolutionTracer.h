@@ -8,7 +8,8 @@
  * half-streamlines (LICTraceBatch), traced with AVX-512, AVX2 or SSE4.1 vectors where the
  * CPU has them (TraceLICBatchAVX512, TraceLICBatchAVX2, TraceLICBatchSSE41 in
  * LineIntegralConvolutionAVX512.cxx, LineIntegralConvolutionAVX2.cxx,
- * LineIntegralConvolutionSSE41.cxx) and lane by lane in turn otherwise
+ * LineIntegralConvolutionSSE41.cxx; the last two are one template for any vector width,
+ * LineIntegralConvolutionVectorTracer.h) and lane by lane in turn otherwise
  * (TraceLICBatchPortable), with the same float operations in the same order, so all
  * give the same bits.
  */
@@ -541,6 +542,34 @@ void TraceLICBatchPortable(const FieldStepper<Mode, Bound>& f, LICTraceBatch& b)
   }
 }
 
+namespace
+{
+// Internal linkage: the vector tracers' files are built for other instruction sets, and
+// none may lend the others its copy.
+
+/// Where a group records its samples: its columns of one ring row (LICTraceBatch).
+struct RingColumns
+{
+  float* Tex;
+  int* Pixel; ///< PackPixels(nearest, crossed)
+  float* Distance;
+  float* CrossedDistance;
+
+  /// The columns of the lanes first, first + 1, ... of ring row `row`.
+  static RingColumns At(const LICTraceBatch& b, int row, int first)
+  {
+    const int at = row * LICTraceBatch::Lanes + first;
+    return { b.Tex + at, b.Pixel + at, b.Distance + at, b.CrossedDistance + at };
+  }
+  /// These columns moved on by n lanes.
+  RingColumns operator+(int n) const
+  {
+    return { Tex + n, Pixel + n, Distance + n, CrossedDistance + n };
+  }
+};
+
+} // namespace
+
 /// The vector tracers, for windows of fewer than 2^29 padded pixels (RunPass checks) and,
 /// with Boundary::Periodic, streamlines that stay within 2^21 pixels of the window's
 /// origin; bit-identical to TraceLICBatchPortable. Only call one if LICHasTracer() says
@@ -551,6 +580,21 @@ template <LICVectorMode Mode, LICBoundary Bound, LICIntegrator Integrator>
 void TraceLICBatchAVX512(const FieldStepper<Mode, Bound>& f, LICTraceBatch& b);
 template <LICVectorMode Mode, LICBoundary Bound, LICIntegrator Integrator>
 void TraceLICBatchSSE41(const FieldStepper<Mode, Bound>& f, LICTraceBatch& b);
+
+/// Instantiates the vector tracer `tracer` (one of the three above) for every mode,
+/// boundary and integrator, in the file that defines it.
+#define ACCENTPENCIL_LIC_INSTANTIATE_TRACER_1(tracer, mode, boundary, integrator)                  \
+  template void tracer<LICVectorMode::mode, LICBoundary::boundary, LICIntegrator::integrator>(     \
+    const FieldStepper<LICVectorMode::mode, LICBoundary::boundary>&, LICTraceBatch&);
+#define ACCENTPENCIL_LIC_INSTANTIATE_TRACER_3(tracer, mode, boundary)                              \
+  ACCENTPENCIL_LIC_INSTANTIATE_TRACER_1(tracer, mode, boundary, Euler)                             \
+  ACCENTPENCIL_LIC_INSTANTIATE_TRACER_1(tracer, mode, boundary, RungeKutta2)                       \
+  ACCENTPENCIL_LIC_INSTANTIATE_TRACER_1(tracer, mode, boundary, RungeKutta4)
+#define ACCENTPENCIL_LIC_INSTANTIATE_TRACER(tracer)                                                \
+  ACCENTPENCIL_LIC_INSTANTIATE_TRACER_3(tracer, Velocity, Stop)                                    \
+  ACCENTPENCIL_LIC_INSTANTIATE_TRACER_3(tracer, Velocity, Periodic)                                \
+  ACCENTPENCIL_LIC_INSTANTIATE_TRACER_3(tracer, Orientation, Stop)                                 \
+  ACCENTPENCIL_LIC_INSTANTIATE_TRACER_3(tracer, Orientation, Periodic)
 
 } // namespace detail
 } // namespace core
