@@ -31,48 +31,14 @@ namespace
 static_assert(LICTraceBatch::Lanes == 32, "two groups of sixteen lanes");
 
 /// The window's constants as 16-lane vectors.
-struct Window16
+struct AVX512Vectors
 {
-  template <LICVectorMode Mode, LICBoundary Bound>
-  Window16(const FieldStepper<Mode, Bound>& f, int ringPlane)
-    : V(f.V)
-    , T(f.T)
-    , S(_mm512_set1_epi32(static_cast<int>(f.S)))
-    , OX(_mm512_set1_epi32(f.OX))
-    , OY(_mm512_set1_epi32(f.OY))
-    , IMax(_mm512_set1_epi32(f.IMax))
-    , JMax(_mm512_set1_epi32(f.JMax))
-    , XMin(_mm512_set1_ps(f.XMin))
-    , YMin(_mm512_set1_ps(f.YMin))
-    , XMax(_mm512_set1_ps(f.XMax))
-    , YMax(_mm512_set1_ps(f.YMax))
-    , Step(_mm512_set1_ps(f.Step))
-    , WidthF(_mm512_set1_ps(static_cast<float>(f.W)))
-    , HeightF(_mm512_set1_ps(static_cast<float>(f.H)))
-    , InverseWidth(_mm512_set1_ps(1.f / static_cast<float>(f.W)))
-    , InverseHeight(_mm512_set1_ps(1.f / static_cast<float>(f.H)))
-    , Normalize(f.Normalize)
-    , TextureFinite(f.TextureFinite)
-    , Planes(f.Planes)
-    , PlaneStride(f.PlaneStride)
-    , RingPlane(ringPlane)
-    , RowFloats(static_cast<int>(2 * f.S))
-    , Stride(static_cast<int>(f.S))
-  {
-  }
-  const float* V;
-  const float* T;
-  __m512i S, OX, OY, IMax, JMax;
-  __m512 XMin, YMin, XMax, YMax, Step;
-  __m512 WidthF, HeightF, InverseWidth, InverseHeight; ///< for Periodic's wrapping
-  bool Normalize;
-  bool TextureFinite;
-  int Planes;               ///< textures (FieldStepper::Planes)
-  std::int64_t PlaneStride; ///< floats from one texture's padded plane to the next
-  int RingPlane;            ///< floats from one texture's ring plane to the next
-  int RowFloats;            ///< floats per padded vector row
-  int Stride;               ///< floats per padded texture row
+  using F = __m512;
+  using I = __m512i;
+  static F Set(float x) { return _mm512_set1_ps(x); }
+  static I Set(int x) { return _mm512_set1_epi32(x); }
 };
+using Window16 = VectorWindow<AVX512Vectors>;
 
 struct Cell16
 {
@@ -171,7 +137,7 @@ inline void TransposeQuads(const Quad& quad, __m512 (&out)[4])
 /// FieldStepper::Texture.
 inline __m512 Texture(const Window16& w, const Cell16& c, int k)
 {
-  const float* T = w.T + k * w.PlaneStride;
+  const float* T = w.Texels + k * w.PlaneStride;
   alignas(64) int id[16];
   _mm512_store_si512(id, c.Id);
   // Per lane (t00 t10 t01 t11): two texels of each of the cell's rows. A pair starts at
@@ -208,8 +174,8 @@ inline __mmask16 Direction(
   alignas(64) int id[16];
   _mm512_store_si512(id, c.Id);
   __m512 r0[4], r1[4];
-  TransposeQuads([&](int l) { return _mm_loadu_ps(w.V + 2 * id[l]); }, r0);
-  TransposeQuads([&](int l) { return _mm_loadu_ps(w.V + 2 * id[l] + w.RowFloats); }, r1);
+  TransposeQuads([&](int l) { return _mm_loadu_ps(w.Vectors + 2 * id[l]); }, r0);
+  TransposeQuads([&](int l) { return _mm_loadu_ps(w.Vectors + 2 * id[l] + w.RowFloats); }, r1);
   __m512 x00 = r0[0], y00 = r0[1], x10 = r0[2], y10 = r0[3];
   __m512 x01 = r1[0], y01 = r1[1], x11 = r1[2], y11 = r1[3];
   if (Mode == LICVectorMode::Orientation)

@@ -547,6 +547,53 @@ namespace
 // Internal linkage: the vector tracers' files are built for other instruction sets, and
 // none may lend the others its copy.
 
+/// A FieldStepper's constants as vectors: V::F of floats, V::I of ints, made by V::Set.
+template <class V>
+struct VectorWindow
+{
+  using F = typename V::F;
+  using I = typename V::I;
+  template <LICVectorMode Mode, LICBoundary Bound>
+  VectorWindow(const FieldStepper<Mode, Bound>& f, int ringPlane)
+    : Vectors(f.V)
+    , Texels(f.T)
+    , S(V::Set(static_cast<int>(f.S)))
+    , OX(V::Set(f.OX))
+    , OY(V::Set(f.OY))
+    , IMax(V::Set(f.IMax))
+    , JMax(V::Set(f.JMax))
+    , XMin(V::Set(f.XMin))
+    , YMin(V::Set(f.YMin))
+    , XMax(V::Set(f.XMax))
+    , YMax(V::Set(f.YMax))
+    , Step(V::Set(f.Step))
+    , WidthF(V::Set(static_cast<float>(f.W)))
+    , HeightF(V::Set(static_cast<float>(f.H)))
+    , InverseWidth(V::Set(1.f / static_cast<float>(f.W)))
+    , InverseHeight(V::Set(1.f / static_cast<float>(f.H)))
+    , Normalize(f.Normalize)
+    , TextureFinite(f.TextureFinite)
+    , Planes(f.Planes)
+    , PlaneStride(f.PlaneStride)
+    , RingPlane(ringPlane)
+    , RowFloats(static_cast<int>(2 * f.S))
+    , Stride(static_cast<int>(f.S))
+  {
+  }
+  const float* Vectors; ///< FieldStepper::V
+  const float* Texels;  ///< FieldStepper::T
+  I S, OX, OY, IMax, JMax;
+  F XMin, YMin, XMax, YMax, Step;
+  F WidthF, HeightF, InverseWidth, InverseHeight; ///< for Periodic's wrapping
+  bool Normalize;
+  bool TextureFinite;
+  int Planes;               ///< textures (FieldStepper::Planes)
+  std::int64_t PlaneStride; ///< floats from one texture's padded plane to the next
+  int RingPlane;            ///< floats from one texture's ring plane to the next
+  int RowFloats;            ///< floats per padded vector row
+  int Stride;               ///< floats per padded texture row
+};
+
 /// Where a group records its samples: its columns of one ring row (LICTraceBatch).
 struct RingColumns
 {
