@@ -62,11 +62,10 @@ public:
 
   /**
    * The streamline tracer this CPU and build run: "AVX-512", "AVX2", "SSE4.1" or
-   * "portable" (all give the same bits; for benchmarks and bug reports). It is the fastest
-   * of those the CPU has in a calibration of a few milliseconds, once per process, or the
-   * one the environment variable ACCENTPENCIL_LIC_TRACER names (portable, sse41, avx2,
-   * avx512);
-   * GetTracerChoice() says which and the calibration's times.
+   * "portable" (all give the same bits; for benchmarks and bug reports). It is the faster
+   * of the two widest the CPU has in a calibration of a few milliseconds, once per
+   * process, or the one the environment variable ACCENTPENCIL_LIC_TRACER names (portable,
+   * sse41, avx2, avx512); GetTracerChoice() says which and the calibration's times.
    */
   static const char* GetTracerName();
   static const char* GetTracerChoice();

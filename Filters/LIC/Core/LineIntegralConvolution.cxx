@@ -1174,11 +1174,12 @@ TracerChoice ChooseTracer()
       }
     }
   }
-  // The portable tracer is timed only when it is the sole one: on a CPU with a vector
-  // tracer it is several times slower (the benchmark prints them all), and the
-  // calibration is kept to a few milliseconds.
+  // Only the two widest vector tracers the CPU has are timed, so that the calibration
+  // stays at a few milliseconds: a narrower one is slower (here SSE4.1 takes 1.4 times
+  // AVX2's time; the benchmark prints them all), and the portable one several times
+  // slower than any.
   std::vector<int> candidates;
-  for (int k = 0; k + 1 < kinds; ++k)
+  for (int k = 0; k + 1 < kinds && candidates.size() < 2; ++k)
   {
     if (LICHasTracer(all[k]))
     {

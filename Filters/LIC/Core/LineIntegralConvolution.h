@@ -248,8 +248,9 @@ bool LICHasTracer(LICTracer tracer);
 
 /**
  * The tracer LICTracer::Fastest stands for: the one ACCENTPENCIL_LIC_TRACER names
- * (portable, sse41, avx2 or avx512) if this CPU and build have it, else the fastest of those
- * they have in a calibration run once per process (a few milliseconds). Which is fastest
+ * (portable, sse41, avx2 or avx512) if this CPU and build have it, else the faster of the
+ * two widest they have in a calibration run once per process (a few milliseconds; the
+ * only one if there is one, the portable one if there is none). Which is fastest
  * depends on the micro-architecture, not only on the instruction set; all give the same
  * bits, so the choice changes the time, never the picture.
  */
