@@ -1154,7 +1154,7 @@ struct TracerChoice
 };
 
 /// The tracer LICTracer::Fastest stands for: ACCENTPENCIL_LIC_TRACER (portable, sse41,
-/// avx2, avx512) if set and available, else the fastest of those available in a
+/// avx2, avx512) if set and available, else the faster of the two widest available in a
 /// calibration of a few milliseconds. Which wins depends on the micro-architecture more
 /// than on the instruction set (wide vectors pay off on some CPUs and not on others), and
 /// all give the same bits, so the choice never changes a picture.
