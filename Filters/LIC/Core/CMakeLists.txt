@@ -21,26 +21,21 @@ set(accentpencil_fp_options "-ffp-contract=off;-fno-math-errno")
 target_compile_options(AccentPencilLICCore PRIVATE "$<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>")
 set_source_files_properties(LineIntegralConvolution.cxx PROPERTIES COMPILE_OPTIONS
   "$<$<CXX_COMPILER_ID:GNU,Clang>:${accentpencil_fp_options}>")
+# One tracer file: LineIntegralConvolution<name>.cxx, built with `flags` (one string, as
+# the compiler check takes it) if the compiler has them; ACCENTPENCIL_HAVE_<name>_TRACER
+# tells the library it is there.
+function(accentpencil_add_lic_tracer name flags)
+  check_cxx_compiler_flag("${flags}" ACCENTPENCIL_COMPILER_HAS_${name})
+  if (ACCENTPENCIL_COMPILER_HAS_${name})
+    separate_arguments(options UNIX_COMMAND "${flags}")
+    target_sources(AccentPencilLICCore PRIVATE LineIntegralConvolution${name}.cxx)
+    set_source_files_properties(LineIntegralConvolution${name}.cxx PROPERTIES COMPILE_OPTIONS
+      "${options};${accentpencil_fp_options}")
+    target_compile_definitions(AccentPencilLICCore PRIVATE ACCENTPENCIL_HAVE_${name}_TRACER)
+  endif ()
+endfunction()
 if (CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
-  check_cxx_compiler_flag(-msse4.1 ACCENTPENCIL_COMPILER_HAS_SSE41)
-  check_cxx_compiler_flag(-mavx2 ACCENTPENCIL_COMPILER_HAS_AVX2)
-  check_cxx_compiler_flag("-mavx512f -mavx512dq" ACCENTPENCIL_COMPILER_HAS_AVX512)
-  if (ACCENTPENCIL_COMPILER_HAS_SSE41)
-    target_sources(AccentPencilLICCore PRIVATE LineIntegralConvolutionSSE41.cxx)
-    set_source_files_properties(LineIntegralConvolutionSSE41.cxx PROPERTIES COMPILE_OPTIONS
-      "-msse4.1;${accentpencil_fp_options}")
-    target_compile_definitions(AccentPencilLICCore PRIVATE ACCENTPENCIL_HAVE_SSE41_TRACER)
-  endif ()
-  if (ACCENTPENCIL_COMPILER_HAS_AVX2)
-    target_sources(AccentPencilLICCore PRIVATE LineIntegralConvolutionAVX2.cxx)
-    set_source_files_properties(LineIntegralConvolutionAVX2.cxx PROPERTIES COMPILE_OPTIONS
-      "-mavx2;${accentpencil_fp_options}")
-    target_compile_definitions(AccentPencilLICCore PRIVATE ACCENTPENCIL_HAVE_AVX2_TRACER)
-  endif ()
-  if (ACCENTPENCIL_COMPILER_HAS_AVX512)
-    target_sources(AccentPencilLICCore PRIVATE LineIntegralConvolutionAVX512.cxx)
-    set_source_files_properties(LineIntegralConvolutionAVX512.cxx PROPERTIES COMPILE_OPTIONS
-      "-mavx512f;-mavx512dq;${accentpencil_fp_options}")
-    target_compile_definitions(AccentPencilLICCore PRIVATE ACCENTPENCIL_HAVE_AVX512_TRACER)
-  endif ()
+  accentpencil_add_lic_tracer(SSE41 "-msse4.1")
+  accentpencil_add_lic_tracer(AVX2 "-mavx2")
+  accentpencil_add_lic_tracer(AVX512 "-mavx512f -mavx512dq")
 endif ()
