@@ -500,13 +500,14 @@ void AddPencil(
   rgb->SetNumberOfTuples(n);
   const float* g = grey->GetPointer(0);
   unsigned char* out = rgb->GetPointer(0);
-  // Blocks of pixels side by side, on the raw arrays (a loop of typed accessors on one
-  // thread took about 4 ms at 962 x 642).
-  constexpr vtkIdType block = 16384;
-  cv::parallel_for_(cv::Range(0, static_cast<int>((n + block - 1) / block)),
-    [&](const cv::Range& r)
+  // Rows of the output extent's first axis, in parallel blocks (one thread of typed
+  // accessors took about 4 ms at 962 x 642).
+  const int width = std::max(1, outputExtent[1] - outputExtent[0] + 1);
+  const int rowLength = n % width == 0 ? width : 1; // the array is the output extent
+  ForImageRows(rowLength, static_cast<int>(n / rowLength), true,
+    [&](int j)
     {
-      for (vtkIdType i = r.start * block; i < std::min(n, r.end * block); ++i)
+      for (vtkIdType i = vtkIdType{ j } * rowLength; i < vtkIdType{ j + 1 } * rowLength; ++i)
       {
         const auto v = static_cast<unsigned char>(g[i] * 255.0 + 0.5);
         out[3 * i] = v;
